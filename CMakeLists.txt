@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+# C is needed as well: idlc (Cyclone DDS) generates .c files, which a CXX-only project drops.
+project(needlesteer VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Real-time inverse-FE controller for robotic needle insertion in soft tissue")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(Warnings)
+
+option(NEEDLESTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(NEEDLESTEER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CHOLMOD REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(robot)
+add_subdirectory(config)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2.13 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+option(NEEDLESTEER_BENCH "Build the benchmarks in bench/" ON)
+if(NEEDLESTEER_BENCH)
+  add_subdirectory(bench)
+endif()

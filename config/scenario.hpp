@@ -1,0 +1,113 @@
+#pragma once
+// The typed scenario: every value of a scenario file, validated and in SI units (the loader turns
+// *_deg keys into radians). Frames follow ARCHITECTURE.md section 7:
+//   W world, R robot base, E robot flange, B needle base, G gel rest frame.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robot/serial_chain.hpp"
+
+namespace needlesteer::config {
+
+/// An axis-aligned box of the gel rest frame whose nodes are held fixed (Dirichlet conditions),
+/// on the components marked true (x, y, z).
+struct FixedRegion {
+  Eigen::AlignedBox3d box_G_m;
+  std::array<bool, 3> components{true, true, true};
+};
+
+struct GelConfig {
+  std::filesystem::path mesh_file;  ///< empty: a box of size_m, generated
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< box [0, size] in G
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  int target_nodes = 0;
+  double young_modulus_Pa = 0.0;
+  double poisson_ratio = 0.0;
+  std::vector<FixedRegion> fixed;
+
+  [[nodiscard]] bool is_box() const { return mesh_file.empty(); }
+};
+
+struct NeedleConfig {
+  double length_m = 0.0;
+  double outer_radius_m = 0.0;
+  double inner_radius_m = 0.0;  ///< 0: solid section
+  double young_modulus_Pa = 0.0;
+  double poisson_ratio = 0.0;
+  int elements = 0;
+};
+
+struct RobotConfig {
+  robot::SerialChain chain = robot::SerialChain::rv1a();
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  ///< robot base in world
+  Eigen::Isometry3d X_EB = Eigen::Isometry3d::Identity();  ///< needle base in flange; needle along +z_B
+  robot::JointVector start_q_hint_rad = robot::JointVector::Zero();
+};
+
+/// Needle-gel interaction (ARCHITECTURE.md section 1).
+struct InteractionConfig {
+  double puncture_force_N = 0.0;          ///< p_f
+  double tip_friction_coefficient = 0.0;  ///< mu_s, Coulomb friction of the tip on the surface
+  double shaft_friction_N = 0.0;          ///< mu_n, axial stick/slip threshold of one anchor
+  double anchor_spacing_m = 0.0;          ///< d_n
+};
+
+/// Inverse controller (paper section IV).
+struct ControllerConfig {
+  double dq_rad = 0.0;         ///< finite-difference joint perturbation of eq. (14)
+  double blend_depth_m = 0.0;  ///< d: depth over which theta1 hands over to theta2
+  double tolerance_m = 0.0;    ///< epsilon: tip error below which no correction is made
+  double damping = 0.0;        ///< damping of the pseudo-inverse (m^2 on the normal matrix)
+  double max_joint_step_rad = 0.0;
+};
+
+struct TrajectoryConfig {
+  std::vector<Eigen::Vector3d> points_G_m;  ///< in the gel rest frame
+};
+
+/// A rigid spherical obstacle (an inclusion to avoid), carried by the gel.
+struct Obstacle {
+  Eigen::Vector3d center_G_m = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+
+enum class ComplianceMode { sync, async };
+
+struct ComplianceConfig {
+  ComplianceMode mode = ComplianceMode::sync;
+  int refresh_every_steps = 0;  ///< async: 0 runs the worker freely, N > 0 lock-steps every N
+  double max_age_s = 0.0;       ///< async: an older linearisation is a fault
+};
+
+struct SetpointKnot {
+  double t_s = 0.0;
+  double c = 0.0;  ///< progress along the path, [0, 1]
+};
+
+struct RunConfig {
+  double rate_Hz = 0.0;
+  double setpoint_speed_per_s = 0.0;          ///< dc/dt when no schedule is given
+  std::vector<SetpointKnot> setpoint_schedule;  ///< piecewise-linear c(t); empty: use the speed
+  double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
+  std::filesystem::path output_dir;
+  bool write_vtk = false;
+};
+
+struct Scenario {
+  std::string source;  ///< the file it came from, or the built-in default
+  GelConfig gel;
+  NeedleConfig needle;
+  RobotConfig robot;
+  InteractionConfig interaction;
+  ControllerConfig controller;
+  TrajectoryConfig trajectory;
+  std::vector<Obstacle> obstacles;
+  ComplianceConfig compliance;
+  RunConfig run;
+};
+
+}  // namespace needlesteer::config

@@ -1,0 +1,44 @@
+#include "config/scenario_geometry.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace needlesteer::config {
+
+bool box_contains(const Eigen::Vector3d& size_G_m, const Eigen::Vector3d& p_G_m) {
+  return (p_G_m.array() >= -kGeometryTolerance_m).all() &&
+         (p_G_m.array() <= size_G_m.array() + kGeometryTolerance_m).all();
+}
+
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length_squared = ab.squaredNorm();
+  const double t = length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0)
+                                        : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+Eigen::Vector3d first_tangent_G(const TrajectoryConfig& trajectory) {
+  return (trajectory.points_G_m[1] - trajectory.points_G_m[0]).normalized();
+}
+
+Eigen::Vector3d entry_point_G(const GelConfig& gel, const TrajectoryConfig& trajectory) {
+  const Eigen::Vector3d& first = trajectory.points_G_m.front();
+  if (!gel.is_box()) {
+    return first;
+  }
+  // Walk back along -u until the first box face: the smallest positive distance over the axes.
+  const Eigen::Vector3d back = -first_tangent_G(trajectory);
+  double distance = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (back[axis] > 0.0) {
+      distance = std::min(distance, (gel.size_m[axis] - first[axis]) / back[axis]);
+    } else if (back[axis] < 0.0) {
+      distance = std::min(distance, -first[axis] / back[axis]);
+    }
+  }
+  return first + std::max(distance, 0.0) * back;
+}
+
+}  // namespace needlesteer::config

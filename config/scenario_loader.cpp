@@ -1,0 +1,54 @@
+#include "config/scenario_loader.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "config/config_error.hpp"
+#include "config/layers.hpp"
+#include "config/scenario_reader.hpp"
+#include "config/start_pose.hpp"
+#include "config/toml_reader.hpp"
+
+namespace needlesteer::config {
+
+namespace {
+
+constexpr const char* kDefaultSourceName = "built-in default scenario (config/scenarios/simple.toml)";
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw ConfigError(file.string() + ": cannot open scenario file (" +
+                      (std::filesystem::exists(file) ? "not readable" : "no such file") + ")");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Where the start pose is derived from, for the reachability message.
+std::string trajectory_location(const toml::table& document) {
+  const toml::node* points = document.at_path("trajectory.points_m").node();
+  return points != nullptr ? describe_location(points->source()) : std::string(kDefaultSourceName);
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides) {
+  toml::table document = parse_layer(default_scenario_text(), kDefaultSourceName);
+  std::filesystem::path base_dir = std::filesystem::current_path();
+  if (file) {
+    merge_layer(document, parse_layer(read_file(*file), file->string()));
+    base_dir = std::filesystem::absolute(*file).parent_path();
+  }
+  for (const auto& argument : overrides) {
+    merge_layer(document, parse_override(argument));
+  }
+  Scenario scenario = read_scenario(document, base_dir);
+  scenario.source = file ? file->string() : std::string(kDefaultSourceName);
+  require_reachable_start(scenario, trajectory_location(document));
+  return scenario;
+}
+
+}  // namespace needlesteer::config

@@ -1,0 +1,22 @@
+#pragma once
+// Loading a scenario: the built-in default (config/scenarios/simple.toml, compiled in), the
+// user's file on top, then the --set overrides; validated as a whole, start pose included.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/scenario.hpp"
+
+namespace needlesteer::config {
+
+/// The text of the built-in default scenario (identical to config/scenarios/simple.toml).
+std::string_view default_scenario_text();
+
+/// Loads file (or only the default when file is empty), applies overrides ("section.key=value"),
+/// validates everything including that the robot reaches the start pose. Throws ConfigError.
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides = {});
+
+}  // namespace needlesteer::config

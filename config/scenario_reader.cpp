@@ -1,0 +1,263 @@
+#include "config/scenario_reader.hpp"
+
+#include <numbers>
+
+#include "config/scenario_geometry.hpp"
+#include "config/toml_reader.hpp"
+#include "robot/rotation.hpp"
+
+namespace needlesteer::config {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Eigen::Isometry3d read_pose(TableReader& table, std::string_view position_key,
+                            std::string_view rpy_key) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = table.vector3(position_key, Range::closed(-10.0, 10.0));
+  X.linear() = robot::rotation_from_rpy(table.vector3(rpy_key, Range::closed(-360, 360)) * kDeg);
+  return X;
+}
+
+robot::JointVector read_joints_deg(TableReader& table, std::string_view key, const Range& range) {
+  const std::vector<double> values = table.numbers(key, robot::kJointCount, range);
+  return Eigen::Map<const robot::JointVector>(values.data()) * kDeg;
+}
+
+FixedRegion read_fixed_region(TableReader table) {
+  FixedRegion region;
+  const Eigen::Vector3d min_m = table.vector3("min_m");
+  const Eigen::Vector3d max_m = table.vector3("max_m");
+  if ((min_m.array() > max_m.array()).any()) {
+    table.fail("max_m", "must be >= min_m on every axis");
+  }
+  region.box_G_m = Eigen::AlignedBox3d(min_m, max_m);
+  const std::string components = table.text("components");
+  region.components = {false, false, false};
+  for (const char axis : components) {
+    if (axis < 'x' || axis > 'z') {
+      table.fail("components", "allowed: a non-empty subset of \"xyz\"");
+    }
+    region.components[static_cast<std::size_t>(axis - 'x')] = true;
+  }
+  if (components.empty()) {
+    table.fail("components", "allowed: a non-empty subset of \"xyz\"");
+  }
+  table.finish();
+  return region;
+}
+
+GelConfig read_gel(TableReader table, const std::filesystem::path& base_dir) {
+  GelConfig gel;
+  const std::string mesh_file = table.text("mesh_file");
+  if (!mesh_file.empty()) {
+    gel.mesh_file = base_dir / mesh_file;
+    if (!std::filesystem::is_regular_file(gel.mesh_file)) {
+      table.fail("mesh_file", "no such file: " + gel.mesh_file.string() +
+                                  " (relative names are resolved from the scenario's folder)");
+    }
+  }
+  gel.size_m = table.vector3("size_m", Range::left_open(0.0, 2.0));
+  gel.X_WG = read_pose(table, "position_m", "rpy_deg");
+  gel.target_nodes = table.integer("target_nodes", Range::closed(100, 200000));
+  gel.young_modulus_Pa = table.number("young_modulus_Pa", Range::greater_than(0.0));
+  gel.poisson_ratio = table.number("poisson_ratio", Range::left_closed(0.0, 0.5),
+                                   "linear tetrahedra need nu < 0.5, see docs/configuration.md");
+  for (TableReader& region : table.tables("fixed")) {
+    gel.fixed.push_back(read_fixed_region(region));
+  }
+  if (gel.fixed.empty()) {
+    table.fail("fixed", "at least one fixed region is needed: a gel held nowhere floats");
+  }
+  table.finish();
+  return gel;
+}
+
+NeedleConfig read_needle(TableReader table) {
+  NeedleConfig needle;
+  needle.length_m = table.number("length_m", Range::left_open(0.0, 1.0));
+  needle.outer_radius_m = table.number("outer_radius_m", Range::left_open(0.0, 0.01));
+  needle.inner_radius_m = table.number("inner_radius_m", Range::at_least(0.0));
+  if (needle.inner_radius_m >= needle.outer_radius_m) {
+    table.fail("inner_radius_m", "must be < needle.outer_radius_m = " +
+                                     format_number(needle.outer_radius_m) + " (0 for a solid needle)");
+  }
+  needle.young_modulus_Pa = table.number("young_modulus_Pa", Range::greater_than(0.0));
+  needle.poisson_ratio = table.number("poisson_ratio", Range::left_closed(0.0, 0.5));
+  needle.elements = table.integer("elements", Range::closed(1, 1000));
+  table.finish();
+  return needle;
+}
+
+robot::DhTable read_dh_table(TableReader& table) {
+  std::vector<TableReader> rows = table.tables("dh");
+  if (rows.size() != robot::kJointCount) {
+    table.fail("dh", "expected 6 rows {d_m, a_m, alpha_deg, theta_offset_deg}, one per joint");
+  }
+  robot::DhTable links;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    links[i].d_m = rows[i].number("d_m", Range::closed(-5.0, 5.0));
+    links[i].a_m = rows[i].number("a_m", Range::closed(-5.0, 5.0));
+    links[i].alpha_rad = rows[i].number("alpha_deg", Range::closed(-360, 360)) * kDeg;
+    links[i].theta_offset_rad = rows[i].number("theta_offset_deg", Range::closed(-360, 360)) * kDeg;
+    rows[i].finish();
+  }
+  return links;
+}
+
+robot::JointLimits read_joint_limits(TableReader& table) {
+  robot::JointLimits limits;
+  limits.lower_rad = read_joints_deg(table, "joint_min_deg", Range::closed(-720, 720));
+  limits.upper_rad = read_joints_deg(table, "joint_max_deg", Range::closed(-720, 720));
+  for (int i = 0; i < robot::kJointCount; ++i) {
+    if (limits.lower_rad[i] >= limits.upper_rad[i]) {
+      table.fail_element("joint_max_deg", static_cast<std::size_t>(i),
+                         "must be > robot.joint_min_deg[" + std::to_string(i) + "]");
+    }
+  }
+  limits.speed_max_rad_s = read_joints_deg(table, "joint_speed_max_deg_s", Range::left_open(0, 3600));
+  return limits;
+}
+
+RobotConfig read_robot(TableReader table) {
+  const robot::DhTable links = read_dh_table(table);
+  const robot::JointLimits limits = read_joint_limits(table);
+  RobotConfig robot{robot::SerialChain(links, limits)};
+  robot.X_WR = read_pose(table, "base_position_m", "base_rpy_deg");
+  robot.X_EB = read_pose(table, "needle_base_position_m", "needle_base_rpy_deg");
+  robot.start_q_hint_rad = read_joints_deg(table, "start_q_deg", Range::closed(-720, 720));
+  if (const auto joint = limits.first_violation(robot.start_q_hint_rad)) {
+    table.fail_element("start_q_deg", static_cast<std::size_t>(*joint),
+                       "outside the joint limits robot.joint_min_deg / joint_max_deg");
+  }
+  table.finish();
+  return robot;
+}
+
+InteractionConfig read_interaction(TableReader table) {
+  InteractionConfig interaction;
+  interaction.puncture_force_N = table.number("puncture_force_N", Range::greater_than(0.0));
+  interaction.tip_friction_coefficient =
+      table.number("tip_friction_coefficient", Range::closed(0.0, 10.0));
+  interaction.shaft_friction_N = table.number("shaft_friction_N", Range::at_least(0.0));
+  interaction.anchor_spacing_m = table.number("anchor_spacing_m", Range::left_open(0.0, 0.1));
+  table.finish();
+  return interaction;
+}
+
+ControllerConfig read_controller(TableReader table) {
+  ControllerConfig controller;
+  controller.dq_rad = table.number("dq_rad", Range::left_open(0.0, 0.5));
+  controller.blend_depth_m = table.number("blend_depth_m", Range::left_open(0.0, 1.0));
+  controller.tolerance_m = table.number("tolerance_m", Range::at_least(0.0));
+  controller.damping = table.number("damping", Range::at_least(0.0));
+  controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
+  table.finish();
+  return controller;
+}
+
+TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
+  TrajectoryConfig trajectory;
+  trajectory.points_G_m = table.points("points_m", 2);
+  const auto& points = trajectory.points_G_m;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (gel.is_box() && !box_contains(gel.size_m, points[i])) {
+      table.fail_element("points_m", i, "outside the gel: allowed [0, gel.size_m] on every axis");
+    }
+    if (i > 0 && (points[i] - points[i - 1]).norm() < 1e-6) {
+      table.fail_element("points_m", i, "repeats the previous point: points must be 1 um apart");
+    }
+  }
+  table.finish();
+  return trajectory;
+}
+
+double path_clearance(const Eigen::Vector3d& p, const TrajectoryConfig& trajectory) {
+  double clearance = std::numeric_limits<double>::infinity();
+  const auto& points = trajectory.points_G_m;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    clearance = std::min(clearance, distance_to_segment(p, points[i - 1], points[i]));
+  }
+  return clearance;
+}
+
+std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
+                                     const TrajectoryConfig& trajectory) {
+  std::vector<Obstacle> obstacles;
+  for (TableReader& table : root.tables("obstacles")) {
+    Obstacle obstacle;
+    obstacle.center_G_m = table.vector3("center_m");
+    obstacle.radius_m = table.number("radius_m", Range::left_open(0.0, 1.0));
+    if (gel.is_box() && !box_contains(gel.size_m, obstacle.center_G_m)) {
+      table.fail("center_m", "outside the gel: allowed [0, gel.size_m] on every axis");
+    }
+    const double clearance = path_clearance(obstacle.center_G_m, trajectory);
+    if (clearance <= obstacle.radius_m) {
+      table.fail("radius_m", "the path passes through this obstacle (centre " +
+                                 format_number(clearance) + " m from the path): must be < " +
+                                 format_number(clearance));
+    }
+    table.finish();
+    obstacles.push_back(obstacle);
+  }
+  return obstacles;
+}
+
+ComplianceConfig read_compliance(TableReader table) {
+  ComplianceConfig compliance;
+  compliance.mode = table.choice("mode", {"sync", "async"}) == "async" ? ComplianceMode::async
+                                                                        : ComplianceMode::sync;
+  compliance.refresh_every_steps = table.integer("refresh_every_steps", Range::closed(0, 10000));
+  compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
+  table.finish();
+  return compliance;
+}
+
+std::vector<SetpointKnot> read_schedule(TableReader& table) {
+  std::vector<SetpointKnot> schedule;
+  for (const auto& row : table.rows("setpoint_schedule", 2)) {
+    const std::size_t index = schedule.size();
+    const SetpointKnot knot{row[0], row[1]};
+    if (knot.t_s < 0.0 || (index > 0 && knot.t_s <= schedule.back().t_s)) {
+      table.fail_element("setpoint_schedule", index, "times t_s must be >= 0 and increasing");
+    }
+    if (knot.c < 0.0 || knot.c > 1.0) {
+      table.fail_element("setpoint_schedule", index, "progress c must be in [0, 1]");
+    }
+    schedule.push_back(knot);
+  }
+  return schedule;
+}
+
+RunConfig read_run(TableReader table) {
+  RunConfig run;
+  run.rate_Hz = table.number("rate_Hz", Range::left_open(0.0, 1000.0));
+  run.setpoint_speed_per_s = table.number("setpoint_speed_per_s", Range::left_open(0.0, 10.0));
+  run.setpoint_schedule = read_schedule(table);
+  run.start_standoff_m = table.number("start_standoff_m", Range::left_open(0.0, 0.1));
+  run.output_dir = table.text("output_dir");  // relative to the working directory, like a CLI path
+  run.write_vtk = table.boolean("write_vtk");
+  table.finish();
+  return run;
+}
+
+}  // namespace
+
+Scenario read_scenario(const toml::table& document, const std::filesystem::path& base_dir) {
+  TableReader root(document, "");
+  Scenario scenario;
+  scenario.gel = read_gel(root.table("gel"), base_dir);
+  scenario.needle = read_needle(root.table("needle"));
+  scenario.robot = read_robot(root.table("robot"));
+  scenario.interaction = read_interaction(root.table("interaction"));
+  scenario.controller = read_controller(root.table("controller"));
+  scenario.trajectory = read_trajectory(root.table("trajectory"), scenario.gel);
+  scenario.obstacles = read_obstacles(root, scenario.gel, scenario.trajectory);
+  scenario.compliance = read_compliance(root.table("compliance"));
+  scenario.run = read_run(root.table("run"));
+  root.finish();
+  return scenario;
+}
+
+}  // namespace needlesteer::config

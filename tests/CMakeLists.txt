@@ -1,0 +1,14 @@
+include(Catch)
+
+# needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
+function(needlesteer_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} test_main.cpp ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
+  needlesteer_target_defaults(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+needlesteer_test(robot_tests
+  SOURCES robot_kinematics_test.cpp robot_ik_test.cpp
+  LIBS needlesteer_robot)

@@ -1,0 +1,34 @@
+#include "tools/cli/run_cli.hpp"
+
+#include <iostream>
+
+#include "config/config_error.hpp"
+
+namespace needlesteer::cli {
+
+int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv,
+            const std::function<void()>& after_parse) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);
+    return status == 0 ? kExitOk : kExitInvalidInput;
+  }
+  try {
+    after_parse();
+    for (const Command& command : commands) {
+      if (command.app->parsed()) {
+        command.run();
+      }
+    }
+    return kExitOk;
+  } catch (const config::ConfigError& error) {
+    std::cerr << app.get_name() << ": error: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const std::exception& error) {
+    std::cerr << app.get_name() << ": error: " << error.what() << '\n';
+    return kExitFailure;
+  }
+}
+
+}  // namespace needlesteer::cli

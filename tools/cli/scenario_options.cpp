@@ -1,0 +1,28 @@
+#include "tools/cli/scenario_options.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "config/scenario_loader.hpp"
+
+namespace needlesteer::cli {
+
+void ScenarioOptions::add_to(CLI::App& command) {
+  command.add_option("scenario", file,
+                     "Scenario file (TOML); the built-in default scenario when absent");
+  command.add_option("--set", overrides,
+                     "Override one scenario value: section.key=value (repeatable), "
+                     "e.g. --set gel.young_modulus_Pa=30e3")
+      ->take_all();
+}
+
+config::Scenario ScenarioOptions::load() const {
+  std::optional<std::filesystem::path> path;
+  if (!file.empty()) {
+    path = file;
+  }
+  config::Scenario scenario = config::load_scenario(path, overrides);
+  spdlog::info("scenario: {} ({} override(s))", scenario.source, overrides.size());
+  return scenario;
+}
+
+}  // namespace needlesteer::cli

@@ -1,0 +1,24 @@
+#pragma once
+// The options every needlesteer subcommand shares: an optional scenario file as the first
+// positional argument (the built-in default when absent) and repeatable --set overrides.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "config/scenario.hpp"
+
+namespace needlesteer::cli {
+
+struct ScenarioOptions {
+  std::string file;  ///< "" = built-in default
+  std::vector<std::string> overrides;
+
+  /// Registers SCENARIO and --set on command.
+  void add_to(CLI::App& command);
+  /// Loads and validates the scenario; throws config::ConfigError.
+  [[nodiscard]] config::Scenario load() const;
+};
+
+}  // namespace needlesteer::cli

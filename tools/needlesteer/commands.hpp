@@ -1,0 +1,14 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include "tools/cli/run_cli.hpp"
+
+namespace needlesteer::tools {
+
+/// `needlesteer kinematics [SCENARIO] [--set k=v]... --q-deg a,b,c,d,e,f | --q-rad ...`
+cli::Command add_kinematics_command(CLI::App& app);
+
+/// `needlesteer start-pose [SCENARIO] [--set k=v]... [--json]`
+cli::Command add_start_pose_command(CLI::App& app);
+
+}  // namespace needlesteer::tools

@@ -1,0 +1,22 @@
+// needlesteer: the offline tool (ARCHITECTURE.md section 5). Each subcommand takes the scenario
+// file as an optional first positional argument and --set overrides, and exits with status 2 on
+// invalid configuration.
+#include <string>
+
+#include "tools/cli/logging.hpp"
+#include "tools/cli/run_cli.hpp"
+#include "tools/needlesteer/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace needlesteer;
+  CLI::App app{"needlesteer: offline tool of the needle-insertion controller", "needlesteer"};
+  app.require_subcommand(1);
+  app.fallthrough();  // --log-level may follow the subcommand too
+  std::string log_level = "warn";
+  cli::add_log_level_option(app, log_level);
+  const std::vector<cli::Command> commands{
+      tools::add_kinematics_command(app),
+      tools::add_start_pose_command(app),
+  };
+  return cli::run_cli(app, commands, argc, argv, [&] { cli::setup_logging(log_level); });
+}

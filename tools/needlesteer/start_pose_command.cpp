@@ -1,0 +1,91 @@
+// `needlesteer start-pose`: loads and validates the scenario, places the robot by inverse
+// kinematics with the needle tip a standoff in front of the gel entry point, aligned with the
+// path's first tangent, and prints joints and poses.
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "config/start_pose.hpp"
+#include "tools/cli/json_pose.hpp"
+#include "tools/cli/scenario_options.hpp"
+#include "tools/needlesteer/commands.hpp"
+
+namespace needlesteer::tools {
+
+namespace {
+
+struct StartPoseOptions {
+  cli::ScenarioOptions scenario;
+  bool json = false;
+};
+
+nlohmann::json start_pose_json(const config::Scenario& scenario, const config::StartPose& start) {
+  return {
+      {"scenario", scenario.source},
+      {"frame", "robot base (entry point and path tangent: world)"},
+      {"q_rad", cli::joints_to_json(start.ik.q_rad)},
+      {"q_deg", cli::joints_to_json(start.ik.q_rad * 180.0 / std::numbers::pi)},
+      {"entry_point_W_m", cli::to_json(start.p_WEntry)},
+      {"path_tangent_W", cli::to_json(start.u_WPath)},
+      {"standoff_m", scenario.run.start_standoff_m},
+      {"flange", cli::pose_to_json(start.X_RE)},
+      {"needle_base", cli::pose_to_json(start.X_RB)},
+      {"needle_tip", cli::pose_to_json(start.X_RTip)},
+      {"ik",
+       {{"position_error_m", start.ik.position_error_m},
+        {"axis_error_rad", start.ik.rotation_error_rad},
+        {"iterations", start.ik.iterations}}},
+  };
+}
+
+std::string vec(const Eigen::Vector3d& v, double scale) {
+  return fmt::format("[{:9.3f} {:9.3f} {:9.3f}]", v.x() * scale, v.y() * scale, v.z() * scale);
+}
+
+void print_text(const config::Scenario& scenario, const config::StartPose& start) {
+  const robot::JointVector q_deg = start.ik.q_rad * 180.0 / std::numbers::pi;
+  std::cout << fmt::format("scenario      {}\n", scenario.source)
+            << fmt::format("entry point   {} mm (world)\n", vec(start.p_WEntry, 1e3))
+            << fmt::format("path tangent  {} (world)\n", vec(start.u_WPath, 1.0))
+            << fmt::format("start         needle tip {:.1f} mm in front of the entry point\n",
+                           scenario.run.start_standoff_m * 1e3)
+            << fmt::format("joints (deg)  {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f}\n",
+                           q_deg[0], q_deg[1], q_deg[2], q_deg[3], q_deg[4], q_deg[5])
+            << "poses in the robot base frame   position (mm)                      z axis\n";
+  const auto pose_line = [](const char* name, const Eigen::Isometry3d& X) {
+    return fmt::format("  {:<12}  {}   {}\n", name, vec(X.translation(), 1e3),
+                       vec(X.linear().col(2), 1.0));
+  };
+  std::cout << pose_line("flange", start.X_RE) << pose_line("needle base", start.X_RB)
+            << pose_line("needle tip", start.X_RTip)
+            << fmt::format("inverse kinematics: tip error {:.2e} m, axis error {:.2e} rad, {} "
+                           "iterations\n",
+                           start.ik.position_error_m, start.ik.rotation_error_rad,
+                           start.ik.iterations);
+}
+
+void run(const StartPoseOptions& options) {
+  const config::Scenario scenario = options.scenario.load();
+  const config::StartPose start = config::plan_start_pose(scenario);  // reachable: load checked
+  if (options.json) {
+    std::cout << start_pose_json(scenario, start).dump(2) << '\n';
+  } else {
+    print_text(scenario, start);
+  }
+}
+
+}  // namespace
+
+cli::Command add_start_pose_command(CLI::App& app) {
+  auto options = std::make_shared<StartPoseOptions>();
+  CLI::App* command = app.add_subcommand(
+      "start-pose", "Validate the scenario and place the robot at its start pose: needle tip in "
+                    "front of the gel entry point, along the path");
+  options->scenario.add_to(*command);
+  command->add_flag("--json", options->json, "Print JSON instead of text");
+  return {command, [options] { run(*options); }};
+}
+
+}  // namespace needlesteer::tools
