@@ -4,6 +4,11 @@ set(NEEDLESTEER_WARNINGS
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
     -Woverloaded-virtual -Wconversion -Wnull-dereference -Wdouble-promotion -Wformat=2
     -Wimplicit-fallthrough -Werror)
+# GCC 12 reports false -Wrestrict errors inside libstdc++ for "literal" + std::string at -O2
+# (GCC bug 105651, fixed in GCC 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND NEEDLESTEER_WARNINGS -Wno-restrict)
+endif()
 
 # needlesteer_target_defaults(<target>): warnings for a target of this project.
 function(needlesteer_target_defaults target)

@@ -1,7 +1,8 @@
 #include "config/range.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace needlesteer::config {
@@ -45,9 +46,27 @@ std::string Range::describe() const {
 }
 
 std::string format_number(double value) {
+  // The fewest significant digits (as %g) that read back as the same double: 0.004, 200000, 2e-05.
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return {buffer, result.ptr};
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) {
+      break;
+    }
+  }
+  return buffer;
+}
+
+std::string format_rounded(double value, int significant_digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", significant_digits, value);
+  return buffer;
+}
+
+std::string format_vector(const Eigen::Vector3d& v, int significant_digits) {
+  return "[" + format_rounded(v.x(), significant_digits) + ", " +
+         format_rounded(v.y(), significant_digits) + ", " +
+         format_rounded(v.z(), significant_digits) + "]";
 }
 
 }  // namespace needlesteer::config

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include <Eigen/Core>
+
 namespace needlesteer::config {
 
 /// An interval of allowed numbers, with open or closed ends, that can describe itself in messages.
@@ -24,5 +26,9 @@ struct Range {
 
 /// Shortest decimal text that reads back as the same double (for messages).
 std::string format_number(double value);
+/// A computed value for messages, to a few significant digits.
+std::string format_rounded(double value, int significant_digits = 4);
+/// "[x, y, z]" with format_rounded.
+std::string format_vector(const Eigen::Vector3d& v, int significant_digits = 4);
 
 }  // namespace needlesteer::config

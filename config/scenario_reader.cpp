@@ -194,9 +194,8 @@ std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
     }
     const double clearance = path_clearance(obstacle.center_G_m, trajectory);
     if (clearance <= obstacle.radius_m) {
-      table.fail("radius_m", "the path passes through this obstacle (centre " +
-                                 format_number(clearance) + " m from the path): must be < " +
-                                 format_number(clearance));
+      table.fail("radius_m", "the path passes through this obstacle: it comes within " +
+                                 format_rounded(clearance) + " m of the centre");
     }
     table.finish();
     obstacles.push_back(obstacle);

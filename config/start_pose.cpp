@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "config/config_error.hpp"
+#include "config/range.hpp"
 #include "config/scenario_geometry.hpp"
 
 namespace needlesteer::config {
@@ -40,9 +41,8 @@ StartPose require_reachable_start(const Scenario& scenario, std::string_view whe
   StartPose start = plan_start_pose(scenario);
   if (!start.ik.converged) {
     std::ostringstream out;
-    const Eigen::IOFormat vector(6, 0, ", ", ", ", "", "", "[", "]");
-    out << where << ": start pose (needle tip at " << start.p_RTipTarget.format(vector)
-        << " m in the robot base frame, pointing along " << start.u_WPath.format(vector)
+    out << where << ": start pose (needle tip at " << format_vector(start.p_RTipTarget)
+        << " m in the robot base frame, pointing along " << format_vector(start.u_WPath)
         << " in the world) is " << robot::describe(start.ik)
         << "; move the gel (gel.position_m), the robot (robot.base_position_m) or the path "
            "(trajectory.points_m)";

@@ -11,7 +11,21 @@ namespace needlesteer::config {
 
 namespace {
 
+// A value as a user would write it, on one line: numbers in their shortest exact form.
 std::string value_text(const toml::node& node) {
+  if (const auto* array = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      text += (i > 0 ? ", " : "") + value_text(*array->get(i));
+    }
+    return text + "]";
+  }
+  if (node.is_floating_point()) {
+    return format_number(node.value_exact<double>().value_or(0.0));
+  }
+  if (node.is_string()) {
+    return "\"" + node.value_exact<std::string>().value_or(std::string()) + "\"";
+  }
   std::ostringstream out;
   node.visit([&out](const auto& concrete) { out << concrete; });
   std::string text = out.str();

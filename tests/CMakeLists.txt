@@ -12,3 +12,15 @@ endfunction()
 needlesteer_test(robot_tests
   SOURCES robot_kinematics_test.cpp robot_ik_test.cpp
   LIBS needlesteer_robot)
+
+needlesteer_test(config_tests
+  SOURCES config_test.cpp
+  LIBS needlesteer_config)
+target_compile_definitions(config_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(cli_tests
+  SOURCES cli_test.cpp
+  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
+add_dependencies(cli_tests needlesteer)

@@ -1,0 +1,218 @@
+// Scenario loading: the shipped scenario, the built-in default, --set overrides and the one-line
+// messages for bad input (file:line, key, value, what is allowed).
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "config/config_error.hpp"
+#include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
+#include "scenario_file.hpp"
+
+using needlesteer::config::ConfigError;
+using needlesteer::config::load_scenario;
+using needlesteer::config::Scenario;
+using needlesteer::testing::ScenarioFile;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+const std::filesystem::path kSimple =
+    std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "config/scenarios/simple.toml";
+
+// The message of the ConfigError that loading text (plus overrides) throws; fails if none.
+std::string load_error(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  const ScenarioFile file(text);
+  try {
+    load_scenario(file.path(), overrides);
+  } catch (const ConfigError& error) {
+    const std::string message = error.what();
+    INFO(message);
+    CHECK(message.find('\n') == std::string::npos);  // one line
+    // Messages name the file; strip its folder so the tests can match on a stable name.
+    std::string relative = message;
+    const std::string prefix = file.path().string();
+    if (relative.rfind(prefix, 0) == 0) {
+      relative = "scenario.toml" + relative.substr(prefix.size());
+    }
+    return relative;
+  }
+  FAIL("no ConfigError for:\n" << text);
+  return {};
+}
+
+std::string override_error(const std::vector<std::string>& overrides) {
+  try {
+    load_scenario(std::nullopt, overrides);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  FAIL("no ConfigError");
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("The shipped simple scenario loads with its documented values", "[config]") {
+  const Scenario scenario = load_scenario(kSimple);
+  CHECK(scenario.gel.target_nodes == 1500);
+  CHECK(scenario.gel.young_modulus_Pa == 20e3);
+  CHECK(scenario.gel.poisson_ratio == 0.45);
+  CHECK(scenario.gel.is_box());
+  CHECK(scenario.gel.fixed.size() == 1);
+  CHECK(scenario.needle.young_modulus_Pa == 200e9);
+  CHECK(scenario.needle.elements == 24);
+  CHECK(scenario.interaction.puncture_force_N == 1.0);
+  CHECK(scenario.interaction.anchor_spacing_m == 0.01);
+  CHECK(scenario.controller.dq_rad == 0.01);
+  CHECK(scenario.controller.blend_depth_m == 0.02);
+  CHECK(scenario.compliance.mode == needlesteer::config::ComplianceMode::sync);
+  CHECK(scenario.trajectory.points_G_m.size() == 6);
+  CHECK(scenario.obstacles.size() == 1);
+  CHECK(scenario.run.rate_Hz == 40.0);
+  CHECK(scenario.robot.start_q_hint_rad[1] == Approx(30.0 * M_PI / 180.0));
+}
+
+TEST_CASE("The scenario's robot is the RV-1A model of robot-rv1a.md", "[config][robot]") {
+  const Scenario scenario = load_scenario(std::nullopt);
+  const auto rv1a = needlesteer::robot::SerialChain::rv1a();
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& a = scenario.robot.chain.links()[i];
+    const auto& b = rv1a.links()[i];
+    CHECK(a.d_m == Approx(b.d_m).margin(1e-15));
+    CHECK(a.a_m == Approx(b.a_m).margin(1e-15));
+    CHECK(a.alpha_rad == Approx(b.alpha_rad).margin(1e-15));
+    CHECK(a.theta_offset_rad == Approx(b.theta_offset_rad).margin(1e-15));
+  }
+  CHECK(scenario.robot.chain.limits().lower_rad.isApprox(rv1a.limits().lower_rad, 1e-15));
+  CHECK(scenario.robot.chain.limits().upper_rad.isApprox(rv1a.limits().upper_rad, 1e-15));
+}
+
+TEST_CASE("The built-in default is the shipped simple.toml", "[config]") {
+  std::ifstream in(kSimple);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str() == needlesteer::config::default_scenario_text());
+}
+
+TEST_CASE("The default start pose puts the tip in front of the entry, along the path",
+          "[config][start]") {
+  const Scenario scenario = load_scenario(std::nullopt);
+  const auto start = needlesteer::config::plan_start_pose(scenario);
+  REQUIRE(start.ik.converged);
+  // Entry: the top face (z = 0.10 in G) above the first point; G sits at (0.26, -0.03, 0) in W.
+  CHECK((start.p_WEntry - Eigen::Vector3d(0.30, 0.0, 0.10)).norm() < 1e-12);
+  const Eigen::Vector3d p_WTip = scenario.robot.X_WR * start.X_RTip.translation();
+  CHECK((p_WTip - (start.p_WEntry - 0.005 * start.u_WPath)).norm() < 1e-6);
+  const Eigen::Vector3d z_WTip = scenario.robot.X_WR.linear() * start.X_RTip.linear().col(2);
+  CHECK(z_WTip.dot(start.u_WPath) > std::cos(1e-6));
+  CHECK(scenario.robot.chain.limits().contains(start.ik.q_rad));
+}
+
+TEST_CASE("A misspelt key is rejected with the allowed keys and a suggestion", "[config][errors]") {
+  const std::string message = load_error("[gel]\nyoung_modulus = 30e3\n");
+  CHECK_THAT(message, StartsWith("scenario.toml:2: unknown key gel.young_modulus (did you mean "
+                                 "young_modulus_Pa?); allowed keys in [gel]: mesh_file, size_m,"));
+}
+
+TEST_CASE("An unknown section is rejected", "[config][errors]") {
+  CHECK_THAT(load_error("[gell]\ntarget_nodes = 10\n"),
+             StartsWith("scenario.toml:1: unknown key gell (did you mean gel?); allowed keys at "
+                        "the top level: gel, needle, robot,"));
+}
+
+TEST_CASE("Out-of-range material values name file, line, key, value and range",
+          "[config][errors]") {
+  CHECK(load_error("[gel]\nyoung_modulus_Pa = 0\n") ==
+        "scenario.toml:2: gel.young_modulus_Pa = 0: out of range: allowed > 0");
+  CHECK(load_error("\n[needle]\nyoung_modulus_Pa = -2e9\n") ==
+        "scenario.toml:3: needle.young_modulus_Pa = -2e+09: out of range: allowed > 0");
+  CHECK_THAT(load_error("[gel]\npoisson_ratio = 0.5\n"),
+             StartsWith("scenario.toml:2: gel.poisson_ratio = 0.5: out of range: allowed 0 <= "
+                        "value < 0.5 (linear tetrahedra"));
+  CHECK_THAT(load_error("[gel]\ntarget_nodes = \"many\"\n"),
+             StartsWith("scenario.toml:2: gel.target_nodes = \"many\": expected an integer"));
+}
+
+TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
+  CHECK(load_error("[needle]\ninner_radius_m = 0.001\n") ==
+        "scenario.toml:2: needle.inner_radius_m = 0.001: must be < needle.outer_radius_m = "
+        "0.000454 (0 for a solid needle)");
+  CHECK(load_error("[[obstacles]]\ncenter_m = [0.046, 0.03, 0.05]\nradius_m = 0.004\n") ==
+        "scenario.toml:3: obstacles[0].radius_m = 0.004: the path passes through this obstacle: "
+        "it comes within 0.001288 m of the centre");
+  CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.01, 0.01, 0.01]\n"),
+             StartsWith("scenario.toml:1: missing key obstacles[0].radius_m"));
+  CHECK_THAT(load_error("[compliance]\nmode = \"fast\"\n"),
+             StartsWith("scenario.toml:2: compliance.mode = \"fast\": allowed values: sync, async"));
+}
+
+TEST_CASE("A trajectory point outside the gel is rejected", "[config][errors]") {
+  const std::string message =
+      load_error("[trajectory]\npoints_m = [\n  [0.04, 0.03, 0.10],\n  [0.04, 0.03, -0.01],\n]\n");
+  CHECK(message ==
+        "scenario.toml:4: trajectory.points_m[1] = [0.04, 0.03, -0.01]: outside the gel: allowed "
+        "[0, gel.size_m] on every axis");
+}
+
+TEST_CASE("An unreachable start pose is rejected", "[config][errors]") {
+  const std::string message = load_error("[gel]\nposition_m = [1.2, 0.0, 0.0]\n");
+  CHECK_THAT(message, StartsWith("built-in default scenario (config/scenarios/simple.toml):"));
+  CHECK_THAT(message, Contains("start pose (needle tip at [1.24, 0.03, 0.105] m in the robot base "
+                               "frame"));
+  CHECK_THAT(message, Contains("is not reachable within the joint limits"));
+  CHECK_THAT(message, Contains("move the gel (gel.position_m)"));
+}
+
+TEST_CASE("TOML syntax errors give file, line and column", "[config][errors]") {
+  CHECK_THAT(load_error("[gel]\ntarget_nodes = = 3\n"),
+             StartsWith("scenario.toml:2:16: TOML syntax error:"));
+}
+
+TEST_CASE("A missing scenario file is reported", "[config][errors]") {
+  CHECK_THROWS_WITH(load_scenario(std::filesystem::path("no/such/file.toml")),
+                    "no/such/file.toml: cannot open scenario file (no such file)");
+}
+
+TEST_CASE("--set overrides any key and is validated like the file", "[config][set]") {
+  const Scenario scenario =
+      load_scenario(kSimple, {"gel.young_modulus_Pa=30e3", "compliance.mode=async",
+                              "interaction.puncture_force_N = 2.5", "gel.target_nodes=600",
+                              "run.setpoint_schedule=[[0, 0], [10, 0.5], [20, 1]]"});
+  CHECK(scenario.gel.young_modulus_Pa == 30e3);
+  CHECK(scenario.compliance.mode == needlesteer::config::ComplianceMode::async);
+  CHECK(scenario.interaction.puncture_force_N == 2.5);
+  CHECK(scenario.gel.target_nodes == 600);
+  REQUIRE(scenario.run.setpoint_schedule.size() == 3);
+  CHECK(scenario.run.setpoint_schedule[1].c == 0.5);
+
+  CHECK(override_error({"gel.young_modulus_Pa=-1"}) ==
+        "command line --set gel.young_modulus_Pa=-1: gel.young_modulus_Pa = -1: out of range: "
+        "allowed > 0");
+  CHECK_THAT(override_error({"gel.poisson_ratio=0.7"}),
+             StartsWith("command line --set gel.poisson_ratio=0.7: gel.poisson_ratio = 0.7: out "
+                        "of range: allowed 0 <= value < 0.5"));
+  CHECK_THAT(override_error({"controller.dq=0.1"}),
+             StartsWith("command line --set controller.dq=0.1: unknown key controller.dq (did you "
+                        "mean dq_rad?)"));
+  CHECK_THAT(override_error({"gel.young_modulus_Pa"}),
+             StartsWith("command line --set gel.young_modulus_Pa: expected section.key=value"));
+  CHECK_THAT(override_error({"run.setpoint_schedule=[[0, 0], [0, 1]]"}),
+             StartsWith("command line --set run.setpoint_schedule=[[0, 0], [0, 1]]: "
+                        "run.setpoint_schedule[1] = [0, 1]: times t_s must be >= 0 and "
+                        "increasing"));
+}
+
+TEST_CASE("Overrides apply on top of the file, in order", "[config][set]") {
+  const ScenarioFile file("[gel]\nyoung_modulus_Pa = 50e3\n");
+  CHECK(load_scenario(file.path()).gel.young_modulus_Pa == 50e3);
+  CHECK(load_scenario(file.path(), {"gel.young_modulus_Pa=60e3", "gel.young_modulus_Pa=70e3"})
+            .gel.young_modulus_Pa == 70e3);
+}
+
+TEST_CASE("A mesh file is resolved from the scenario's folder and must exist", "[config]") {
+  CHECK_THAT(load_error("[gel]\nmesh_file = \"gel.msh\"\n"),
+             Contains("gel.mesh_file = \"gel.msh\": no such file: "));
+}

@@ -1,0 +1,45 @@
+#pragma once
+// Runs a program of this project through the shell and captures its exit status and output.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace needlesteer::testing {
+
+struct ProgramResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline ProgramResult run_program(const std::string& command_line) {
+  const std::filesystem::path err_file =
+      std::filesystem::temp_directory_path() /
+      ("needlesteer-stderr-" + std::to_string(::getpid()) + ".txt");
+  const std::string shell = command_line + " 2>" + err_file.string();
+  ProgramResult result;
+  FILE* pipe = ::popen(shell.c_str(), "r");
+  if (pipe == nullptr) {
+    return result;
+  }
+  std::array<char, 4096> buffer{};
+  std::size_t read = 0;
+  while ((read = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    result.out.append(buffer.data(), read);
+  }
+  const int wait_status = ::pclose(pipe);
+  result.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream text;
+  text << err.rdbuf();
+  result.err = text.str();
+  std::filesystem::remove(err_file);
+  return result;
+}
+
+}  // namespace needlesteer::testing
