@@ -1,0 +1,4 @@
+# Benchmarks: built with the project, run by hand (not part of ctest). See docs/benchmarks.md.
+add_executable(kinematics_bench kinematics_bench.cpp)
+target_link_libraries(kinematics_bench PRIVATE needlesteer_robot)
+needlesteer_target_defaults(kinematics_bench)

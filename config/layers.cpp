@@ -11,8 +11,7 @@ namespace {
 
 bool is_dotted_key(std::string_view key) {
   const auto allowed = [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' ||
-           ch == '.';
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' || ch == '.';
   };
   return !key.empty() && key.front() != '.' && key.back() != '.' &&
          std::all_of(key.begin(), key.end(), allowed) && key.find("..") == std::string_view::npos;
@@ -33,8 +32,8 @@ toml::table parse_layer(std::string_view text, const std::string& source_name) {
   } catch (const toml::parse_error& error) {
     const auto& where = error.source();
     throw ConfigError(source_name + ":" + std::to_string(where.begin.line) + ":" +
-                      std::to_string(where.begin.column) + ": TOML syntax error: " +
-                      std::string(error.description()));
+                      std::to_string(where.begin.column) +
+                      ": TOML syntax error: " + std::string(error.description()));
   }
 }
 
@@ -51,7 +50,8 @@ toml::table parse_override(std::string_view argument) {
     return toml::parse(key + " = " + value, source);
   } catch (const toml::parse_error&) {
     // Not a TOML value: accept a bare word as a string (--set compliance.mode=async).
-    const bool bare_word = !value.empty() && value.find_first_of("\"'[]{}=#\n") == std::string::npos;
+    const bool bare_word =
+        !value.empty() && value.find_first_of("\"'[]{}=#\n") == std::string::npos;
     if (bare_word) {
       return toml::parse(key + " = \"" + value + "\"", source);
     }

@@ -33,8 +33,7 @@ std::string Range::describe() const {
   const std::string low = format_number(lower);
   const std::string high = format_number(upper);
   if (bounded_below && bounded_above) {
-    return low + (lower_closed ? " <= " : " < ") + "value" + (upper_closed ? " <= " : " < ") +
-           high;
+    return low + (lower_closed ? " <= " : " < ") + "value" + (upper_closed ? " <= " : " < ") + high;
   }
   if (bounded_below) {
     return std::string(lower_closed ? ">= " : "> ") + low;

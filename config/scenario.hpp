@@ -21,7 +21,7 @@ struct FixedRegion {
 };
 
 struct GelConfig {
-  std::filesystem::path mesh_file;  ///< empty: a box of size_m, generated
+  std::filesystem::path mesh_file;                   ///< empty: a box of size_m, generated
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< box [0, size] in G
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
   int target_nodes = 0;
@@ -44,7 +44,8 @@ struct NeedleConfig {
 struct RobotConfig {
   robot::SerialChain chain = robot::SerialChain::rv1a();
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  ///< robot base in world
-  Eigen::Isometry3d X_EB = Eigen::Isometry3d::Identity();  ///< needle base in flange; needle along +z_B
+  Eigen::Isometry3d X_EB =
+      Eigen::Isometry3d::Identity();  ///< needle base in flange; needle along +z_B
   robot::JointVector start_q_hint_rad = robot::JointVector::Zero();
 };
 
@@ -90,7 +91,7 @@ struct SetpointKnot {
 
 struct RunConfig {
   double rate_Hz = 0.0;
-  double setpoint_speed_per_s = 0.0;          ///< dc/dt when no schedule is given
+  double setpoint_speed_per_s = 0.0;            ///< dc/dt when no schedule is given
   std::vector<SetpointKnot> setpoint_schedule;  ///< piecewise-linear c(t); empty: use the speed
   double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
   std::filesystem::path output_dir;

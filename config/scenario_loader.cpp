@@ -13,7 +13,8 @@ namespace needlesteer::config {
 
 namespace {
 
-constexpr const char* kDefaultSourceName = "built-in default scenario (config/scenarios/simple.toml)";
+constexpr const char* kDefaultSourceName =
+    "built-in default scenario (config/scenarios/simple.toml)";
 
 std::string read_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

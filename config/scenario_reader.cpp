@@ -80,8 +80,9 @@ NeedleConfig read_needle(TableReader table) {
   needle.outer_radius_m = table.number("outer_radius_m", Range::left_open(0.0, 0.01));
   needle.inner_radius_m = table.number("inner_radius_m", Range::at_least(0.0));
   if (needle.inner_radius_m >= needle.outer_radius_m) {
-    table.fail("inner_radius_m", "must be < needle.outer_radius_m = " +
-                                     format_number(needle.outer_radius_m) + " (0 for a solid needle)");
+    table.fail("inner_radius_m",
+               "must be < needle.outer_radius_m = " + format_number(needle.outer_radius_m) +
+                   " (0 for a solid needle)");
   }
   needle.young_modulus_Pa = table.number("young_modulus_Pa", Range::greater_than(0.0));
   needle.poisson_ratio = table.number("poisson_ratio", Range::left_closed(0.0, 0.5));
@@ -116,7 +117,8 @@ robot::JointLimits read_joint_limits(TableReader& table) {
                          "must be > robot.joint_min_deg[" + std::to_string(i) + "]");
     }
   }
-  limits.speed_max_rad_s = read_joints_deg(table, "joint_speed_max_deg_s", Range::left_open(0, 3600));
+  limits.speed_max_rad_s =
+      read_joints_deg(table, "joint_speed_max_deg_s", Range::left_open(0, 3600));
   return limits;
 }
 
@@ -206,7 +208,7 @@ std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
 ComplianceConfig read_compliance(TableReader table) {
   ComplianceConfig compliance;
   compliance.mode = table.choice("mode", {"sync", "async"}) == "async" ? ComplianceMode::async
-                                                                        : ComplianceMode::sync;
+                                                                       : ComplianceMode::sync;
   compliance.refresh_every_steps = table.integer("refresh_every_steps", Range::closed(0, 10000));
   compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
   table.finish();

@@ -41,10 +41,27 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
+[[noreturn]] void fail_at(const toml::node& node, const std::string& key,
+                          std::string_view problem) {
+  throw ConfigError(describe_location(node.source()) + ": " + key + " = " + value_text(node) +
+                    ": " + std::string(problem));
+}
+
+double number_at(const toml::node& node, const std::string& key, const Range& range) {
+  const std::optional<double> value = node.value<double>();
+  if (!node.is_number() || !value) {
+    fail_at(node, key, "expected a number, " + range.describe());
+  }
+  if (!range.contains(*value)) {
+    fail_at(node, key, "out of range: allowed " + range.describe());
+  }
+  return *value;
+}
+
 }  // namespace
 
 std::string describe_location(const toml::source_region& where) {
-  const std::string path = where.path ? *where.path : std::string("<unknown>");
+  std::string path = where.path ? *where.path : std::string("<unknown>");
   if (path.rfind("--set", 0) == 0) {
     return "command line " + path;
   }
@@ -73,12 +90,6 @@ const toml::node& TableReader::require(std::string_view key) {
   return *node;
 }
 
-void TableReader::fail_at(const toml::node& node, const std::string& key,
-                          std::string_view problem) const {
-  throw ConfigError(describe_location(node.source()) + ": " + key + " = " + value_text(node) +
-                    ": " + std::string(problem));
-}
-
 void TableReader::fail(std::string_view key, std::string_view problem) const {
   const toml::node* node = table_->get(key);
   if (node == nullptr) {
@@ -94,18 +105,6 @@ void TableReader::fail_element(std::string_view key, std::size_t index,
     fail(key, problem);
   }
   fail_at(*array->get(index), key_path(key) + "[" + std::to_string(index) + "]", problem);
-}
-
-double TableReader::number_at(const toml::node& node, const std::string& key,
-                              const Range& range) const {
-  const std::optional<double> value = node.value<double>();
-  if (!node.is_number() || !value) {
-    fail_at(node, key, "expected a number, " + range.describe());
-  }
-  if (!range.contains(*value)) {
-    fail_at(node, key, "out of range: allowed " + range.describe());
-  }
-  return *value;
 }
 
 double TableReader::number(std::string_view key, const Range& range, std::string_view why) {
@@ -163,9 +162,9 @@ std::vector<double> TableReader::numbers(std::string_view key, std::size_t count
                                          const Range& range) {
   const toml::node& node = require(key);
   const toml::array* array = node.as_array();
-  const std::string expected =
-      "expected an array of " + (count > 0 ? std::to_string(count) + " " : std::string()) +
-      "numbers, each " + range.describe();
+  const std::string expected = "expected an array of " +
+                               (count > 0 ? std::to_string(count) + " " : std::string()) +
+                               "numbers, each " + range.describe();
   if (array == nullptr || (count > 0 && array->size() != count)) {
     fail_at(node, key_path(key), expected);
   }
@@ -251,9 +250,12 @@ void TableReader::finish() const {
     }
     const std::string suggestion = closest_match(name, known_);
     const std::string scope = path_.empty() ? "at the top level" : "in [" + path_ + "]";
-    throw ConfigError(describe_location(key.source()) + ": unknown key " + key_path(name) +
-                      (suggestion.empty() ? "" : " (did you mean " + suggestion + "?)") +
-                      "; allowed keys " + scope + ": " + join(known_));
+    std::string message = describe_location(key.source()) + ": unknown key " + key_path(name);
+    if (!suggestion.empty()) {
+      message += " (did you mean " + suggestion + "?)";
+    }
+    message += "; allowed keys " + scope + ": " + join(known_);
+    throw ConfigError(message);
   }
 }
 

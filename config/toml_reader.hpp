@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
 #include <toml++/toml.h>
+#include <Eigen/Core>
 
 #include "config/range.hpp"
 
@@ -53,9 +53,6 @@ class TableReader {
 
  private:
   const toml::node& require(std::string_view key);
-  [[noreturn]] void fail_at(const toml::node& node, const std::string& key,
-                            std::string_view problem) const;
-  double number_at(const toml::node& node, const std::string& key, const Range& range) const;
 
   const toml::table* table_;
   std::string path_;

@@ -33,8 +33,8 @@ struct Evaluation {
   double cost = 0.0;  // Sugihara's E = e^T e / 2
 };
 
-Evaluation evaluate(const SerialChain& chain, const Eigen::Isometry3d& X_ET,
-                    const IkTarget& target, const JointVector& q) {
+Evaluation evaluate(const SerialChain& chain, const Eigen::Isometry3d& X_ET, const IkTarget& target,
+                    const JointVector& q) {
   Evaluation ev;
   ev.X_RL = chain.forward_kinematics(q);
   ev.X_RT = ev.X_RL[kJointCount] * X_ET;
@@ -137,8 +137,8 @@ std::string describe(const IkResult& result) {
     out << "reached in " << result.iterations << " iterations";
   } else {
     out << "not reachable within the joint limits: best remaining error "
-        << result.position_error_m * 1e3 << " mm and " << result.rotation_error_rad
-        << " rad after " << result.attempts << " attempts";
+        << result.position_error_m * 1e3 << " mm and " << result.rotation_error_rad << " rad after "
+        << result.attempts << " attempts";
   }
   return out.str();
 }

@@ -11,7 +11,8 @@ struct JointLimits {
   JointVector upper_rad = JointVector::Constant(3.14159);
   JointVector speed_max_rad_s = JointVector::Constant(1.0);
 
-  /// True when every joint lies within [lower, upper] (inclusive, with tolerance_rad). Real-time safe.
+  /// True when every joint lies within [lower, upper] (inclusive, with tolerance_rad). Real-time
+  /// safe.
   [[nodiscard]] bool contains(const JointVector& q_rad, double tolerance_rad = 0.0) const;
   /// q_rad projected onto the box [lower, upper]. Real-time safe.
   [[nodiscard]] JointVector clamp(const JointVector& q_rad) const;

@@ -1,6 +1,6 @@
 #pragma once
-// Fixed-size types for the 6-axis arm: fixed sizes keep every kinematic call allocation-free, so the
-// control thread may use them (ARCHITECTURE.md section 3).
+// Fixed-size types for the 6-axis arm: fixed sizes keep every kinematic call allocation-free, so
+// the control thread may use them (ARCHITECTURE.md section 3).
 #include <Eigen/Core>
 
 namespace needlesteer::robot {

@@ -8,6 +8,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
+// Both arguments are small fixed-size values: copying them is the right thing.
+// NOLINTNEXTLINE(modernize-pass-by-value)
 SerialChain::SerialChain(const DhTable& links, const JointLimits& limits)
     : links_(links), limits_(limits) {}
 

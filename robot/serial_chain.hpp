@@ -34,7 +34,8 @@ class SerialChain {
   [[nodiscard]] Eigen::Isometry3d flange_pose(const JointVector& q_rad) const;
 
   /// Geometric Jacobian of point P rigidly attached to the flange, P given in R (p_RP), for the
-  /// frames of the same q. Rows 0-2: dp_RP/dq; rows 3-5: angular velocity of E in R. Real-time safe.
+  /// frames of the same q. Rows 0-2: dp_RP/dq; rows 3-5: angular velocity of E in R. Real-time
+  /// safe.
   [[nodiscard]] static Jacobian geometric_jacobian(const LinkFrames& X_RL,
                                                    const Eigen::Vector3d& p_RP);
 

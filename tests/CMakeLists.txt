@@ -10,7 +10,8 @@ function(needlesteer_test name)
 endfunction()
 
 needlesteer_test(robot_tests
-  SOURCES robot_kinematics_test.cpp robot_ik_test.cpp
+  SOURCES robot_kinematics_test.cpp robot_ik_test.cpp robot_realtime_test.cpp
+          allocation_counter.cpp
   LIBS needlesteer_robot)
 
 needlesteer_test(config_tests

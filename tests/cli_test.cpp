@@ -6,9 +6,8 @@
 
 #include "run_program.hpp"
 
-using needlesteer::testing::run_program;
 using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
+using needlesteer::testing::run_program;
 
 namespace {
 
@@ -41,8 +40,7 @@ nlohmann::json kinematics(const std::string& arguments) {
 TEST_CASE("needlesteer kinematics matches the reference poses of robot-rv1a.md", "[cli][fk]") {
   // Tolerances of robot-rv1a.md's precision: 0.01 mm in position, 1e-5 in rotation.
   const auto home = kinematics(kSimple + " --q-deg 0,0,90,0,0,0");
-  CHECK((vec3(home["flange"]["position_m"]) - Eigen::Vector3d(0.232, 0.0, 0.640)).norm() <
-        1e-5);
+  CHECK((vec3(home["flange"]["position_m"]) - Eigen::Vector3d(0.232, 0.0, 0.640)).norm() < 1e-5);
   Eigen::Matrix3d R_home;
   R_home << 0, 0, 1, 0, 1, 0, -1, 0, 0;
   CHECK((rotation(home["flange"]["rotation"]) - R_home).cwiseAbs().maxCoeff() < 1e-5);
@@ -52,8 +50,9 @@ TEST_CASE("needlesteer kinematics matches the reference poses of robot-rv1a.md",
   CHECK(home["within_limits"] == true);
 
   const auto general = kinematics("--q-deg 30,20,100,-40,50,60");
-  CHECK((vec3(general["flange"]["position_m"]) - Eigen::Vector3d(0.26716, 0.11331, 0.47313))
-            .norm() < 1e-5);
+  CHECK(
+      (vec3(general["flange"]["position_m"]) - Eigen::Vector3d(0.26716, 0.11331, 0.47313)).norm() <
+      1e-5);
   Eigen::Matrix3d R;
   R << -0.863334, 0.172623, 0.474190, 0.029051, 0.955116, -0.294805, -0.503797, -0.240739,
       -0.829598;
@@ -67,7 +66,8 @@ TEST_CASE("needlesteer kinematics accepts radians and --set changes the tool", "
 }
 
 TEST_CASE("needlesteer exits with status 2 and a one-line message on bad input", "[cli][errors]") {
-  const auto bad_set = run_program(kTool + " kinematics --q-deg 0,0,90,0,0,0 --set gel.poisson_ratio=0.5");
+  const auto bad_set =
+      run_program(kTool + " kinematics --q-deg 0,0,90,0,0,0 --set gel.poisson_ratio=0.5");
   CHECK(bad_set.status == 2);
   CHECK(bad_set.out.empty());
   CHECK(bad_set.err ==

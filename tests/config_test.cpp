@@ -10,12 +10,12 @@
 #include "config/start_pose.hpp"
 #include "scenario_file.hpp"
 
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using needlesteer::config::ConfigError;
 using needlesteer::config::load_scenario;
 using needlesteer::config::Scenario;
 using needlesteer::testing::ScenarioFile;
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 
 namespace {
 
@@ -145,8 +145,9 @@ TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
         "it comes within 0.001288 m of the centre");
   CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.01, 0.01, 0.01]\n"),
              StartsWith("scenario.toml:1: missing key obstacles[0].radius_m"));
-  CHECK_THAT(load_error("[compliance]\nmode = \"fast\"\n"),
-             StartsWith("scenario.toml:2: compliance.mode = \"fast\": allowed values: sync, async"));
+  CHECK_THAT(
+      load_error("[compliance]\nmode = \"fast\"\n"),
+      StartsWith("scenario.toml:2: compliance.mode = \"fast\": allowed values: sync, async"));
 }
 
 TEST_CASE("A trajectory point outside the gel is rejected", "[config][errors]") {
@@ -176,7 +177,7 @@ TEST_CASE("A missing scenario file is reported", "[config][errors]") {
                     "no/such/file.toml: cannot open scenario file (no such file)");
 }
 
-TEST_CASE("--set overrides any key and is validated like the file", "[config][set]") {
+TEST_CASE("Command-line overrides reach any key and are validated like the file", "[config][set]") {
   const Scenario scenario =
       load_scenario(kSimple, {"gel.young_modulus_Pa=30e3", "compliance.mode=async",
                               "interaction.puncture_force_N = 2.5", "gel.target_nodes=600",

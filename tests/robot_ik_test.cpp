@@ -70,8 +70,7 @@ TEST_CASE("IK reports an unreachable pose with its remaining error", "[robot][ik
   target.X_RT.translation() << 1.5, 0.0, 0.3;  // far beyond the ~0.45 m reach
   IkOptions options;
   options.restarts = 4;
-  const IkResult result =
-      solve_ik(chain, needle_tool(), target, chain.limits().middle(), options);
+  const IkResult result = solve_ik(chain, needle_tool(), target, chain.limits().middle(), options);
   CHECK_FALSE(result.converged);
   CHECK(result.position_error_m > 0.8);
   CHECK(chain.limits().contains(result.q_rad));

@@ -41,7 +41,7 @@ TEST_CASE("RV-1A flange pose at a general posture matches robot-rv1a.md", "[robo
   const SerialChain chain = SerialChain::rv1a();
   Eigen::Matrix3d R;
   R << -0.863334, 0.172623, 0.474190,  //
-      0.029051, 0.955116, -0.294805,    //
+      0.029051, 0.955116, -0.294805,   //
       -0.503797, -0.240739, -0.829598;
   check_pose(chain.flange_pose(degrees(30, 20, 100, -40, 50, 60)), {267.16, 113.31, 473.13}, R);
 }
@@ -71,8 +71,8 @@ TEST_CASE("Geometric Jacobian matches central differences of forward kinematics"
       const Eigen::Isometry3d X_minus = chain.flange_pose(q - dq);
       const Eigen::Vector3d v_fd = (X_plus * p_EP - X_minus * p_EP) / (2 * h);
       // Angular velocity from the skew part of dR/dq R^T.
-      const Eigen::Matrix3d W = (X_plus.linear() - X_minus.linear()) / (2 * h) *
-                                frames[6].linear().transpose();
+      const Eigen::Matrix3d W =
+          (X_plus.linear() - X_minus.linear()) / (2 * h) * frames[6].linear().transpose();
       const Eigen::Vector3d w_fd(W(2, 1), W(0, 2), W(1, 0));
       INFO("sample " << sample << " joint " << i);
       CHECK((J.block<3, 1>(0, i) - v_fd).norm() <= 1e-8);

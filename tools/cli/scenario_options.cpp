@@ -9,9 +9,10 @@ namespace needlesteer::cli {
 void ScenarioOptions::add_to(CLI::App& command) {
   command.add_option("scenario", file,
                      "Scenario file (TOML); the built-in default scenario when absent");
-  command.add_option("--set", overrides,
-                     "Override one scenario value: section.key=value (repeatable), "
-                     "e.g. --set gel.young_modulus_Pa=30e3")
+  command
+      .add_option("--set", overrides,
+                  "Override one scenario value: section.key=value (repeatable), "
+                  "e.g. --set gel.young_modulus_Pa=30e3")
       ->take_all();
 }
 

@@ -60,10 +60,10 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
   };
   std::cout << pose_line("flange", start.X_RE) << pose_line("needle base", start.X_RB)
             << pose_line("needle tip", start.X_RTip)
-            << fmt::format("inverse kinematics: tip error {:.2e} m, axis error {:.2e} rad, {} "
-                           "iterations\n",
-                           start.ik.position_error_m, start.ik.rotation_error_rad,
-                           start.ik.iterations);
+            << fmt::format(
+                   "inverse kinematics: tip error {:.2e} m, axis error {:.2e} rad, {} "
+                   "iterations\n",
+                   start.ik.position_error_m, start.ik.rotation_error_rad, start.ik.iterations);
 }
 
 void run(const StartPoseOptions& options) {
@@ -81,8 +81,9 @@ void run(const StartPoseOptions& options) {
 cli::Command add_start_pose_command(CLI::App& app) {
   auto options = std::make_shared<StartPoseOptions>();
   CLI::App* command = app.add_subcommand(
-      "start-pose", "Validate the scenario and place the robot at its start pose: needle tip in "
-                    "front of the gel entry point, along the path");
+      "start-pose",
+      "Validate the scenario and place the robot at its start pose: needle tip in "
+      "front of the gel entry point, along the path");
   options->scenario.add_to(*command);
   command->add_flag("--json", options->json, "Print JSON instead of text");
   return {command, [options] { run(*options); }};

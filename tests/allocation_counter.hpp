@@ -1,0 +1,22 @@
+#pragma once
+// Counts heap allocations made through the global operator new, to prove that real-time code
+// allocates nothing (the LimitMalloc idea of ARCHITECTURE.md section 7). Linking
+// allocation_counter.cpp into a test replaces the global operator new/delete.
+#include <cstddef>
+
+namespace needlesteer::testing {
+
+/// Number of operator new calls so far in this process (all threads).
+std::size_t allocation_count();
+
+/// Counts the allocations made between its construction and a call to allocations().
+class AllocationScope {
+ public:
+  AllocationScope() : start_(allocation_count()) {}
+  [[nodiscard]] std::size_t allocations() const { return allocation_count() - start_; }
+
+ private:
+  std::size_t start_;
+};
+
+}  // namespace needlesteer::testing
