@@ -22,7 +22,8 @@ int main() {
   const double jacobian_ns = bench::median_ns_per_call([&] {
     q[0] += 1e-9;
     const auto frames = chain.forward_kinematics(q);
-    sink = sink + robot::SerialChain::geometric_jacobian(frames, frames[6] * X_ET.translation())(0, 0);
+    sink =
+        sink + robot::SerialChain::geometric_jacobian(frames, frames[6] * X_ET.translation())(0, 0);
   });
   robot::IkTarget target;
   target.axis_only = true;

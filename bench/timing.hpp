@@ -9,7 +9,8 @@
 
 namespace needlesteer::bench {
 
-/// Median over `repeats` batches of the time per call of fn (each batch calls it `batch` times), ns.
+/// Median over `repeats` batches of the time per call of fn (each batch calls it `batch` times),
+/// ns.
 template <class F>
 double median_ns_per_call(F&& fn, int repeats = 21, int batch = 1000) {
   std::vector<double> samples;

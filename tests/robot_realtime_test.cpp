@@ -29,7 +29,7 @@ TEST_CASE("Forward kinematics, Jacobian and limits allocate nothing", "[robot][r
   CHECK(scope.allocations() == 0);
   CHECK(sink != 0.0);
 
-  const AllocationScope control;  // the counter itself works
+  const AllocationScope control;         // the counter itself works
   int* volatile allocated = new int(3);  // volatile: the compiler may not elide the pair
   delete allocated;
   CHECK(control.allocations() == 1);
