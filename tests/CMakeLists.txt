@@ -25,3 +25,8 @@ needlesteer_test(cli_tests
 target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
 add_dependencies(cli_tests needlesteer)
+
+needlesteer_test(mesh_tests
+  SOURCES mesh_test.cpp
+  LIBS needlesteer_mesh)
+target_compile_definitions(mesh_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,2 @@
+# Pure computation: no I/O, no threads (ARCHITECTURE.md section 6). One library per folder.
+add_subdirectory(mesh)

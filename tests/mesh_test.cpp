@@ -1,0 +1,182 @@
+// Mesh: generator node counts, quality checks, boundary, point location and closest triangle
+// against brute force, and the Gmsh reader on a mesh made by the real gmsh program.
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "fem/mesh/box_mesh.hpp"
+#include "fem/mesh/gmsh_reader.hpp"
+#include "fem/mesh/mesh_quality.hpp"
+#include "fem/mesh/spatial_queries.hpp"
+#include "run_program.hpp"
+#include "scenario_file.hpp"
+
+using namespace needlesteer::fem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const Eigen::Vector3d kGelSize(0.08, 0.06, 0.10);
+
+double total_volume(const TetMesh& mesh) {
+  double volume = 0.0;
+  for (std::size_t e = 0; e < mesh.tet_count(); ++e) {
+    volume += tet_volume(mesh, e);
+  }
+  return volume;
+}
+
+// A random point in tetrahedron e; with `on_face` set, one barycentric weight is zero (a point on
+// a face), with `on_edge` two are (a point on an edge).
+Eigen::Vector3d random_point(const TetMesh& mesh, std::size_t e, std::mt19937& rng, int zeros) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::Vector4d w(unit(rng), unit(rng), unit(rng), unit(rng));
+  for (int z = 0; z < zeros; ++z) {
+    w[z] = 0.0;
+  }
+  w /= w.sum();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int v = 0; v < 4; ++v) {
+    p += w[v] * mesh.node(mesh.tets[e][static_cast<std::size_t>(v)]);
+  }
+  return p;
+}
+
+bool brute_force_contains(const TetMesh& mesh, const Eigen::Vector3d& p, double tolerance) {
+  for (const Tet& t : mesh.tets) {
+    const Eigen::Vector4d w =
+        tet_barycentric(mesh.node(t[0]), mesh.node(t[1]), mesh.node(t[2]), mesh.node(t[3]), p);
+    if (w.minCoeff() >= -tolerance) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("Box generator hits the target node count within 5 %", "[mesh]") {
+  for (const int target : {600, 1100, 1500, 1800, 5000, 10000, 20000}) {
+    const GridResolution grid = choose_box_resolution(kGelSize, target);
+    INFO("target " << target << " got " << grid.node_count());
+    CHECK(std::abs(grid.node_count() - target) <= 0.05 * target);
+  }
+  // A long thin box too.
+  const GridResolution thin = choose_box_resolution({0.2, 0.02, 0.02}, 1500);
+  CHECK(std::abs(thin.node_count() - 1500) <= 75);
+}
+
+TEST_CASE("Box mesh is conforming, positively oriented and fills the box", "[mesh]") {
+  const TetMesh mesh = make_box_mesh(kGelSize, choose_box_resolution(kGelSize, 1500));
+  CHECK_NOTHROW(check_mesh(mesh, "box mesh"));
+  CHECK(total_volume(mesh) == Approx(kGelSize.prod()).epsilon(1e-12));
+  const BoundarySurface surface = extract_boundary(mesh);
+  // A conforming grid mesh has 2 triangles per boundary cell face and every boundary node on it.
+  const auto& n = choose_box_resolution(kGelSize, 1500).nodes_per_axis;
+  const int faces = 2 * ((n[0] - 1) * (n[1] - 1) + (n[1] - 1) * (n[2] - 1) + (n[0] - 1) * (n[2] - 1));
+  CHECK(surface.triangles.size() == static_cast<std::size_t>(2 * faces));
+  CHECK(surface.nodes.size() ==
+        static_cast<std::size_t>(n[0] * n[1] * n[2] - (n[0] - 2) * (n[1] - 2) * (n[2] - 2)));
+  // Outward normals: the surface encloses the box volume (divergence theorem).
+  double enclosed = 0.0;
+  for (const Triangle& t : surface.triangles) {
+    enclosed += mesh.node(t[0]).dot(mesh.node(t[1]).cross(mesh.node(t[2]))) / 6.0;
+  }
+  CHECK(enclosed == Approx(kGelSize.prod()).epsilon(1e-12));
+}
+
+TEST_CASE("Mesh checks reject inverted and degenerate tetrahedra by id", "[mesh]") {
+  TetMesh mesh = make_box_mesh({1, 1, 1}, GridResolution{{2, 2, 2}});
+  std::swap(mesh.tets[3][0], mesh.tets[3][1]);
+  CHECK_THROWS_WITH(check_mesh(mesh, "m.msh"), Contains("m.msh: tetrahedron 3 is inverted"));
+  mesh = make_box_mesh({1, 1, 1}, GridResolution{{2, 2, 2}});
+  mesh.rest_positions_G_m.col(mesh.tets[2][3]) = mesh.node(mesh.tets[2][0]) + Eigen::Vector3d(1e-9, 0, 0);
+  CHECK_THROWS_WITH(check_mesh(mesh, "m.msh"), Contains("is degenerate"));
+}
+
+TEST_CASE("Point location agrees with brute force, on faces and edges too", "[mesh][query]") {
+  const TetMesh mesh = make_box_mesh(kGelSize, choose_box_resolution(kGelSize, 1100));
+  const TetLocator locator(mesh, mesh.rest_positions_G_m);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.tet_count() - 1);
+  for (int sample = 0; sample < 600; ++sample) {
+    const std::size_t e = pick(rng);
+    const Eigen::Vector3d p = random_point(mesh, e, rng, sample % 3);  // inside, face, edge
+    const auto found = locator.locate(p);
+    INFO("sample " << sample);
+    REQUIRE(found.has_value());
+    CHECK(found->barycentric.minCoeff() >= -1e-9);
+    CHECK(found->barycentric.sum() == Approx(1.0));
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    for (int v = 0; v < 4; ++v) {
+      q += found->barycentric[v] * mesh.node(mesh.tets[found->tet][static_cast<std::size_t>(v)]);
+    }
+    CHECK((q - p).norm() < 1e-12);
+  }
+  std::uniform_real_distribution<double> around(-0.02, 0.12);
+  for (int sample = 0; sample < 300; ++sample) {
+    const Eigen::Vector3d p(around(rng), around(rng), around(rng));
+    CHECK(locator.locate(p).has_value() == brute_force_contains(mesh, p, 1e-9));
+  }
+}
+
+TEST_CASE("Closest boundary triangle agrees with brute force", "[mesh][query]") {
+  const TetMesh mesh = make_box_mesh(kGelSize, choose_box_resolution(kGelSize, 600));
+  const BoundarySurface surface = extract_boundary(mesh);
+  const SurfaceLocator locator(surface, mesh.rest_positions_G_m);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> around(-0.05, 0.15);
+  for (int sample = 0; sample < 300; ++sample) {
+    const Eigen::Vector3d p(around(rng), around(rng), around(rng));
+    double brute = std::numeric_limits<double>::infinity();
+    for (const Triangle& t : surface.triangles) {
+      brute = std::min(brute, closest_point_on_triangle(p, mesh.node(t[0]), mesh.node(t[1]),
+                                                        mesh.node(t[2]))
+                                  .distance);
+    }
+    const SurfacePoint found = locator.closest(p);
+    INFO("sample " << sample);
+    CHECK(found.distance == Approx(brute).margin(1e-14));
+    CHECK((found.point - p).norm() == Approx(found.distance).margin(1e-14));
+  }
+}
+
+TEST_CASE("Gmsh reader reads a mesh made by gmsh (format 4.1 and 2.2)", "[mesh][gmsh]") {
+  const needlesteer::testing::ScenarioFile dir("", "unused");
+  const std::string geo = std::string(NEEDLESTEER_SOURCE_DIR) + "/tests/data/gel_box.geo";
+  for (const std::string format : {"msh41", "msh22"}) {
+    const std::string msh = (dir.dir() / ("gel_box_" + format + ".msh")).string();
+    const auto gmsh = needlesteer::testing::run_program("gmsh " + geo + " -3 -format " + format +
+                                                        " -o " + msh + " -v 0");
+    INFO(gmsh.err);
+    REQUIRE(gmsh.status == 0);
+    std::ifstream in(msh);
+    std::stringstream text;
+    text << in.rdbuf();
+    const TetMesh mesh = parse_gmsh(text.str(), msh);
+    INFO(format << ": " << mesh.node_count() << " nodes, " << mesh.tet_count() << " tets");
+    CHECK(mesh.tet_count() > 100);
+    CHECK_NOTHROW(check_mesh(mesh, msh));
+    CHECK(total_volume(mesh) == Approx(0.04 * 0.03 * 0.02).epsilon(1e-9));
+    const Eigen::Vector3d lo = mesh.rest_positions_G_m.rowwise().minCoeff();
+    const Eigen::Vector3d hi = mesh.rest_positions_G_m.rowwise().maxCoeff();
+    CHECK(lo.norm() < 1e-12);
+    CHECK((hi - Eigen::Vector3d(0.04, 0.03, 0.02)).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("Gmsh reader reports malformed files with file and line", "[mesh][gmsh]") {
+  CHECK_THROWS_WITH(parse_gmsh("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", "a.msh"),
+                    "a.msh:2: unsupported .msh version 3.0: allowed 4.1 or 2.2");
+  CHECK_THROWS_WITH(parse_gmsh("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n3 1 0 "
+                               "1\n1\nx 0 0\n",
+                               "b.msh"),
+                    "b.msh:8: expected a number, found 'x'");
+  CHECK_THROWS_WITH(parse_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n"
+                               "$EndNodes\n$Elements\n1\n1 15 2 0 1 1\n$EndElements\n",
+                               "c.msh"),
+                    Contains("c.msh: no tetrahedra"));
+}
