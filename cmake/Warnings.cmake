@@ -2,8 +2,9 @@
 # (-isystem), so they do not trigger these.
 set(NEEDLESTEER_WARNINGS
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-    -Woverloaded-virtual -Wconversion -Wnull-dereference -Wdouble-promotion -Wformat=2
+    -Woverloaded-virtual -Wconversion -Wdouble-promotion -Wformat=2
     -Wimplicit-fallthrough -Werror)
+# -Wnull-dereference is left out: GCC 12 raises it inside inlined Eigen packet code (false alarms).
 # GCC 12 reports false -Wrestrict errors inside libstdc++ for "literal" + std::string at -O2
 # (GCC bug 105651, fixed in GCC 13).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

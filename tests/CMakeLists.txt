@@ -30,3 +30,11 @@ needlesteer_test(mesh_tests
   SOURCES mesh_test.cpp
   LIBS needlesteer_mesh)
 target_compile_definitions(mesh_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(solve_tests
+  SOURCES solve_test.cpp
+  LIBS needlesteer_solve)
+
+needlesteer_test(gel_tests
+  SOURCES gel_test.cpp
+  LIBS needlesteer_gel)

@@ -76,7 +76,8 @@ TEST_CASE("Box mesh is conforming, positively oriented and fills the box", "[mes
   const BoundarySurface surface = extract_boundary(mesh);
   // A conforming grid mesh has 2 triangles per boundary cell face and every boundary node on it.
   const auto& n = choose_box_resolution(kGelSize, 1500).nodes_per_axis;
-  const int faces = 2 * ((n[0] - 1) * (n[1] - 1) + (n[1] - 1) * (n[2] - 1) + (n[0] - 1) * (n[2] - 1));
+  const int faces =
+      2 * ((n[0] - 1) * (n[1] - 1) + (n[1] - 1) * (n[2] - 1) + (n[0] - 1) * (n[2] - 1));
   CHECK(surface.triangles.size() == static_cast<std::size_t>(2 * faces));
   CHECK(surface.nodes.size() ==
         static_cast<std::size_t>(n[0] * n[1] * n[2] - (n[0] - 2) * (n[1] - 2) * (n[2] - 2)));
@@ -93,7 +94,8 @@ TEST_CASE("Mesh checks reject inverted and degenerate tetrahedra by id", "[mesh]
   std::swap(mesh.tets[3][0], mesh.tets[3][1]);
   CHECK_THROWS_WITH(check_mesh(mesh, "m.msh"), Contains("m.msh: tetrahedron 3 is inverted"));
   mesh = make_box_mesh({1, 1, 1}, GridResolution{{2, 2, 2}});
-  mesh.rest_positions_G_m.col(mesh.tets[2][3]) = mesh.node(mesh.tets[2][0]) + Eigen::Vector3d(1e-9, 0, 0);
+  mesh.rest_positions_G_m.col(mesh.tets[2][3]) =
+      mesh.node(mesh.tets[2][0]) + Eigen::Vector3d(1e-9, 0, 0);
   CHECK_THROWS_WITH(check_mesh(mesh, "m.msh"), Contains("is degenerate"));
 }
 
@@ -133,9 +135,9 @@ TEST_CASE("Closest boundary triangle agrees with brute force", "[mesh][query]") 
     const Eigen::Vector3d p(around(rng), around(rng), around(rng));
     double brute = std::numeric_limits<double>::infinity();
     for (const Triangle& t : surface.triangles) {
-      brute = std::min(brute, closest_point_on_triangle(p, mesh.node(t[0]), mesh.node(t[1]),
-                                                        mesh.node(t[2]))
-                                  .distance);
+      brute = std::min(
+          brute,
+          closest_point_on_triangle(p, mesh.node(t[0]), mesh.node(t[1]), mesh.node(t[2])).distance);
     }
     const SurfacePoint found = locator.closest(p);
     INFO("sample " << sample);

@@ -10,9 +10,9 @@ namespace needlesteer::fem {
 using Triangle = std::array<NodeIndex, 3>;
 
 struct BoundarySurface {
-  std::vector<Triangle> triangles;        ///< counter-clockwise seen from outside
-  std::vector<std::size_t> owner_tets;    ///< the tetrahedron each triangle belongs to
-  std::vector<NodeIndex> nodes;           ///< sorted, unique nodes of the surface
+  std::vector<Triangle> triangles;      ///< counter-clockwise seen from outside
+  std::vector<std::size_t> owner_tets;  ///< the tetrahedron each triangle belongs to
+  std::vector<NodeIndex> nodes;         ///< sorted, unique nodes of the surface
 };
 
 BoundarySurface extract_boundary(const TetMesh& mesh);

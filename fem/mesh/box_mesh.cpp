@@ -36,7 +36,8 @@ GridResolution choose_box_resolution(const Eigen::Vector3d& size_m, int target_n
   double best_aspect = std::numeric_limits<double>::infinity();
   std::array<int, 3> centre{};
   for (std::size_t a = 0; a < 3; ++a) {
-    centre[a] = std::max(2, static_cast<int>(std::lround(size_m[static_cast<Eigen::Index>(a)] / h0)) + 1);
+    centre[a] =
+        std::max(2, static_cast<int>(std::lround(size_m[static_cast<Eigen::Index>(a)] / h0)) + 1);
   }
   // Search the neighbourhood of the cubic guess; the count is monotone per axis, so +-4 suffices.
   for (int dx = -4; dx <= 4; ++dx) {
@@ -64,7 +65,9 @@ TetMesh make_box_mesh(const Eigen::Vector3d& size_m, const GridResolution& resol
   const auto& n = resolution.nodes_per_axis;
   TetMesh mesh;
   mesh.rest_positions_G_m.resize(3, resolution.node_count());
-  const auto index = [&n](int i, int j, int k) { return static_cast<NodeIndex>(i + n[0] * (j + n[1] * k)); };
+  const auto index = [&n](int i, int j, int k) {
+    return static_cast<NodeIndex>(i + n[0] * (j + n[1] * k));
+  };
   for (int k = 0; k < n[2]; ++k) {
     for (int j = 0; j < n[1]; ++j) {
       for (int i = 0; i < n[0]; ++i) {

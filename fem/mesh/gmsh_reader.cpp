@@ -166,8 +166,9 @@ void read_elements_22(Tokens& in, RawMesh& raw) {
 
 TetMesh renumber(const RawMesh& raw, const std::string& source) {
   if (raw.tets.empty()) {
-    throw MeshError(source + ": no tetrahedra (element type 4) in the file: mesh the volume "
-                             "(gmsh -3)");
+    throw MeshError(source +
+                    ": no tetrahedra (element type 4) in the file: mesh the volume "
+                    "(gmsh -3)");
   }
   std::unordered_map<long, NodeIndex> index;
   std::vector<long> order;

@@ -7,9 +7,8 @@ namespace needlesteer::fem {
 
 double tet_shape_quality(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
-  const double sum_squares = (b - a).squaredNorm() + (c - a).squaredNorm() +
-                             (d - a).squaredNorm() + (c - b).squaredNorm() +
-                             (d - b).squaredNorm() + (d - c).squaredNorm();
+  const double sum_squares = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() +
+                             (c - b).squaredNorm() + (d - b).squaredNorm() + (d - c).squaredNorm();
   if (sum_squares <= 0.0) {
     return 0.0;
   }
@@ -26,7 +25,8 @@ void check_mesh(const TetMesh& mesh, const std::string& source, double min_quali
     for (const NodeIndex n : t) {
       if (n < 0 || n >= mesh.node_count()) {
         throw MeshError(source + ": tetrahedron " + std::to_string(e) + " refers to node " +
-                        std::to_string(n) + ", outside 0.." + std::to_string(mesh.node_count() - 1));
+                        std::to_string(n) + ", outside 0.." +
+                        std::to_string(mesh.node_count() - 1));
       }
     }
     const double quality =

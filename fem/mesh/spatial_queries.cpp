@@ -56,7 +56,8 @@ std::optional<TetLocation> TetLocator::locate(const Eigen::Vector3d& p, double t
   for (const int* item = begin; item != end; ++item) {
     const Tet& t = mesh_->tets[static_cast<std::size_t>(*item)];
     const auto& x = *positions_;
-    const Eigen::Vector4d w = tet_barycentric(x.col(t[0]), x.col(t[1]), x.col(t[2]), x.col(t[3]), p);
+    const Eigen::Vector4d w =
+        tet_barycentric(x.col(t[0]), x.col(t[1]), x.col(t[2]), x.col(t[3]), p);
     // Of the candidates, keep the one p is most inside (matters on shared faces and edges).
     if (w.minCoeff() >= -tolerance && w.minCoeff() > best_margin) {
       best = TetLocation{static_cast<std::size_t>(*item), w};
@@ -160,8 +161,7 @@ SurfacePoint SurfaceLocator::closest(const Eigen::Vector3d& p) const {
           const bool on_ring = std::max({std::abs(i - centre[0]), std::abs(j - centre[1]),
                                          std::abs(k - centre[2])}) == ring;
           const bool in_grid = i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2];
-          if (on_ring && in_grid &&
-              grid_.cell_box({i, j, k}).exteriorDistance(p) < best.distance) {
+          if (on_ring && in_grid && grid_.cell_box({i, j, k}).exteriorDistance(p) < best.distance) {
             test_cell({i, j, k}, p, best);
           }
         }

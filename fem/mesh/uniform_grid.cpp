@@ -57,8 +57,7 @@ UniformGrid::CellIndex UniformGrid::cell_of(const Eigen::Vector3d& p) const {
   for (int a = 0; a < 3; ++a) {
     const double t = (p[a] - bounds_.min()[a]) / cell_size_[a];
     const int last = cells_[static_cast<std::size_t>(a)] - 1;
-    cell[static_cast<std::size_t>(a)] =
-        std::clamp(static_cast<int>(std::floor(t)), 0, last);
+    cell[static_cast<std::size_t>(a)] = std::clamp(static_cast<int>(std::floor(t)), 0, last);
   }
   return cell;
 }

@@ -12,7 +12,8 @@ class UniformGrid {
  public:
   UniformGrid() = default;
   /// Builds the grid over item_boxes; cell edge about the mean item box size times cell_factor.
-  explicit UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes, double cell_factor = 1.0);
+  explicit UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes,
+                       double cell_factor = 1.0);
 
   using CellIndex = std::array<int, 3>;
 

@@ -1,0 +1,128 @@
+// Linear solvers: CHOLMOD against Eigen's dense Cholesky, refactorisation, multi-RHS, failure
+// reporting; preconditioned CG with a Jacobi and with an older-factorisation preconditioner.
+#include <random>
+
+#include <Eigen/Cholesky>
+
+#include <catch2/catch.hpp>
+
+#include "fem/solve/conjugate_gradient.hpp"
+#include "fem/solve/sparse_cholesky.hpp"
+
+using namespace needlesteer::fem;
+
+namespace {
+
+// 7-point Laplacian on an n^3 grid plus shift * I (lower triangle): SPD for shift > 0.
+SymmetricLower laplacian(int n, double shift) {
+  std::vector<Eigen::Triplet<double, int>> entries;
+  const auto id = [n](int i, int j, int k) { return i + n * (j + n * k); };
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        entries.emplace_back(id(i, j, k), id(i, j, k), 6.0 + shift);
+        if (i > 0) entries.emplace_back(id(i, j, k), id(i - 1, j, k), -1.0);
+        if (j > 0) entries.emplace_back(id(i, j, k), id(i, j - 1, k), -1.0);
+        if (k > 0) entries.emplace_back(id(i, j, k), id(i, j, k - 1), -1.0);
+      }
+    }
+  }
+  SymmetricLower A(n * n * n, n * n * n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+Eigen::MatrixXd dense(const SymmetricLower& A) {
+  const Eigen::MatrixXd lower = Eigen::MatrixXd(A);
+  return lower.selfadjointView<Eigen::Lower>();
+}
+
+}  // namespace
+
+TEST_CASE("CHOLMOD solves agree with a dense Cholesky, for many right-hand sides", "[solve]") {
+  const SymmetricLower A = laplacian(8, 0.1);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd B(A.rows(), 5);
+  for (Eigen::Index i = 0; i < B.size(); ++i) {
+    B.data()[i] = normal(rng);
+  }
+  SparseCholesky cholesky;
+  cholesky.analyze(A);
+  REQUIRE(cholesky.factorize(A).ok);
+  Eigen::MatrixXd X;
+  cholesky.solve(B, X);
+  const Eigen::MatrixXd reference = dense(A).llt().solve(B);
+  // Condition number of this matrix is ~10^2: agreement to 1e-12 relative is conservative.
+  CHECK((X - reference).norm() <= 1e-12 * reference.norm());
+  Eigen::VectorXd x;
+  cholesky.solve(Eigen::VectorXd(B.col(2)), x);
+  CHECK((x - reference.col(2)).norm() <= 1e-12 * reference.col(2).norm());
+  CHECK(cholesky.factor_nonzeros() > static_cast<double>(A.nonZeros()));
+}
+
+TEST_CASE("CHOLMOD refactorises new values on the analysed pattern", "[solve]") {
+  SymmetricLower A = laplacian(6, 0.1);
+  SparseCholesky cholesky;
+  cholesky.analyze(A);
+  REQUIRE(cholesky.factorize(A).ok);
+  for (int k = 0; k < A.outerSize(); ++k) {
+    for (SymmetricLower::InnerIterator it(A, k); it; ++it) {
+      if (it.row() == it.col()) {
+        it.valueRef() += 1.0 + 0.01 * k;
+      }
+    }
+  }
+  REQUIRE(cholesky.factorize(A).ok);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0);
+  Eigen::VectorXd x;
+  cholesky.solve(b, x);
+  CHECK((A.selfadjointView<Eigen::Lower>() * x - b).norm() <= 1e-12 * b.norm());
+}
+
+TEST_CASE("CHOLMOD reports an indefinite matrix with the failing column", "[solve]") {
+  SymmetricLower A = laplacian(3, 0.1);
+  A.coeffRef(13, 13) = -1.0;  // the centre node
+  SparseCholesky cholesky;
+  cholesky.analyze(A);
+  const FactorStatus status = cholesky.factorize(A);
+  CHECK_FALSE(status.ok);
+  CHECK(status.failed_column >= 0);
+  CHECK(status.message.find("not positive definite") != std::string::npos);
+  CHECK_THROWS(cholesky.solve(Eigen::VectorXd::Ones(A.rows()), *std::make_unique<Eigen::VectorXd>()));
+}
+
+TEST_CASE("Preconditioned CG converges; an older factorisation preconditions well", "[solve]") {
+  const SymmetricLower A0 = laplacian(10, 0.05);
+  SymmetricLower A1 = A0;
+  for (int k = 0; k < A1.outerSize(); ++k) {
+    for (SymmetricLower::InnerIterator it(A1, k); it; ++it) {
+      it.valueRef() *= it.row() == it.col() ? 1.0 + 0.02 * std::sin(k) : 1.0;  // a 2 % change
+    }
+  }
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(A1.rows());
+  Eigen::VectorXd reference;
+  SparseCholesky exact;
+  exact.analyze(A1);
+  REQUIRE(exact.factorize(A1).ok);
+  exact.solve(b, reference);
+
+  JacobiPreconditioner jacobi(A1);
+  Eigen::VectorXd x_jacobi = Eigen::VectorXd::Zero(b.size());
+  const CgResult with_jacobi = conjugate_gradient(A1, b, x_jacobi, jacobi, 1e-10, 1000);
+  CHECK(with_jacobi.converged);
+
+  SparseCholesky old;
+  old.analyze(A0);
+  REQUIRE(old.factorize(A0).ok);
+  CholeskyPreconditioner previous(old);
+  Eigen::VectorXd x_old = Eigen::VectorXd::Zero(b.size());
+  const CgResult with_old = conjugate_gradient(A1, b, x_old, previous, 1e-10, 1000);
+  CHECK(with_old.converged);
+  // Residual 1e-10 with condition ~10^2 gives ~1e-8 relative error at most.
+  CHECK((x_jacobi - reference).norm() <= 1e-8 * reference.norm());
+  CHECK((x_old - reference).norm() <= 1e-8 * reference.norm());
+  INFO("Jacobi " << with_jacobi.iterations << " iterations, old factor " << with_old.iterations);
+  CHECK(with_old.iterations * 3 < with_jacobi.iterations);
+}
