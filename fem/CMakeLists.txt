@@ -2,3 +2,4 @@
 add_subdirectory(mesh)
 add_subdirectory(solve)
 add_subdirectory(gel)
+add_subdirectory(needle)

@@ -38,3 +38,7 @@ needlesteer_test(solve_tests
 needlesteer_test(gel_tests
   SOURCES gel_test.cpp
   LIBS needlesteer_gel)
+
+needlesteer_test(needle_tests
+  SOURCES needle_test.cpp
+  LIBS needlesteer_needle)

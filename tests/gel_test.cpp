@@ -7,8 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include "fem/gel/gel_statics.hpp"
-#include "fem/mesh/box_mesh.hpp"
 #include "fem/mesh/boundary.hpp"
+#include "fem/mesh/box_mesh.hpp"
 
 using namespace needlesteer::fem;
 
@@ -52,7 +52,8 @@ TetVector force_at(const TetRestShape& rest, const Lame& lame, const TetVector& 
 }
 
 // Central differences of the internal force: truncation ~h^2 f''' and rounding ~1e-16 |f| / h.
-TetMatrix finite_difference_tangent(const TetRestShape& rest, const Lame& lame, const TetVector& x) {
+TetMatrix finite_difference_tangent(const TetRestShape& rest, const Lame& lame,
+                                    const TetVector& x) {
   constexpr double h = 1e-8;  // 1e-6 of the element size
   TetMatrix K;
   for (int j = 0; j < 12; ++j) {
@@ -140,7 +141,8 @@ TEST_CASE("The paper's stiffness (eq. 1) is exact at strain-free rotated states"
   for (int a = 0; a < 4; ++a) {
     x[static_cast<std::size_t>(a)] = Q * X[static_cast<std::size_t>(a)];
   }
-  const TetMatrix K = corotated_stiffness(rest, lame, polar_rotation(deformation_gradient(rest, x)));
+  const TetMatrix K =
+      corotated_stiffness(rest, lame, polar_rotation(deformation_gradient(rest, x)));
   const TetMatrix K_fd = finite_difference_tangent(rest, lame, stack(x));
   CHECK((K - K_fd).cwiseAbs().maxCoeff() <= 1e-6 * K.cwiseAbs().maxCoeff());
 }
@@ -179,7 +181,8 @@ TEST_CASE("Patch test: an affine field on the boundary is reproduced inside", "[
   REQUIRE(model.free_count > 0);
   Eigen::Matrix3d A;
   A << 0.05, 0.02, -0.01, 0.03, -0.04, 0.02, 0.01, 0.015, 0.06;  // a general 5 % strain
-  const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d Q =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d b(0.01, -0.02, 0.005);
   const Eigen::Matrix3Xd affine =
       ((Q * (Eigen::Matrix3d::Identity() + A)) * model.mesh.rest_positions_G_m).colwise() + b;
@@ -208,9 +211,12 @@ TEST_CASE("Prism in uniaxial tension with roller supports: u = F L / (E A), cont
   const double t = 1e-9;
   // Rollers: each symmetry plane holds only its normal component.
   const std::vector<DirichletBox> rollers{
-      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(t, a + t, a + t)), {true, false, false}},
-      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(L + t, t, a + t)), {false, true, false}},
-      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(L + t, a + t, t)), {false, false, true}},
+      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(t, a + t, a + t)),
+       {true, false, false}},
+      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(L + t, t, a + t)),
+       {false, true, false}},
+      {Eigen::AlignedBox3d(Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(L + t, a + t, t)),
+       {false, false, true}},
   };
   for (const int target : {600, 1500}) {
     const GelModel model =

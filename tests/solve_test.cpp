@@ -90,7 +90,8 @@ TEST_CASE("CHOLMOD reports an indefinite matrix with the failing column", "[solv
   CHECK_FALSE(status.ok);
   CHECK(status.failed_column >= 0);
   CHECK(status.message.find("not positive definite") != std::string::npos);
-  CHECK_THROWS(cholesky.solve(Eigen::VectorXd::Ones(A.rows()), *std::make_unique<Eigen::VectorXd>()));
+  CHECK_THROWS(
+      cholesky.solve(Eigen::VectorXd::Ones(A.rows()), *std::make_unique<Eigen::VectorXd>()));
 }
 
 TEST_CASE("Preconditioned CG converges; an older factorisation preconditions well", "[solve]") {

@@ -84,7 +84,8 @@ TetVector internal_force(const TetRestShape& rest, const Lame& lame, const Eigen
   return f;
 }
 
-TetMatrix corotated_stiffness(const TetRestShape& rest, const Lame& lame, const Eigen::Matrix3d& R) {
+TetMatrix corotated_stiffness(const TetRestShape& rest, const Lame& lame,
+                              const Eigen::Matrix3d& R) {
   TetMatrix K;
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {
@@ -94,8 +95,8 @@ TetMatrix corotated_stiffness(const TetRestShape& rest, const Lame& lame, const 
   return K;
 }
 
-TetMatrix consistent_stiffness(const TetRestShape& rest, const Lame& lame,
-                               const Eigen::Matrix3d& R, const Eigen::Matrix3d& F) {
+TetMatrix consistent_stiffness(const TetRestShape& rest, const Lame& lame, const Eigen::Matrix3d& R,
+                               const Eigen::Matrix3d& F) {
   TetMatrix K = corotated_stiffness(rest, lame, R);
   const Eigen::Matrix3d S = R.transpose() * F;
   const Eigen::Matrix3d G = S.trace() * Eigen::Matrix3d::Identity() - S;
@@ -110,7 +111,8 @@ TetMatrix consistent_stiffness(const TetRestShape& rest, const Lame& lame,
   // dsigma = sigma_lin(sym(R^T dF - W S)). Column by column over the 12 dofs.
   for (int b = 0; b < 4; ++b) {
     for (int i = 0; i < 3; ++i) {
-      const Eigen::Matrix3d dF = Eigen::Vector3d::Unit(i) * rest.grad_N[static_cast<std::size_t>(b)].transpose();
+      const Eigen::Matrix3d dF =
+          Eigen::Vector3d::Unit(i) * rest.grad_N[static_cast<std::size_t>(b)].transpose();
       const Eigen::Matrix3d W = skew(G_inv * vee_of_skew_part(R.transpose() * dF));
       // eq. (1) already holds R sigma_lin(sym(R^T dF)) g_a; add the rotation terms only.
       const Eigen::Matrix3d WS = W * S;

@@ -30,7 +30,8 @@ struct TetRestShape {
 TetRestShape make_rest_shape(const std::array<Eigen::Vector3d, 4>& X);
 
 /// F = Ds Dm^-1 for current node positions x.
-Eigen::Matrix3d deformation_gradient(const TetRestShape& rest, const std::array<Eigen::Vector3d, 4>& x);
+Eigen::Matrix3d deformation_gradient(const TetRestShape& rest,
+                                     const std::array<Eigen::Vector3d, 4>& x);
 
 /// Rotation R of the polar decomposition F = R S, by SVD (a bounded Jacobi sweep on 3x3 in
 /// Eigen). Inverted elements (det F < 0) get the proper rotation nearest to F, with the
@@ -47,7 +48,7 @@ TetMatrix corotated_stiffness(const TetRestShape& rest, const Lame& lame, const 
 /// Consistent tangent d f / d x: eq. (1) plus the terms from the rotation's derivative
 /// (dR = R [w]x, w = (tr(S) I - S)^-1 vee(R^T dF - dF^T R)). Where tr(S) I - S is near singular
 /// (a flat or inverted element) those terms are dropped and eq. (1) is returned.
-TetMatrix consistent_stiffness(const TetRestShape& rest, const Lame& lame,
-                               const Eigen::Matrix3d& R, const Eigen::Matrix3d& F);
+TetMatrix consistent_stiffness(const TetRestShape& rest, const Lame& lame, const Eigen::Matrix3d& R,
+                               const Eigen::Matrix3d& F);
 
 }  // namespace needlesteer::fem

@@ -75,8 +75,10 @@ GelAssembly::GelAssembly(const GelModel& model) {
   for (std::size_t e = 0; e < model.mesh.tets.size(); ++e) {
     for (int i = 0; i < 12; ++i) {
       for (int j = 0; j < 12; ++j) {
-        const int r = model.free_index[static_cast<std::size_t>(element_dof(model.mesh.tets[e], i))];
-        const int c = model.free_index[static_cast<std::size_t>(element_dof(model.mesh.tets[e], j))];
+        const int r =
+            model.free_index[static_cast<std::size_t>(element_dof(model.mesh.tets[e], i))];
+        const int c =
+            model.free_index[static_cast<std::size_t>(element_dof(model.mesh.tets[e], j))];
         if (r < 0 || c < 0 || r < c) {
           continue;
         }

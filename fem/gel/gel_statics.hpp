@@ -9,14 +9,14 @@ namespace needlesteer::fem {
 
 struct StaticOptions {
   int load_steps = 1;
-  int max_iterations = 30;           ///< Newton iterations per load step
+  int max_iterations = 30;             ///< Newton iterations per load step
   double residual_tolerance_N = 1e-9;  ///< on the free dofs' residual norm (N)
   /// consistent falls back to corotated for a step where it is not positive definite.
   Tangent tangent = Tangent::consistent;
 };
 
 struct StaticResult {
-  Eigen::Matrix3Xd x;                  ///< final positions (m)
+  Eigen::Matrix3Xd x;  ///< final positions (m)
   bool converged = false;
   int iterations = 0;                  ///< summed over load steps
   std::vector<double> residual_norms;  ///< at every Newton check, first one before any step (N)

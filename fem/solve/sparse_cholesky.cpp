@@ -43,10 +43,10 @@ cholmod_sparse view(const SymmetricLower& A) {
   s.nrow = static_cast<std::size_t>(A.rows());
   s.ncol = static_cast<std::size_t>(A.cols());
   s.nzmax = static_cast<std::size_t>(A.nonZeros());
-  s.p = const_cast<int*>(A.outerIndexPtr());   // NOLINT(cppcoreguidelines-pro-type-const-cast)
-  s.i = const_cast<int*>(A.innerIndexPtr());   // NOLINT(cppcoreguidelines-pro-type-const-cast)
-  s.x = const_cast<double*>(A.valuePtr());     // NOLINT(cppcoreguidelines-pro-type-const-cast)
-  s.stype = -1;  // symmetric, lower triangle stored
+  s.p = const_cast<int*>(A.outerIndexPtr());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  s.i = const_cast<int*>(A.innerIndexPtr());  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  s.x = const_cast<double*>(A.valuePtr());    // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  s.stype = -1;                               // symmetric, lower triangle stored
   s.itype = CHOLMOD_INT;
   s.xtype = CHOLMOD_REAL;
   s.dtype = CHOLMOD_DOUBLE;
@@ -99,9 +99,11 @@ FactorStatus SparseCholesky::factorize(const SymmetricLower& A) {
   FactorStatus status;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF) {
     status.failed_column = static_cast<int>(impl_->L->minor);
-    status.message = "matrix not positive definite at column " + std::to_string(status.failed_column);
+    status.message =
+        "matrix not positive definite at column " + std::to_string(status.failed_column);
   } else if (impl_->common.status < CHOLMOD_OK) {
-    status.message = "CHOLMOD factorisation failed (status " + std::to_string(impl_->common.status) + ")";
+    status.message =
+        "CHOLMOD factorisation failed (status " + std::to_string(impl_->common.status) + ")";
   } else {
     status.ok = true;
   }
@@ -137,8 +139,6 @@ void SparseCholesky::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
 
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 Eigen::Index SparseCholesky::size() const { return impl_->n; }
-double SparseCholesky::factor_nonzeros() const {
-  return impl_->numeric ? impl_->common.lnz : 0.0;
-}
+double SparseCholesky::factor_nonzeros() const { return impl_->numeric ? impl_->common.lnz : 0.0; }
 
 }  // namespace needlesteer::fem
