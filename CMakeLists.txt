@@ -28,8 +28,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(robot)
-add_subdirectory(fem)
+
 add_subdirectory(config)
+add_subdirectory(fem)
 add_subdirectory(tools)
 
 include(CTest)

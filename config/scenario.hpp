@@ -98,6 +98,34 @@ struct RunConfig {
   bool write_vtk = false;
 };
 
+enum class LoadTarget { needle_node, gel_node, gel_region };
+
+/// A dead point load of the equilibrium solve: on one needle node (index, negative from the tip:
+/// -1 is the tip), one gel node, or spread equally over the gel nodes in a box of G.
+struct PointLoad {
+  LoadTarget target = LoadTarget::needle_node;
+  int node = -1;
+  Eigen::AlignedBox3d region_G_m;
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();  ///< in the world frame
+};
+
+struct LoadConfig {
+  /// Dead load on the needle tip along x of the needle base frame B, as alpha = P L^2 / (E I)
+  /// (the elastica parameter of validation.md section 1).
+  double alpha = 0.0;
+  std::vector<PointLoad> points;
+};
+
+enum class Bodies { needle, gel, both };
+
+/// The static equilibrium solve (needlesteer equilibrium).
+struct EquilibriumConfig {
+  Bodies bodies = Bodies::both;
+  int load_steps = 0;
+  int max_iterations = 0;  ///< Newton iterations per load step
+  double residual_tolerance_N = 0.0;
+};
+
 struct Scenario {
   std::string source;  ///< the file it came from, or the built-in default
   GelConfig gel;
@@ -109,6 +137,8 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   ComplianceConfig compliance;
   RunConfig run;
+  LoadConfig load;
+  EquilibriumConfig equilibrium;
 };
 
 }  // namespace needlesteer::config

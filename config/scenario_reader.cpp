@@ -243,6 +243,50 @@ RunConfig read_run(TableReader table) {
   return run;
 }
 
+PointLoad read_point_load(TableReader table) {
+  PointLoad load;
+  const std::string on = table.choice("on", {"needle_node", "gel_node", "gel_region"});
+  load.target = on == "needle_node" ? LoadTarget::needle_node
+                : on == "gel_node"  ? LoadTarget::gel_node
+                                    : LoadTarget::gel_region;
+  if (load.target == LoadTarget::gel_region) {
+    const Eigen::Vector3d min_m = table.vector3("min_m");
+    const Eigen::Vector3d max_m = table.vector3("max_m");
+    if ((min_m.array() > max_m.array()).any()) {
+      table.fail("max_m", "must be >= min_m on every axis");
+    }
+    load.region_G_m = Eigen::AlignedBox3d(min_m, max_m);
+  } else {
+    load.node = table.integer("node", Range::closed(-1e6, 1e6));
+  }
+  load.force_W_N = table.vector3("force_N", Range::closed(-1e4, 1e4));
+  table.finish();
+  return load;
+}
+
+LoadConfig read_load(TableReader table) {
+  LoadConfig load;
+  load.alpha = table.number("alpha", Range::closed(-100.0, 100.0));
+  for (TableReader& point : table.tables("points")) {
+    load.points.push_back(read_point_load(point));
+  }
+  table.finish();
+  return load;
+}
+
+EquilibriumConfig read_equilibrium(TableReader table) {
+  EquilibriumConfig equilibrium;
+  const std::string bodies = table.choice("bodies", {"needle", "gel", "both"});
+  equilibrium.bodies = bodies == "needle" ? Bodies::needle
+                       : bodies == "gel"  ? Bodies::gel
+                                          : Bodies::both;
+  equilibrium.load_steps = table.integer("load_steps", Range::closed(1, 10000));
+  equilibrium.max_iterations = table.integer("max_iterations", Range::closed(1, 1000));
+  equilibrium.residual_tolerance_N = table.number("residual_tolerance_N", Range::greater_than(0.0));
+  table.finish();
+  return equilibrium;
+}
+
 }  // namespace
 
 Scenario read_scenario(const toml::table& document, const std::filesystem::path& base_dir) {
@@ -257,6 +301,8 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.obstacles = read_obstacles(root, scenario.gel, scenario.trajectory);
   scenario.compliance = read_compliance(root.table("compliance"));
   scenario.run = read_run(root.table("run"));
+  scenario.load = read_load(root.table("load"));
+  scenario.equilibrium = read_equilibrium(root.table("equilibrium"));
   root.finish();
   return scenario;
 }

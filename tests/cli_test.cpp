@@ -4,7 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include "run_program.hpp"
+#include "scenario_file.hpp"
 
 using Catch::Matchers::Contains;
 using needlesteer::testing::run_program;
@@ -106,4 +109,53 @@ TEST_CASE("needlesteer start-pose places the tip in front of the entry point", "
   CHECK(text.status == 0);
   CHECK_THAT(text.out, Contains("joints (deg)"));
   CHECK_THAT(text.err, Contains("scenario: built-in default scenario"));
+}
+
+TEST_CASE("needlesteer equilibrium reproduces the elastica at alpha = 2", "[cli][equilibrium]") {
+  const needlesteer::testing::ScenarioFile dir("", "unused");
+  const auto result = run_program(kTool + " equilibrium " + std::string(NEEDLESTEER_SOURCE_DIR) +
+                                  "/config/scenarios/cantilever.toml --set load.alpha=2 --out " +
+                                  dir.dir().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::ifstream in(dir.dir() / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  // validation.md section 1: w/L 0.49346, u/L 0.16064; the issue's tolerance 0.5 %.
+  CHECK(summary["needle"]["tip_deflection_over_L"].get<double>() == Approx(0.49346).epsilon(0.005));
+  CHECK(summary["needle"]["tip_shortening_over_L"].get<double>() == Approx(0.16064).epsilon(0.005));
+  CHECK(summary["needle"]["converged"] == true);
+  CHECK_FALSE(summary.contains("gel"));
+}
+
+TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK", "[cli][equilibrium]") {
+  const needlesteer::testing::ScenarioFile dir("", "unused");
+  const std::string msh = (dir.dir() / "gel.msh").string();
+  const auto gmsh = run_program("gmsh " + std::string(NEEDLESTEER_SOURCE_DIR) +
+                                "/tests/data/gel_box.geo -3 -format msh41 -v 0 -o " + msh);
+  REQUIRE(gmsh.status == 0);
+  // A 1 N downward load spread over the top face (z = 0.02 m) of the 40 x 30 x 20 mm block.
+  const auto result = run_program(
+      kTool + " equilibrium --set gel.mesh_file='\"" + msh + "\"' --set equilibrium.bodies=gel " +
+      "--set 'trajectory.points_m=[[0.02, 0.015, 0.02], [0.02, 0.015, 0.005]]' --set obstacles=[] " +
+      "--set 'load.points=[{on=\"gel_region\", min_m=[-1, -1, 0.0199], max_m=[1, 1, 1], " +
+      "force_N=[0, 0, -1]}]' --vtk --out " + dir.dir().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::ifstream in(dir.dir() / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  CHECK(summary["gel"]["converged"] == true);
+  // Order of magnitude of a confined column: F h / (E A) = 1 * 0.02 / (20e3 * 1.2e-3) = 0.83 mm;
+  // the fixed base and Poisson effects change it by tens of percent, not by factors.
+  const double max_u = summary["gel"]["max_displacement_m"].get<double>();
+  CHECK(max_u > 0.4e-3);
+  CHECK(max_u < 1.6e-3);
+  CHECK(std::filesystem::file_size(dir.dir() / "gel.vtu") > 1000);
+}
+
+TEST_CASE("needlesteer equilibrium names a bad load with exit status 2", "[cli][equilibrium]") {
+  const auto result = run_program(kTool +
+                                  " equilibrium --set 'load.points=[{on=\"gel_node\", node=99999, "
+                                  "force_N=[0,0,1]}]' --set equilibrium.bodies=gel --out /tmp");
+  CHECK(result.status == 2);
+  CHECK_THAT(result.err, Contains("load.points[0].node = 99999: out of range"));
 }

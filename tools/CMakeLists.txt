@@ -3,15 +3,17 @@ add_library(needlesteer_cli
   cli/scenario_options.cpp
   cli/logging.cpp
   cli/json_pose.cpp
-  cli/run_cli.cpp)
+  cli/run_cli.cpp
+  cli/vtk_writer.cpp)
 target_include_directories(needlesteer_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(needlesteer_cli PUBLIC needlesteer_config CLI11::CLI11 spdlog::spdlog
+target_link_libraries(needlesteer_cli PUBLIC needlesteer_config needlesteer_sim CLI11::CLI11 spdlog::spdlog
                                              nlohmann_json::nlohmann_json)
 needlesteer_target_defaults(needlesteer_cli)
 
 add_executable(needlesteer
   needlesteer/main.cpp
   needlesteer/kinematics_command.cpp
-  needlesteer/start_pose_command.cpp)
+  needlesteer/start_pose_command.cpp
+  needlesteer/equilibrium_command.cpp)
 target_link_libraries(needlesteer PRIVATE needlesteer_cli)
 needlesteer_target_defaults(needlesteer)

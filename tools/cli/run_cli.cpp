@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "config/config_error.hpp"
+#include "fem/mesh/tet_mesh.hpp"
 
 namespace needlesteer::cli {
 
@@ -23,6 +24,9 @@ int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char*
     }
     return kExitOk;
   } catch (const config::ConfigError& error) {
+    std::cerr << app.get_name() << ": error: " << error.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const fem::MeshError& error) {  // a bad mesh file is bad input too
     std::cerr << app.get_name() << ": error: " << error.what() << '\n';
     return kExitInvalidInput;
   } catch (const std::exception& error) {

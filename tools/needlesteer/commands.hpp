@@ -11,4 +11,7 @@ cli::Command add_kinematics_command(CLI::App& app);
 /// `needlesteer start-pose [SCENARIO] [--set k=v]... [--json]`
 cli::Command add_start_pose_command(CLI::App& app);
 
+/// `needlesteer equilibrium [SCENARIO] [--set k=v]... [--out DIR] [--vtk]`
+cli::Command add_equilibrium_command(CLI::App& app);
+
 }  // namespace needlesteer::tools

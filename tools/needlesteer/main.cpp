@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const std::vector<cli::Command> commands{
       tools::add_kinematics_command(app),
       tools::add_start_pose_command(app),
+      tools::add_equilibrium_command(app),
   };
   return cli::run_cli(app, commands, argc, argv, [&] { cli::setup_logging(log_level); });
 }
