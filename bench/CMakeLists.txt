@@ -2,3 +2,7 @@
 add_executable(kinematics_bench kinematics_bench.cpp)
 target_link_libraries(kinematics_bench PRIVATE needlesteer_robot)
 needlesteer_target_defaults(kinematics_bench)
+
+add_executable(mechanics_bench mechanics_bench.cpp)
+target_link_libraries(mechanics_bench PRIVATE needlesteer_gel needlesteer_needle)
+needlesteer_target_defaults(mechanics_bench)

@@ -36,7 +36,7 @@ needlesteer_test(solve_tests
   LIBS needlesteer_solve)
 
 needlesteer_test(gel_tests
-  SOURCES gel_test.cpp
+  SOURCES gel_test.cpp allocation_counter.cpp
   LIBS needlesteer_gel)
 
 needlesteer_test(needle_tests

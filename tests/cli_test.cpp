@@ -127,7 +127,8 @@ TEST_CASE("needlesteer equilibrium reproduces the elastica at alpha = 2", "[cli]
   CHECK_FALSE(summary.contains("gel"));
 }
 
-TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK", "[cli][equilibrium]") {
+TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK",
+          "[cli][equilibrium]") {
   const needlesteer::testing::ScenarioFile dir("", "unused");
   const std::string msh = (dir.dir() / "gel.msh").string();
   const auto gmsh = run_program("gmsh " + std::string(NEEDLESTEER_SOURCE_DIR) +
@@ -136,7 +137,8 @@ TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK", "
   // A 1 N downward load spread over the top face (z = 0.02 m) of the 40 x 30 x 20 mm block.
   const auto result = run_program(
       kTool + " equilibrium --set gel.mesh_file='\"" + msh + "\"' --set equilibrium.bodies=gel " +
-      "--set 'trajectory.points_m=[[0.02, 0.015, 0.02], [0.02, 0.015, 0.005]]' --set obstacles=[] " +
+      "--set 'trajectory.points_m=[[0.02, 0.015, 0.02], [0.02, 0.015, 0.005]]' --set "
+      "obstacles=[] " +
       "--set 'load.points=[{on=\"gel_region\", min_m=[-1, -1, 0.0199], max_m=[1, 1, 1], " +
       "force_N=[0, 0, -1]}]' --vtk --out " + dir.dir().string());
   INFO(result.err);
@@ -144,11 +146,12 @@ TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK", "
   std::ifstream in(dir.dir() / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   CHECK(summary["gel"]["converged"] == true);
-  // Order of magnitude of a confined column: F h / (E A) = 1 * 0.02 / (20e3 * 1.2e-3) = 0.83 mm;
-  // the fixed base and Poisson effects change it by tens of percent, not by factors.
+  // Order of magnitude of a column: F h / (E A) = 1 * 0.02 / (20e3 * 1.2e-3) = 0.83 mm. The
+  // load is shared equally by the top nodes, so edge nodes carry more than their area and the
+  // maximum (at an edge) is larger: 1.5 mm on this mesh. A factor-of-two window around 1 mm.
   const double max_u = summary["gel"]["max_displacement_m"].get<double>();
-  CHECK(max_u > 0.4e-3);
-  CHECK(max_u < 1.6e-3);
+  CHECK(max_u > 0.5e-3);
+  CHECK(max_u < 3e-3);
   CHECK(std::filesystem::file_size(dir.dir() / "gel.vtu") > 1000);
 }
 

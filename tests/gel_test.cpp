@@ -251,3 +251,27 @@ TEST_CASE("Prism in uniaxial tension with roller supports: u = F L / (E A), cont
     }
   }
 }
+
+#include "allocation_counter.hpp"
+
+TEST_CASE("Gel assembly fills the prebuilt pattern without allocating", "[gel][realtime]") {
+  const Eigen::Vector3d size(0.08, 0.06, 0.10);
+  const std::vector<DirichletBox> bottom{
+      {Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1e-9), Eigen::Vector3d(1, 1, 1e-9)),
+       {true, true, true}}};
+  const GelModel model =
+      make_gel_model(make_box_mesh(size, choose_box_resolution(size, 600)), kE, kNu, bottom);
+  const GelAssembly assembly(model);
+  SymmetricLower K = assembly.pattern();
+  Eigen::VectorXd f_int(model.dof_count());
+  Eigen::Matrix3Xd x = model.mesh.rest_positions_G_m;
+  x.row(2) *= 0.98;  // a 2 % compression
+  assembly.assemble(model, x, Tangent::consistent, K, f_int);
+  const Eigen::Index nonzeros = K.nonZeros();
+  const needlesteer::testing::AllocationScope scope;
+  assembly.assemble(model, x, Tangent::consistent, K, f_int);
+  assembly.assemble(model, x, Tangent::corotated, K, f_int);
+  CHECK(scope.allocations() == 0);
+  CHECK(K.nonZeros() == nonzeros);
+  CHECK(f_int.norm() > 0.0);
+}

@@ -72,7 +72,8 @@ TEST_CASE("Beam tangent matches finite differences of the force", "[needle]") {
     const Eigen::Matrix3d Q = random_rotation(rng);
     Pair p;
     p.n1.x = Eigen::Vector3d(0.01, 0.02, 0.03);
-    const Eigen::Vector3d chord(0.0003 * normal(rng), 0.0003 * normal(rng), 0.005 * (1 + 0.01 * normal(rng)));
+    const Eigen::Vector3d chord(0.0003 * normal(rng), 0.0003 * normal(rng),
+                                0.005 * (1 + 0.01 * normal(rng)));
     p.n2.x = p.n1.x + Q * chord;
     p.n1.R = Q * random_rotation(rng, 0.2);
     p.n2.R = Q * random_rotation(rng, 0.2);
@@ -123,7 +124,8 @@ struct Cantilever {
 // along x of the base frame, P = alpha E I / L^2.
 Cantilever cantilever(double alpha, int elements, int load_steps) {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  X_WB.linear() =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
   X_WB.translation() << 0.3, 0.0, 0.2;
   const NeedleModel model = make_needle_model(kLength, kSection, elements, X_WB);
   const double P = alpha * kSection.bending_stiffness_Nm2() / (kLength * kLength);
@@ -137,8 +139,8 @@ Cantilever cantilever(double alpha, int elements, int load_steps) {
   REQUIRE(result.converged);
   const Eigen::Vector3d tip_B = X_WB.inverse() * result.state.tip();
   const Eigen::Vector3d axis_B = X_WB.linear().transpose() * tip_direction(model, result.state);
-  return {tip_B.x() / kLength, (kLength - tip_B.z()) / kLength,
-          std::atan2(axis_B.x(), axis_B.z()), result.iterations};
+  return {tip_B.x() / kLength, (kLength - tip_B.z()) / kLength, std::atan2(axis_B.x(), axis_B.z()),
+          result.iterations};
 }
 
 }  // namespace
@@ -146,7 +148,8 @@ Cantilever cantilever(double alpha, int elements, int load_steps) {
 TEST_CASE("A rigidly moved needle has no internal force", "[needle]") {
   const NeedleModel model = make_needle_model(kLength, kSection, 24, Eigen::Isometry3d::Identity());
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.3, 1, -0.2).normalized()).toRotationMatrix();
+  X_WB.linear() =
+      Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.3, 1, -0.2).normalized()).toRotationMatrix();
   X_WB.translation() << 0.1, 0.2, -0.3;
   const NeedleState state = rigidly_placed(model, X_WB);
   // Rounding of positions (1e-16 x 0.4 m) times the axial stiffness EA/L0 (1.4e7 N/m) is 1e-9 N.

@@ -8,14 +8,14 @@ namespace needlesteer::fem {
 namespace {
 
 using Gradient = Eigen::Matrix<double, 12, 1>;
-using First = Eigen::AutoDiffScalar<Gradient>;                       // value + gradient
+using First = Eigen::AutoDiffScalar<Gradient>;                      // value + gradient
 using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, 12, 1>>;  // + Hessian
 
 // Node position and rotation moved by the 12 generalised coordinates d (only their derivatives
 // at d = 0 matter, so exp is replaced by its second-order Taylor polynomial, exact there).
 template <class T>
-void perturbed(const BeamNodeState& node, const Eigen::Matrix<T, 12, 1>& d, int offset,
-               Vec3<T>& x, Mat3<T>& R) {
+void perturbed(const BeamNodeState& node, const Eigen::Matrix<T, 12, 1>& d, int offset, Vec3<T>& x,
+               Mat3<T>& R) {
   x = node.x.cast<T>() + d.template segment<3>(offset);
   const Mat3<T> W = skew3<T>(d.template segment<3>(offset + 3));
   R = (Mat3<T>::Identity() + W + (W * W) * T(0.5)) * node.R.cast<T>();

@@ -45,8 +45,8 @@ Eigen::VectorXd needle_internal_forces(const NeedleModel& model, const NeedleSta
 double needle_energy(const NeedleModel& model, const NeedleState& state) {
   double energy = 0.0;
   for (std::size_t e = 0; e < model.elements.size(); ++e) {
-    energy += beam_element_energy(model.section, model.elements[e], state.nodes[e],
-                                  state.nodes[e + 1]);
+    energy +=
+        beam_element_energy(model.section, model.elements[e], state.nodes[e], state.nodes[e + 1]);
   }
   return energy;
 }

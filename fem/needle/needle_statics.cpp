@@ -10,8 +10,8 @@ void assemble_needle_tangent(const NeedleModel& model, const NeedleState& state,
   BeamMatrix K_e;
   for (int e = 0; e < static_cast<int>(model.elements.size()); ++e) {
     const auto k = static_cast<std::size_t>(e);
-    beam_element_tangent(model.section, model.elements[k], state.nodes[k], state.nodes[k + 1],
-                         g_e, K_e);
+    beam_element_tangent(model.section, model.elements[k], state.nodes[k], state.nodes[k + 1], g_e,
+                         K_e);
     g.segment<12>(6 * e) += g_e;
     // Free node j is block j - 1; node 0 (the base) is clamped.
     if (e > 0) {

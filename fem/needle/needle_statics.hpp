@@ -12,8 +12,8 @@ namespace needlesteer::fem {
 
 struct NeedleStaticOptions {
   int load_steps = 10;
-  int max_iterations = 30;             ///< Newton iterations per load step
-  double residual_tolerance = 1e-9;    ///< on the free nodes' residual norm (N and N m)
+  int max_iterations = 30;           ///< Newton iterations per load step
+  double residual_tolerance = 1e-9;  ///< on the free nodes' residual norm (N and N m)
   /// A Newton step no larger than this (m and rad, max norm) also ends the load step: the axial
   /// stiffness EA/L (~1e7 N/m) puts the residual's rounding floor near 1e-9 N.
   double increment_tolerance = 1e-13;

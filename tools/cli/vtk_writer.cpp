@@ -34,7 +34,8 @@ void write_vtu(const std::filesystem::path& file, const Eigen::Matrix3Xd& x,
   write_points(out, x, "Points");
   out << "</Points>\n<PointData Vectors=\"displacement\">\n";
   write_points(out, displacement, "displacement");
-  out << "</PointData>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+  out << "</PointData>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" "
+         "format=\"ascii\">\n";
   for (const auto& cell : cells) {
     for (const int n : cell) {
       out << n << ' ';

@@ -42,10 +42,12 @@ nlohmann::json needle_summary(const fem::NeedleEquilibrium& needle) {
   const Eigen::Isometry3d& X_WB = needle.model.X_WB_rest;
   const double L = needle.model.length_m;
   const Eigen::Vector3d tip_B = X_WB.inverse() * state.tip();
-  const Eigen::Vector3d axis_B = X_WB.linear().transpose() * fem::tip_direction(needle.model, state);
+  const Eigen::Vector3d axis_B =
+      X_WB.linear().transpose() * fem::tip_direction(needle.model, state);
   double max_displacement = 0.0;
   for (std::size_t i = 0; i < state.nodes.size(); ++i) {
-    max_displacement = std::max(max_displacement, (state.nodes[i].x - needle.rest.nodes[i].x).norm());
+    max_displacement =
+        std::max(max_displacement, (state.nodes[i].x - needle.rest.nodes[i].x).norm());
   }
   Eigen::Isometry3d X_WTip = Eigen::Isometry3d::Identity();
   X_WTip.translation() = state.tip();
@@ -88,8 +90,8 @@ void write_vtk(const std::filesystem::path& dir, const config::Scenario& scenari
   }
   if (result.gel) {
     const Eigen::Matrix3Xd x_W = scenario.gel.X_WG * result.gel->result.x;
-    const Eigen::Matrix3Xd u_W =
-        scenario.gel.X_WG.linear() * (result.gel->result.x - result.gel->model.mesh.rest_positions_G_m);
+    const Eigen::Matrix3Xd u_W = scenario.gel.X_WG.linear() *
+                                 (result.gel->result.x - result.gel->model.mesh.rest_positions_G_m);
     cli::write_gel_vtu(dir / "gel.vtu", result.gel->model.mesh, x_W, u_W);
   }
 }
@@ -106,12 +108,12 @@ void print_text(const nlohmann::json& summary) {
   }
   if (summary.contains("gel")) {
     const auto& g = summary["gel"];
-    std::cout << fmt::format("gel: {} in {} Newton iterations; {} nodes, {} tets; max "
-                             "displacement {:.4g} mm\n",
-                             g["converged"].get<bool>() ? "converged" : "FAILED",
-                             g["iterations"].get<int>(), g["nodes"].get<int>(),
-                             g["tets"].get<std::size_t>(),
-                             g["max_displacement_m"].get<double>() * 1e3);
+    std::cout << fmt::format(
+        "gel: {} in {} Newton iterations; {} nodes, {} tets; max "
+        "displacement {:.4g} mm\n",
+        g["converged"].get<bool>() ? "converged" : "FAILED", g["iterations"].get<int>(),
+        g["nodes"].get<int>(), g["tets"].get<std::size_t>(),
+        g["max_displacement_m"].get<double>() * 1e3);
   }
 }
 
@@ -121,13 +123,12 @@ void run(const EquilibriumOptions& options) {
   const Eigen::Isometry3d X_WB = scenario.robot.X_WR * start.X_RB;
   std::optional<fem::TetMesh> mesh;
   if (scenario.equilibrium.bodies != config::Bodies::needle) {
-    mesh = fem::make_gel_mesh(scenario.gel,
-                              scenario.gel.is_box() ? std::string() : read_text(scenario.gel.mesh_file));
+    mesh = fem::make_gel_mesh(
+        scenario.gel, scenario.gel.is_box() ? std::string() : read_text(scenario.gel.mesh_file));
   }
   const fem::Equilibrium result = fem::solve_equilibrium(scenario, X_WB, std::move(mesh));
-  nlohmann::json summary{{"scenario", scenario.source},
-                         {"needle_base", cli::pose_to_json(X_WB)},
-                         {"frame", "world"}};
+  nlohmann::json summary{
+      {"scenario", scenario.source}, {"needle_base", cli::pose_to_json(X_WB)}, {"frame", "world"}};
   bool ok = true;
   if (result.needle) {
     summary["needle"] = needle_summary(*result.needle);
@@ -155,9 +156,10 @@ void run(const EquilibriumOptions& options) {
 
 cli::Command add_equilibrium_command(CLI::App& app) {
   auto options = std::make_shared<EquilibriumOptions>();
-  CLI::App* command = app.add_subcommand(
-      "equilibrium", "Static equilibrium of the needle (clamped at the start pose) and the gel "
-                     "under the scenario's [load]; writes DIR/summary.json");
+  CLI::App* command =
+      app.add_subcommand("equilibrium",
+                         "Static equilibrium of the needle (clamped at the start pose) and the gel "
+                         "under the scenario's [load]; writes DIR/summary.json");
   options->scenario.add_to(*command);
   command->add_option("--out", options->out_dir, "Output folder (default: run.output_dir)");
   command->add_flag("--vtk", options->vtk, "Also write needle.vtu and gel.vtu (ParaView)");
