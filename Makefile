@@ -32,7 +32,7 @@ lint: configure
 	@bash scripts/lint $(BUILD_DIR)
 
 format:
-	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' | xargs clang-format -i
 
 # Debug build with AddressSanitizer + UndefinedBehaviorSanitizer, then every test.
 sanitize: deps

@@ -4,16 +4,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/simple.toml NEEDLESTEER_DEFAULT_SCENARIO)
 configure_file(default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp @ONLY)
 
-add_library(needlesteer_config
-  range.cpp
-  suggest.cpp
-  toml_reader.cpp
-  layers.cpp
-  scenario_geometry.cpp
-  scenario_reader.cpp
-  start_pose.cpp
-  scenario_loader.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
-target_include_directories(needlesteer_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(needlesteer_config PUBLIC needlesteer_robot tomlplusplus::tomlplusplus Eigen3::Eigen)
-needlesteer_target_defaults(needlesteer_config)
+needlesteer_library(needlesteer_config
+  SOURCES range.cpp suggest.cpp toml_reader.cpp layers.cpp scenario_geometry.cpp
+          scenario_reader.cpp start_pose.cpp scenario_loader.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp
+  PUBLIC needlesteer_robot tomlplusplus::tomlplusplus Eigen3::Eigen)

@@ -207,8 +207,8 @@ std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
 
 ComplianceConfig read_compliance(TableReader table) {
   ComplianceConfig compliance;
-  compliance.mode = table.choice("mode", {"sync", "async"}) == "async" ? ComplianceMode::async
-                                                                       : ComplianceMode::sync;
+  compliance.mode = table.choice<ComplianceMode>(
+      "mode", {{"sync", ComplianceMode::sync}, {"async", ComplianceMode::async}});
   compliance.refresh_every_steps = table.integer("refresh_every_steps", Range::closed(0, 10000));
   compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
   table.finish();
@@ -245,10 +245,9 @@ RunConfig read_run(TableReader table) {
 
 PointLoad read_point_load(TableReader table) {
   PointLoad load;
-  const std::string on = table.choice("on", {"needle_node", "gel_node", "gel_region"});
-  load.target = on == "needle_node" ? LoadTarget::needle_node
-                : on == "gel_node"  ? LoadTarget::gel_node
-                                    : LoadTarget::gel_region;
+  load.target = table.choice<LoadTarget>("on", {{"needle_node", LoadTarget::needle_node},
+                                                {"gel_node", LoadTarget::gel_node},
+                                                {"gel_region", LoadTarget::gel_region}});
   if (load.target == LoadTarget::gel_region) {
     const Eigen::Vector3d min_m = table.vector3("min_m");
     const Eigen::Vector3d max_m = table.vector3("max_m");
@@ -276,10 +275,8 @@ LoadConfig read_load(TableReader table) {
 
 EquilibriumConfig read_equilibrium(TableReader table) {
   EquilibriumConfig equilibrium;
-  const std::string bodies = table.choice("bodies", {"needle", "gel", "both"});
-  equilibrium.bodies = bodies == "needle" ? Bodies::needle
-                       : bodies == "gel"  ? Bodies::gel
-                                          : Bodies::both;
+  equilibrium.bodies = table.choice<Bodies>(
+      "bodies", {{"needle", Bodies::needle}, {"gel", Bodies::gel}, {"both", Bodies::both}});
   equilibrium.load_steps = table.integer("load_steps", Range::closed(1, 10000));
   equilibrium.max_iterations = table.integer("max_iterations", Range::closed(1, 1000));
   equilibrium.residual_tolerance_N = table.number("residual_tolerance_N", Range::greater_than(0.0));

@@ -147,8 +147,8 @@ std::string TableReader::text(std::string_view key) {
   return node.value_exact<std::string>().value_or(std::string());
 }
 
-std::string TableReader::choice(std::string_view key,
-                                std::initializer_list<std::string_view> allowed) {
+std::string TableReader::choice_among(std::string_view key,
+                                      const std::vector<std::string_view>& allowed) {
   const toml::node& node = require(key);
   const std::optional<std::string> value = node.value_exact<std::string>();
   std::vector<std::string> names(allowed.begin(), allowed.end());

@@ -27,7 +27,22 @@ class TableReader {
   int integer(std::string_view key, const Range& range);
   bool boolean(std::string_view key);
   std::string text(std::string_view key);
-  std::string choice(std::string_view key, std::initializer_list<std::string_view> allowed);
+  /// A string naming one of the enum values of `names`.
+  template <class Enum>
+  Enum choice(std::string_view key,
+              std::initializer_list<std::pair<std::string_view, Enum>> names) {
+    std::vector<std::string_view> allowed;
+    for (const auto& name : names) {
+      allowed.push_back(name.first);
+    }
+    const std::string value = choice_among(key, allowed);
+    for (const auto& name : names) {
+      if (name.first == value) {
+        return name.second;
+      }
+    }
+    return names.begin()->second;  // unreachable: choice_among accepted value
+  }
   /// An array of exactly count numbers (count 0: any length), each within range.
   std::vector<double> numbers(std::string_view key, std::size_t count, const Range& range);
   Eigen::Vector3d vector3(std::string_view key, const Range& range = Range::any());
@@ -52,6 +67,7 @@ class TableReader {
   [[nodiscard]] std::string location() const;
 
  private:
+  std::string choice_among(std::string_view key, const std::vector<std::string_view>& allowed);
   const toml::node& require(std::string_view key);
 
   const toml::table* table_;

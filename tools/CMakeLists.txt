@@ -1,14 +1,9 @@
 # Code shared by the command-line programs: scenario options, logging, JSON output of poses.
-add_library(needlesteer_cli
-  cli/scenario_options.cpp
-  cli/logging.cpp
-  cli/json_pose.cpp
-  cli/run_cli.cpp
-  cli/vtk_writer.cpp)
-target_include_directories(needlesteer_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(needlesteer_cli PUBLIC needlesteer_config needlesteer_sim CLI11::CLI11 spdlog::spdlog
-                                             nlohmann_json::nlohmann_json)
-needlesteer_target_defaults(needlesteer_cli)
+needlesteer_library(needlesteer_cli
+  SOURCES cli/scenario_options.cpp cli/logging.cpp cli/json_pose.cpp cli/run_cli.cpp
+          cli/vtk_writer.cpp
+  PUBLIC needlesteer_config needlesteer_sim CLI11::CLI11 spdlog::spdlog
+         nlohmann_json::nlohmann_json)
 
 add_executable(needlesteer
   needlesteer/main.cpp

@@ -1,4 +1,3 @@
-add_library(needlesteer_gel corotational_tet.cpp gel_model.cpp gel_statics.cpp)
-target_include_directories(needlesteer_gel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(needlesteer_gel PUBLIC needlesteer_mesh needlesteer_solve Eigen3::Eigen)
-needlesteer_target_defaults(needlesteer_gel)
+needlesteer_library(needlesteer_gel
+  SOURCES corotational_tet.cpp gel_model.cpp gel_statics.cpp
+  PUBLIC needlesteer_mesh needlesteer_solve Eigen3::Eigen)

@@ -27,7 +27,7 @@ GelModel make_gel_model(TetMesh mesh, double young_modulus_Pa, double poisson_ra
   for (const Tet& t : mesh.tets) {
     model.rest.push_back(make_rest_shape(element_positions(mesh.rest_positions_G_m, t)));
   }
-  model.free_index.assign(static_cast<std::size_t>(3 * mesh.node_count()), 0);
+  model.free_index.assign(3 * static_cast<std::size_t>(mesh.node_count()), 0);
   int fixed_count = 0;
   for (NodeIndex n = 0; n < mesh.node_count(); ++n) {
     for (const DirichletBox& region : fixed) {

@@ -80,7 +80,7 @@ TetMesh make_box_mesh(const Eigen::Vector3d& size_m, const GridResolution& resol
   // takes the three unit steps.
   constexpr std::array<std::array<int, 3>, 6> kStepOrders{
       {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
-  mesh.tets.reserve(static_cast<std::size_t>(6 * (n[0] - 1) * (n[1] - 1) * (n[2] - 1)));
+  mesh.tets.reserve(6 * static_cast<std::size_t>((n[0] - 1) * (n[1] - 1) * (n[2] - 1)));
   for (int k = 0; k + 1 < n[2]; ++k) {
     for (int j = 0; j + 1 < n[1]; ++j) {
       for (int i = 0; i + 1 < n[0]; ++i) {

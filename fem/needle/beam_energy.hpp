@@ -40,8 +40,12 @@ Vec3<T> log_rotation(const Mat3<T>& R) {
     v << (R(2, 1) - R(1, 2)) / s, (R(0, 2) - R(2, 0)) / s, (R(1, 0) - R(0, 1)) / s;
   } else {
     int i = 0;
-    if (R(1, 1) > R(0, 0)) i = 1;
-    if (R(2, 2) > R(i, i)) i = 2;
+    if (R(1, 1) > R(0, 0)) {
+      i = 1;
+    }
+    if (R(2, 2) > R(i, i)) {
+      i = 2;
+    }
     const int j = (i + 1) % 3;
     const int k = (i + 2) % 3;
     const T s = sqrt(T(1.0) + R(i, i) - R(j, j) - R(k, k)) * 2.0;

@@ -13,9 +13,11 @@ BlockTridiagonal::BlockTridiagonal(int block_count)
 }
 
 void BlockTridiagonal::set_zero() {
-  for (auto& b : diagonal_) b.setZero();
-  for (auto& b : lower_) b.setZero();
-  for (auto& b : upper_) b.setZero();
+  for (std::vector<Block>* blocks : {&diagonal_, &lower_, &upper_}) {
+    for (Block& block : *blocks) {
+      block.setZero();
+    }
+  }
 }
 
 bool BlockTridiagonal::factorize() {

@@ -60,7 +60,7 @@ void beam_element_tangent(const BeamSection& section, const BeamElementRest& res
       d(i).derivatives()(j).derivatives().setZero();
     }
   }
-  const Second energy = energy_of<Second>(section, rest, n1, n2, d);
+  const auto energy = energy_of<Second>(section, rest, n1, n2, d);
   g = energy.value().derivatives();
   for (int i = 0; i < 12; ++i) {
     K.row(i) = energy.derivatives()(i).derivatives().transpose();

@@ -26,4 +26,11 @@ config::Scenario ScenarioOptions::load() const {
   return scenario;
 }
 
+CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
+                               const std::string& description, ScenarioOptions& options) {
+  CLI::App* command = app.add_subcommand(name, description);
+  options.add_to(*command);
+  return command;
+}
+
 }  // namespace needlesteer::cli

@@ -21,4 +21,8 @@ struct ScenarioOptions {
   [[nodiscard]] config::Scenario load() const;
 };
 
+/// A subcommand of app that takes the scenario options (SCENARIO, --set).
+CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
+                               const std::string& description, ScenarioOptions& options);
+
 }  // namespace needlesteer::cli

@@ -156,11 +156,11 @@ void run(const EquilibriumOptions& options) {
 
 cli::Command add_equilibrium_command(CLI::App& app) {
   auto options = std::make_shared<EquilibriumOptions>();
-  CLI::App* command =
-      app.add_subcommand("equilibrium",
-                         "Static equilibrium of the needle (clamped at the start pose) and the gel "
-                         "under the scenario's [load]; writes DIR/summary.json");
-  options->scenario.add_to(*command);
+  CLI::App* command = cli::add_scenario_command(
+      app, "equilibrium",
+      "Static equilibrium of the needle (clamped at the start pose) and the gel under the "
+      "scenario's [load]; writes DIR/summary.json",
+      options->scenario);
   command->add_option("--out", options->out_dir, "Output folder (default: run.output_dir)");
   command->add_flag("--vtk", options->vtk, "Also write needle.vtu and gel.vtu (ParaView)");
   return {command, [options] { run(*options); }};

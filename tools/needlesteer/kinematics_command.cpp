@@ -58,11 +58,11 @@ void run(const KinematicsOptions& options) {
 
 cli::Command add_kinematics_command(CLI::App& app) {
   auto options = std::make_shared<KinematicsOptions>();
-  CLI::App* command = app.add_subcommand(
-      "kinematics",
+  CLI::App* command = cli::add_scenario_command(
+      app, "kinematics",
       "Print the flange, needle base and needle tip poses (JSON, robot base frame) "
-      "for given joint positions");
-  options->scenario.add_to(*command);
+      "for given joint positions",
+      options->scenario);
   auto* deg = command->add_option("--q-deg", options->q_deg, "Joint positions J1..J6 in degrees")
                   ->delimiter(',')
                   ->expected(6);

@@ -80,11 +80,11 @@ void run(const StartPoseOptions& options) {
 
 cli::Command add_start_pose_command(CLI::App& app) {
   auto options = std::make_shared<StartPoseOptions>();
-  CLI::App* command = app.add_subcommand(
-      "start-pose",
+  CLI::App* command = cli::add_scenario_command(
+      app, "start-pose",
       "Validate the scenario and place the robot at its start pose: needle tip in "
-      "front of the gel entry point, along the path");
-  options->scenario.add_to(*command);
+      "front of the gel entry point, along the path",
+      options->scenario);
   command->add_flag("--json", options->json, "Print JSON instead of text");
   return {command, [options] { run(*options); }};
 }
