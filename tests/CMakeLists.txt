@@ -42,3 +42,7 @@ needlesteer_test(gel_tests
 needlesteer_test(needle_tests
   SOURCES needle_test.cpp
   LIBS needlesteer_needle)
+
+needlesteer_test(constraint_tests
+  SOURCES nlcp_test.cpp allocation_counter.cpp
+  LIBS needlesteer_constraint)

@@ -1,0 +1,60 @@
+#pragma once
+// Constraint solve of the paper's step 4 (eq. 11): find the multipliers lambda (N) such that the
+// violations after the corrective motion,
+//     delta = delta_free + W lambda      (m; W = H K^-1 H^T, eq. 10),
+// satisfy each constraint block's law:
+//   bilateral  delta = 0, lambda free                         (chi, lateral rows of psi)
+//   contact    rows (n, t1, t2): Signorini on n (delta_n >= 0, lambda_n >= 0,
+//              delta_n lambda_n = 0) and Coulomb friction on t: |lambda_t| <= mu lambda_n,
+//              delta_t = 0 when sticking, delta_t = -s lambda_t (s >= 0) when sliding   (phi)
+//   bounded    one row, lower <= lambda <= upper, delta = 0 inside, delta >= 0 at lower,
+//              delta <= 0 at upper                            (axial stick/slip row of psi)
+// by projected block Gauss-Seidel: each block is solved exactly with the others fixed, the
+// friction part with the full 2x2 tangential block of W on the true Coulomb disc.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace needlesteer::fem {
+
+enum class BlockKind { bilateral, contact, bounded };
+
+struct ConstraintBlock {
+  BlockKind kind = BlockKind::bilateral;
+  int first_row = 0;
+  int rows = 1;           ///< bilateral: 1..6; contact: 3; bounded: 1
+  double friction = 0.0;  ///< contact: mu
+  double lower = 0.0;     ///< bounded: lambda range (N)
+  double upper = 0.0;
+};
+
+struct NlcpOptions {
+  int max_iterations = 500;
+  double tolerance_m = 1e-9;  ///< largest remaining violation of any block's law (m)
+  /// Added to the diagonal of each block of W, relative to its largest diagonal entry: keeps
+  /// redundant rows (a rank-deficient block) solvable.
+  double relative_regularization = 1e-10;
+};
+
+struct NlcpResult {
+  int iterations = 0;
+  double violation_m = 0.0;  ///< the largest violation of any block's law at the end
+  bool converged = false;
+};
+
+/// lambda holds the warm start on entry (zeros for a cold start) and the solution on exit;
+/// delta, on exit, holds delta_free + W lambda. Allocation-free when lambda and delta already have
+/// the right size (blocks of at most 6 rows), so the control thread may call it.
+NlcpResult solve_nlcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& delta_free,
+                      const std::vector<ConstraintBlock>& blocks, const NlcpOptions& options,
+                      Eigen::VectorXd& lambda, Eigen::VectorXd& delta);
+
+/// The violation (m) of one block's law at (lambda, delta); 0 when the law holds exactly.
+double block_violation(const ConstraintBlock& block, const Eigen::VectorXd& lambda,
+                       const Eigen::VectorXd& delta);
+
+/// Exact minimiser of 1/2 x^T A x + c^T x over the disc |x| <= radius (A symmetric positive
+/// definite 2x2): the local friction problem. On the boundary, x = -(A + nu I)^-1 c with nu >= 0.
+Eigen::Vector2d minimize_on_disc(const Eigen::Matrix2d& A, const Eigen::Vector2d& c, double radius);
+
+}  // namespace needlesteer::fem
