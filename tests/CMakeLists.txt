@@ -44,5 +44,5 @@ needlesteer_test(needle_tests
   LIBS needlesteer_needle)
 
 needlesteer_test(constraint_tests
-  SOURCES nlcp_test.cpp allocation_counter.cpp
-  LIBS needlesteer_constraint)
+  SOURCES nlcp_test.cpp compliance_test.cpp allocation_counter.cpp
+  LIBS needlesteer_constraint needlesteer_gel)
