@@ -55,7 +55,9 @@ TEST_CASE("Gel compliance of anchor-like rows matches a dense inverse",
   for (int k = 0; k < H.outerSize(); ++k) {
     for (ConstraintJacobian::InnerIterator it(H, k); it; ++it) {
       const int free = model.free_index[static_cast<std::size_t>(it.col())];
-      if (free >= 0) H_free(it.row(), free) += it.value();
+      if (free >= 0) {
+        H_free(it.row(), free) += it.value();
+      }
     }
   }
   const Eigen::MatrixXd W_ref = H_free * K_dense.llt().solve(H_free.transpose());

@@ -39,10 +39,16 @@ Eigen::VectorXd enumerate_active_sets(const Eigen::MatrixXd& W, const Eigen::Vec
     bool valid = true;
     for (int i = 0; i < m; ++i) {
       const bool on = (mask >> i) & 1;
-      if (!unilateral[static_cast<std::size_t>(i)] && !on) valid = false;
-      if (on) active.push_back(i);
+      if (!unilateral[static_cast<std::size_t>(i)] && !on) {
+        valid = false;
+      }
+      if (on) {
+        active.push_back(i);
+      }
     }
-    if (!valid) continue;
+    if (!valid) {
+      continue;
+    }
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
     if (!active.empty()) {
       const auto n = static_cast<int>(active.size());
@@ -55,7 +61,9 @@ Eigen::VectorXd enumerate_active_sets(const Eigen::MatrixXd& W, const Eigen::Vec
         }
       }
       const Eigen::VectorXd la = -Waa.ldlt().solve(ba);
-      for (int i = 0; i < n; ++i) lambda[active[static_cast<std::size_t>(i)]] = la[i];
+      for (int i = 0; i < n; ++i) {
+        lambda[active[static_cast<std::size_t>(i)]] = la[i];
+      }
     }
     const Eigen::VectorXd delta = b + W * lambda;
     bool feasible = true;
@@ -64,7 +72,9 @@ Eigen::VectorXd enumerate_active_sets(const Eigen::MatrixXd& W, const Eigen::Vec
         feasible = false;
       }
     }
-    if (feasible) return lambda;
+    if (feasible) {
+      return lambda;
+    }
   }
   FAIL("no feasible active set");
   return {};
@@ -233,7 +243,9 @@ TEST_CASE("The disc minimiser agrees with a fine search of the boundary", "[nlcp
       best = std::min(best, f(radius * Eigen::Vector2d(std::cos(t), std::sin(t))));
     }
     const Eigen::Vector2d inside = -A.ldlt().solve(c);
-    if (inside.norm() <= radius) best = std::min(best, f(inside));
+    if (inside.norm() <= radius) {
+      best = std::min(best, f(inside));
+    }
     CHECK(x.norm() <= radius * (1 + 1e-12));
     CHECK(f(x) <= best + 1e-9);
   }

@@ -21,9 +21,15 @@ SymmetricLower laplacian(int n, double shift) {
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
         entries.emplace_back(id(i, j, k), id(i, j, k), 6.0 + shift);
-        if (i > 0) entries.emplace_back(id(i, j, k), id(i - 1, j, k), -1.0);
-        if (j > 0) entries.emplace_back(id(i, j, k), id(i, j - 1, k), -1.0);
-        if (k > 0) entries.emplace_back(id(i, j, k), id(i, j, k - 1), -1.0);
+        if (i > 0) {
+          entries.emplace_back(id(i, j, k), id(i - 1, j, k), -1.0);
+        }
+        if (j > 0) {
+          entries.emplace_back(id(i, j, k), id(i, j - 1, k), -1.0);
+        }
+        if (k > 0) {
+          entries.emplace_back(id(i, j, k), id(i, j, k - 1), -1.0);
+        }
       }
     }
   }
@@ -96,12 +102,14 @@ TEST_CASE("CHOLMOD reports an indefinite matrix with the failing column", "[solv
 
 TEST_CASE("Preconditioned CG converges; an older factorisation preconditions well", "[solve]") {
   const SymmetricLower A0 = laplacian(10, 0.05);
-  SymmetricLower A1 = A0;
-  for (int k = 0; k < A1.outerSize(); ++k) {
-    for (SymmetricLower::InnerIterator it(A1, k); it; ++it) {
-      it.valueRef() *= it.row() == it.col() ? 1.0 + 0.02 * std::sin(k) : 1.0;  // a 2 % change
-    }
+  // A1: the diagonal changed by up to 2 %.
+  std::vector<Eigen::Triplet<double, int>> change;
+  for (int k = 0; k < A0.rows(); ++k) {
+    change.emplace_back(k, k, 0.02 * std::sin(k) * A0.coeff(k, k));
   }
+  SymmetricLower D(A0.rows(), A0.cols());
+  D.setFromTriplets(change.begin(), change.end());
+  const SymmetricLower A1 = A0 + D;
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(A1.rows());
   Eigen::VectorXd reference;
   SparseCholesky exact;

@@ -4,6 +4,12 @@ namespace needlesteer::fem {
 
 namespace {
 
+// Where dof `column` of H sits among the solved dofs (-1: not solved, it does not move).
+int solved_dof(const std::vector<int>* solved_index, Eigen::Index column) {
+  return solved_index != nullptr ? (*solved_index)[static_cast<std::size_t>(column)]
+                                 : static_cast<int>(column);
+}
+
 // W(i, j) = sum over the nonzeros (i, k) of H of H(i, k) X(k, j), with X given over solved dofs
 // through solved_index (identity when null).
 void form_W(const ConstraintJacobian& H, const Eigen::MatrixXd& X,
@@ -12,8 +18,7 @@ void form_W(const ConstraintJacobian& H, const Eigen::MatrixXd& X,
   W.setZero(m, m);
   for (Eigen::Index i = 0; i < m; ++i) {
     for (ConstraintJacobian::InnerIterator it(H, i); it; ++it) {
-      const int k = solved_index ? (*solved_index)[static_cast<std::size_t>(it.col())]
-                                 : static_cast<int>(it.col());
+      const int k = solved_dof(solved_index, it.col());
       if (k >= 0) {
         W.row(i) += it.value() * X.row(k);
       }
@@ -28,8 +33,7 @@ void scatter_rhs(const ConstraintJacobian& H, const std::vector<int>* solved_ind
   rhs.setZero(solved_dofs, H.rows());
   for (Eigen::Index i = 0; i < H.rows(); ++i) {
     for (ConstraintJacobian::InnerIterator it(H, i); it; ++it) {
-      const int k = solved_index ? (*solved_index)[static_cast<std::size_t>(it.col())]
-                                 : static_cast<int>(it.col());
+      const int k = solved_dof(solved_index, it.col());
       if (k >= 0) {
         rhs(k, i) += it.value();
       }

@@ -24,7 +24,7 @@ void apply(const Eigen::MatrixXd& W, const ConstraintBlock& block, const Change&
 
 Eigen::Vector2d minimize_on_disc(const Eigen::Matrix2d& A, const Eigen::Vector2d& c,
                                  double radius) {
-  const Eigen::Vector2d free = -A.ldlt().solve(c);
+  Eigen::Vector2d free = -A.ldlt().solve(c);
   if (free.norm() <= radius) {
     return free;
   }
@@ -124,8 +124,12 @@ double block_violation(const ConstraintBlock& block, const Eigen::VectorXd& lamb
     case BlockKind::bounded: {
       const double l = lambda[r];
       const double d = delta[r];
-      if (l <= block.lower) return std::max(0.0, -d);
-      if (l >= block.upper) return std::max(0.0, d);
+      if (l <= block.lower) {
+        return std::max(0.0, -d);
+      }
+      if (l >= block.upper) {
+        return std::max(0.0, d);
+      }
       return std::abs(d);
     }
     case BlockKind::contact: {
