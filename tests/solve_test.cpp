@@ -104,6 +104,7 @@ TEST_CASE("Preconditioned CG converges; an older factorisation preconditions wel
   const SymmetricLower A0 = laplacian(10, 0.05);
   // A1: the diagonal changed by up to 2 %.
   std::vector<Eigen::Triplet<double, int>> change;
+  change.reserve(static_cast<std::size_t>(A0.rows()));
   for (int k = 0; k < A0.rows(); ++k) {
     change.emplace_back(k, k, 0.02 * std::sin(k) * A0.coeff(k, k));
   }

@@ -10,9 +10,14 @@ namespace {
 constexpr int kVtkTetra = 10;
 constexpr int kVtkLine = 3;
 
+// Opens <DataArray type="..." Name="..." [NumberOfComponents="3"] format="ascii">.
+void open_array(std::ofstream& out, const char* type, const char* name, bool vector) {
+  out << R"(<DataArray type=")" << type << R"(" Name=")" << name << '"'
+      << (vector ? R"( NumberOfComponents="3")" : "") << R"( format="ascii">)" << '\n';
+}
+
 void write_points(std::ofstream& out, const Eigen::Matrix3Xd& x, const char* name) {
-  out << "<DataArray type=\"Float64\" Name=\"" << name
-      << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  open_array(out, "Float64", name, true);
   out.precision(17);
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     out << x(0, i) << ' ' << x(1, i) << ' ' << x(2, i) << '\n';
@@ -20,7 +25,7 @@ void write_points(std::ofstream& out, const Eigen::Matrix3Xd& x, const char* nam
   out << "</DataArray>\n";
 }
 
-// cells: node lists of equal length, all of one VTK type.
+// cells: node lists, all of one VTK cell type.
 void write_vtu(const std::filesystem::path& file, const Eigen::Matrix3Xd& x,
                const Eigen::Matrix3Xd& displacement, const std::vector<std::vector<int>>& cells,
                int vtk_type) {
@@ -28,27 +33,33 @@ void write_vtu(const std::filesystem::path& file, const Eigen::Matrix3Xd& x,
   if (!out) {
     throw std::runtime_error(file.string() + ": cannot write");
   }
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << x.cols() << "\" NumberOfCells=\""
-      << cells.size() << "\">\n<Points>\n";
+  out << R"(<?xml version="1.0"?>)" << '\n'
+      << R"(<VTKFile type="UnstructuredGrid" version="0.1">)" << '\n'
+      << "<UnstructuredGrid>\n"
+      << R"(<Piece NumberOfPoints=")" << x.cols() << R"(" NumberOfCells=")" << cells.size()
+      << R"(">)" << '\n'
+      << "<Points>\n";
   write_points(out, x, "Points");
-  out << "</Points>\n<PointData Vectors=\"displacement\">\n";
+  out << "</Points>\n"
+      << R"(<PointData Vectors="displacement">)" << '\n';
   write_points(out, displacement, "displacement");
-  out << "</PointData>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" "
-         "format=\"ascii\">\n";
+  out << "</PointData>\n<Cells>\n";
+  open_array(out, "Int32", "connectivity", false);
   for (const auto& cell : cells) {
     for (const int n : cell) {
       out << n << ' ';
     }
     out << '\n';
   }
-  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+  out << "</DataArray>\n";
+  open_array(out, "Int32", "offsets", false);
   std::size_t offset = 0;
   for (const auto& cell : cells) {
     offset += cell.size();
     out << offset << '\n';
   }
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  out << "</DataArray>\n";
+  open_array(out, "UInt8", "types", false);
   for (std::size_t c = 0; c < cells.size(); ++c) {
     out << vtk_type << '\n';
   }
