@@ -38,7 +38,7 @@ Eigen::VectorXd enumerate_active_sets(const Eigen::MatrixXd& W, const Eigen::Vec
     std::vector<int> active;
     bool valid = true;
     for (int i = 0; i < m; ++i) {
-      const bool on = (mask >> i) & 1;
+      const bool on = ((mask >> i) & 1) != 0;
       if (!unilateral[static_cast<std::size_t>(i)] && !on) {
         valid = false;
       }
@@ -143,11 +143,12 @@ TEST_CASE("Coupled frictional problems satisfy Signorini and Coulomb", "[nlcp]")
   std::uniform_real_distribution<double> friction(0.0, 1.0);
   for (int sample = 0; sample < 100; ++sample) {
     const int contacts = 1 + sample % 3;
-    const int bilateral = sample % 2;  // plus an optional 2-row bilateral block
-    const int m = 3 * contacts + 2 * bilateral;
+    const bool bilateral = sample % 2 == 1;  // plus an optional 2-row bilateral block
+    const int m = 3 * contacts + (bilateral ? 2 : 0);
     const Eigen::MatrixXd W = random_compliance(m, rng);
     const Eigen::VectorXd b = random_violation(m, rng);
     std::vector<ConstraintBlock> blocks;
+    blocks.reserve(static_cast<std::size_t>(contacts) + 1);
     for (int c = 0; c < contacts; ++c) {
       blocks.push_back({BlockKind::contact, 3 * c, 3, friction(rng), 0.0, 0.0});
     }
