@@ -112,13 +112,13 @@ TEST_CASE("needlesteer start-pose places the tip in front of the entry point", "
 }
 
 TEST_CASE("needlesteer equilibrium reproduces the elastica at alpha = 2", "[cli][equilibrium]") {
-  const needlesteer::testing::ScenarioFile dir("", "unused");
+  const needlesteer::testing::TemporaryFolder dir;
   const auto result = run_program(kTool + " equilibrium " + std::string(NEEDLESTEER_SOURCE_DIR) +
                                   "/config/scenarios/cantilever.toml --set load.alpha=2 --out " +
-                                  dir.dir().string());
+                                  dir.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  std::ifstream in(dir.dir() / "summary.json");
+  std::ifstream in(dir.path() / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   // validation.md section 1: w/L 0.49346, u/L 0.16064; the issue's tolerance 0.5 %.
   CHECK(summary["needle"]["tip_deflection_over_L"].get<double>() == Approx(0.49346).epsilon(0.005));
@@ -129,8 +129,8 @@ TEST_CASE("needlesteer equilibrium reproduces the elastica at alpha = 2", "[cli]
 
 TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK",
           "[cli][equilibrium]") {
-  const needlesteer::testing::ScenarioFile dir("", "unused");
-  const std::string msh = (dir.dir() / "gel.msh").string();
+  const needlesteer::testing::TemporaryFolder dir;
+  const std::string msh = (dir.path() / "gel.msh").string();
   const auto gmsh = run_program("gmsh " + std::string(NEEDLESTEER_SOURCE_DIR) +
                                 "/tests/data/gel_box.geo -3 -format msh41 -v 0 -o " + msh);
   REQUIRE(gmsh.status == 0);
@@ -140,10 +140,10 @@ TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK",
       "--set 'trajectory.points_m=[[0.02, 0.015, 0.02], [0.02, 0.015, 0.005]]' --set "
       "obstacles=[] " +
       "--set 'load.points=[{on=\"gel_region\", min_m=[-1, -1, 0.0199], max_m=[1, 1, 1], " +
-      "force_N=[0, 0, -1]}]' --vtk --out " + dir.dir().string());
+      "force_N=[0, 0, -1]}]' --vtk --out " + dir.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  std::ifstream in(dir.dir() / "summary.json");
+  std::ifstream in(dir.path() / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   CHECK(summary["gel"]["converged"] == true);
   // Order of magnitude of a column: F h / (E A) = 1 * 0.02 / (20e3 * 1.2e-3) = 0.83 mm. The
@@ -152,13 +152,15 @@ TEST_CASE("needlesteer equilibrium loads a gel meshed by gmsh and writes VTK",
   const double max_u = summary["gel"]["max_displacement_m"].get<double>();
   CHECK(max_u > 0.5e-3);
   CHECK(max_u < 3e-3);
-  CHECK(std::filesystem::file_size(dir.dir() / "gel.vtu") > 1000);
+  CHECK(std::filesystem::file_size(dir.path() / "gel.vtu") > 1000);
 }
 
 TEST_CASE("needlesteer equilibrium names a bad load with exit status 2", "[cli][equilibrium]") {
+  const needlesteer::testing::TemporaryFolder dir;
   const auto result = run_program(kTool +
                                   " equilibrium --set 'load.points=[{on=\"gel_node\", node=99999, "
-                                  "force_N=[0,0,1]}]' --set equilibrium.bodies=gel --out /tmp");
+                                  "force_N=[0,0,1]}]' --set equilibrium.bodies=gel --out " +
+                                  dir.path().string());
   CHECK(result.status == 2);
   CHECK_THAT(result.err, Contains("load.points[0].node = 99999: out of range"));
 }

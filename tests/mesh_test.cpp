@@ -147,10 +147,10 @@ TEST_CASE("Closest boundary triangle agrees with brute force", "[mesh][query]") 
 }
 
 TEST_CASE("Gmsh reader reads a mesh made by gmsh (format 4.1 and 2.2)", "[mesh][gmsh]") {
-  const needlesteer::testing::ScenarioFile dir("", "unused");
+  const needlesteer::testing::TemporaryFolder dir;
   const std::string geo = std::string(NEEDLESTEER_SOURCE_DIR) + "/tests/data/gel_box.geo";
   for (const std::string format : {"msh41", "msh22"}) {
-    const std::string msh = (dir.dir() / ("gel_box_" + format + ".msh")).string();
+    const std::string msh = (dir.path() / ("gel_box_" + format + ".msh")).string();
     const auto gmsh = needlesteer::testing::run_program("gmsh " + geo + " -3 -format " + format +
                                                         " -o " + msh + " -v 0");
     INFO(gmsh.err);

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file written into a fresh temporary folder for one test, removed afterwards.
+// Temporary folders and scenario files for tests, removed afterwards.
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -8,30 +8,42 @@
 
 namespace needlesteer::testing {
 
-class ScenarioFile {
+/// A fresh folder under the system's temporary directory, removed with its contents.
+class TemporaryFolder {
  public:
-  explicit ScenarioFile(std::string_view text, std::string_view name = "scenario.toml") {
+  TemporaryFolder() {
     std::random_device entropy;
-    dir_ = std::filesystem::temp_directory_path() /
-           ("needlesteer-test-" + std::to_string(entropy()) + std::to_string(entropy()));
-    std::filesystem::create_directories(dir_);
-    path_ = dir_ / name;
-    std::ofstream(path_) << text;
+    path_ = std::filesystem::temp_directory_path() /
+            ("needlesteer-test-" + std::to_string(entropy()) + std::to_string(entropy()));
+    std::filesystem::create_directories(path_);
   }
-  ~ScenarioFile() {
+  ~TemporaryFolder() {
     std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
+    std::filesystem::remove_all(path_, ignored);
   }
-  ScenarioFile(const ScenarioFile&) = delete;
-  ScenarioFile& operator=(const ScenarioFile&) = delete;
-  ScenarioFile(ScenarioFile&&) = delete;
-  ScenarioFile& operator=(ScenarioFile&&) = delete;
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  TemporaryFolder(TemporaryFolder&&) = delete;
+  TemporaryFolder& operator=(TemporaryFolder&&) = delete;
 
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
 
  private:
-  std::filesystem::path dir_;
+  std::filesystem::path path_;
+};
+
+/// A scenario file with the given text in its own temporary folder.
+class ScenarioFile {
+ public:
+  explicit ScenarioFile(std::string_view text, std::string_view name = "scenario.toml")
+      : path_(folder_.path() / name) {
+    std::ofstream(path_) << text;
+  }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] const std::filesystem::path& dir() const { return folder_.path(); }
+
+ private:
+  TemporaryFolder folder_;
   std::filesystem::path path_;
 };
 
