@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "\nNeedle, medians (us)\n\n| elements | internal forces | tangent + forces | "
-      "block LU factorise + solve |\n|---|---|---|---|\n");
+      "copy + block LU factorise + solve |\n|---|---|---|---|\n");
   for (const int elements : {24, 48}) {
     needle_row(elements);
   }
