@@ -1,8 +1,16 @@
 #include "fem/gel/gel_statics.hpp"
 
+#include <cstdio>
+
 namespace needlesteer::fem {
 
 namespace {
+
+std::string newtons(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g N", value);
+  return text;
+}
 
 // Residual f_ext - f_int restricted to the free dofs.
 void free_residual(const GelModel& model, const Eigen::VectorXd& f_ext,
@@ -51,7 +59,7 @@ StaticResult solve_gel_static(const GelModel& model, const Eigen::Matrix3Xd& x_s
       if (it == options.max_iterations) {
         result.failure = "load step " + std::to_string(step) + ": no convergence in " +
                          std::to_string(options.max_iterations) + " Newton iterations (residual " +
-                         std::to_string(r.norm()) + " N)";
+                         newtons(r.norm()) + ")";
         return result;
       }
       FactorStatus status = cholesky.factorize(K);
