@@ -1,6 +1,7 @@
 // `needlesteer start-pose`: loads and validates the scenario, places the robot by inverse
 // kinematics with the needle tip a standoff in front of the gel entry point, aligned with the
 // path's first tangent, and prints joints and poses.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -40,8 +41,12 @@ nlohmann::json start_pose_json(const config::Scenario& scenario, const config::S
   };
 }
 
+// Rounding noise (1e-17) would print as "-0.000".
+double tidy(double x) { return std::abs(x) < 1e-9 ? 0.0 : x; }
+
 std::string vec(const Eigen::Vector3d& v, double scale) {
-  return fmt::format("[{:9.3f} {:9.3f} {:9.3f}]", v.x() * scale, v.y() * scale, v.z() * scale);
+  return fmt::format("[{:9.3f} {:9.3f} {:9.3f}]", tidy(v.x() * scale), tidy(v.y() * scale),
+                     tidy(v.z() * scale));
 }
 
 void print_text(const config::Scenario& scenario, const config::StartPose& start) {
@@ -52,7 +57,8 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
             << fmt::format("start         needle tip {:.1f} mm in front of the entry point\n",
                            scenario.run.start_standoff_m * 1e3)
             << fmt::format("joints (deg)  {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f}\n",
-                           q_deg[0], q_deg[1], q_deg[2], q_deg[3], q_deg[4], q_deg[5])
+                           tidy(q_deg[0]), tidy(q_deg[1]), tidy(q_deg[2]), tidy(q_deg[3]),
+                           tidy(q_deg[4]), tidy(q_deg[5]))
             << "poses in the robot base frame   position (mm)                      z axis\n";
   const auto pose_line = [](const char* name, const Eigen::Isometry3d& X) {
     return fmt::format("  {:<12}  {}   {}\n", name, vec(X.translation(), 1e3),
