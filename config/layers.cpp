@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <sstream>
 
 #include "config/config_error.hpp"
 
@@ -25,6 +27,17 @@ std::string trim(std::string_view text) {
 }
 
 }  // namespace
+
+std::string read_text_file(const std::filesystem::path& file, std::string_view what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw ConfigError(file.string() + ": cannot open " + std::string(what) + " (" +
+                      (std::filesystem::exists(file) ? "not readable" : "no such file") + ")");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 toml::table parse_layer(std::string_view text, const std::string& source_name) {
   try {

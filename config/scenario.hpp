@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "robot/inverse_kinematics.hpp"
 #include "robot/serial_chain.hpp"
 
 namespace needlesteer::config {
@@ -126,6 +127,18 @@ struct EquilibriumConfig {
   double residual_tolerance_N = 0.0;
 };
 
+/// The robot's start configuration (config/start_pose.hpp): the needle tip a standoff in front
+/// of the entry point, along the path's first tangent.
+struct StartPose {
+  Eigen::Vector3d p_WEntry = Eigen::Vector3d::Zero();  ///< entry point on the gel surface
+  Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< first tangent of the path
+  Eigen::Vector3d p_RTipTarget = Eigen::Vector3d::Zero();
+  robot::IkResult ik;
+  Eigen::Isometry3d X_RE = Eigen::Isometry3d::Identity();    ///< flange, as reached
+  Eigen::Isometry3d X_RB = Eigen::Isometry3d::Identity();    ///< needle base, as reached
+  Eigen::Isometry3d X_RTip = Eigen::Isometry3d::Identity();  ///< needle tip (straight needle)
+};
+
 struct Scenario {
   std::string source;  ///< the file it came from, or the built-in default
   GelConfig gel;
@@ -139,6 +152,7 @@ struct Scenario {
   RunConfig run;
   LoadConfig load;
   EquilibriumConfig equilibrium;
+  StartPose start;  ///< solved and checked reachable by the loader
 };
 
 }  // namespace needlesteer::config

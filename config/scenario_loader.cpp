@@ -16,17 +16,6 @@ namespace {
 constexpr const char* kDefaultSourceName =
     "built-in default scenario (config/scenarios/simple.toml)";
 
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw ConfigError(file.string() + ": cannot open scenario file (" +
-                      (std::filesystem::exists(file) ? "not readable" : "no such file") + ")");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Where the start pose is derived from, for the reachability message.
 std::string trajectory_location(const toml::table& document) {
   const toml::node* points = document.at_path("trajectory.points_m").node();
@@ -40,7 +29,7 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   toml::table document = parse_layer(default_scenario_text(), kDefaultSourceName);
   std::filesystem::path base_dir = std::filesystem::current_path();
   if (file) {
-    merge_layer(document, parse_layer(read_file(*file), file->string()));
+    merge_layer(document, parse_layer(read_text_file(*file, "scenario file"), file->string()));
     base_dir = std::filesystem::absolute(*file).parent_path();
   }
   for (const auto& argument : overrides) {
@@ -48,7 +37,7 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   }
   Scenario scenario = read_scenario(document, base_dir);
   scenario.source = file ? file->string() : std::string(kDefaultSourceName);
-  require_reachable_start(scenario, trajectory_location(document));
+  scenario.start = require_reachable_start(scenario, trajectory_location(document));
   return scenario;
 }
 

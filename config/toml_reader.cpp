@@ -47,13 +47,16 @@ std::string join(const std::vector<std::string>& items) {
                     ": " + std::string(problem));
 }
 
-double number_at(const toml::node& node, const std::string& key, const Range& range) {
+double number_at(const toml::node& node, const std::string& key, const Range& range,
+                 std::string_view why = {}) {
   const std::optional<double> value = node.value<double>();
   if (!node.is_number() || !value) {
     fail_at(node, key, "expected a number, " + range.describe());
   }
   if (!range.contains(*value)) {
-    fail_at(node, key, "out of range: allowed " + range.describe());
+    fail_at(node, key,
+            "out of range: allowed " + range.describe() +
+                (why.empty() ? std::string() : " (" + std::string(why) + ")"));
   }
   return *value;
 }
@@ -108,13 +111,7 @@ void TableReader::fail_element(std::string_view key, std::size_t index,
 }
 
 double TableReader::number(std::string_view key, const Range& range, std::string_view why) {
-  const toml::node& node = require(key);
-  const std::optional<double> value = node.value<double>();
-  if (node.is_number() && value && !range.contains(*value) && !why.empty()) {
-    fail_at(node, key_path(key),
-            "out of range: allowed " + range.describe() + " (" + std::string(why) + ")");
-  }
-  return number_at(node, key_path(key), range);
+  return number_at(require(key), key_path(key), range, why);
 }
 
 int TableReader::integer(std::string_view key, const Range& range) {

@@ -102,6 +102,7 @@ TEST_CASE("The default start pose puts the tip in front of the entry, along the 
   const Scenario scenario = load_scenario(std::nullopt);
   const auto start = needlesteer::config::plan_start_pose(scenario);
   REQUIRE(start.ik.converged);
+  CHECK(start.ik.q_rad == scenario.start.ik.q_rad);  // the loader kept the same solution
   // Entry: the top face (z = 0.10 in G) above the first point; G sits at (0.26, -0.03, 0) in W.
   CHECK((start.p_WEntry - Eigen::Vector3d(0.30, 0.0, 0.10)).norm() < 1e-12);
   const Eigen::Vector3d p_WTip = scenario.robot.X_WR * start.X_RTip.translation();

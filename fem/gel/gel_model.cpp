@@ -12,6 +12,25 @@ std::array<Eigen::Vector3d, 4> element_positions(const Eigen::Matrix3Xd& x, cons
   return {x.col(t[0]), x.col(t[1]), x.col(t[2]), x.col(t[3])};
 }
 
+// Element e's deformation gradient and rotation at x; its internal force added into f_int.
+struct ElementState {
+  Eigen::Matrix3d F;
+  Eigen::Matrix3d R;
+};
+
+ElementState add_element_force(const GelModel& model, const Eigen::Matrix3Xd& x, std::size_t e,
+                               Eigen::VectorXd& f_int) {
+  const Tet& t = model.mesh.tets[e];
+  ElementState state;
+  state.F = deformation_gradient(model.rest[e], element_positions(x, t));
+  state.R = polar_rotation(state.F);
+  const TetVector f = internal_force(model.rest[e], model.lame, state.R, state.F);
+  for (std::size_t a = 0; a < 4; ++a) {
+    f_int.segment<3>(3 * t[a]) += f.segment<3>(3 * static_cast<Eigen::Index>(a));
+  }
+  return state;
+}
+
 int element_dof(const Tet& t, int local) {
   return 3 * t[static_cast<std::size_t>(local / 3)] + local % 3;
 }
@@ -95,12 +114,7 @@ void GelAssembly::internal_forces(const GelModel& model, const Eigen::Matrix3Xd&
                                   Eigen::VectorXd& f_int) {
   f_int.setZero(model.dof_count());
   for (std::size_t e = 0; e < model.mesh.tets.size(); ++e) {
-    const Tet& t = model.mesh.tets[e];
-    const Eigen::Matrix3d F = deformation_gradient(model.rest[e], element_positions(x, t));
-    const TetVector f = internal_force(model.rest[e], model.lame, polar_rotation(F), F);
-    for (std::size_t a = 0; a < 4; ++a) {
-      f_int.segment<3>(3 * t[a]) += f.segment<3>(3 * static_cast<Eigen::Index>(a));
-    }
+    add_element_force(model, x, e, f_int);
   }
 }
 
@@ -110,16 +124,10 @@ void GelAssembly::assemble(const GelModel& model, const Eigen::Matrix3Xd& x, Tan
   std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
   double* values = K.valuePtr();
   for (std::size_t e = 0; e < model.mesh.tets.size(); ++e) {
-    const Tet& t = model.mesh.tets[e];
-    const Eigen::Matrix3d F = deformation_gradient(model.rest[e], element_positions(x, t));
-    const Eigen::Matrix3d R = polar_rotation(F);
-    const TetVector f = internal_force(model.rest[e], model.lame, R, F);
-    for (std::size_t a = 0; a < 4; ++a) {
-      f_int.segment<3>(3 * t[a]) += f.segment<3>(3 * static_cast<Eigen::Index>(a));
-    }
+    const ElementState state = add_element_force(model, x, e, f_int);
     const TetMatrix Ke = tangent == Tangent::consistent
-                             ? consistent_stiffness(model.rest[e], model.lame, R, F)
-                             : corotated_stiffness(model.rest[e], model.lame, R);
+                             ? consistent_stiffness(model.rest[e], model.lame, state.R, state.F)
+                             : corotated_stiffness(model.rest[e], model.lame, state.R);
     const int* scatter = scatter_.data() + e * 144;
     for (int i = 0; i < 12; ++i) {
       for (int j = 0; j < 12; ++j) {

@@ -77,11 +77,18 @@ struct RawMesh {
   std::vector<std::array<long, 4>> tets;            // Gmsh node tags
 };
 
-void read_nodes_41(Tokens& in, RawMesh& raw) {
+// The header of a 4.1 $Nodes or $Elements section: block count, then total count, min and max
+// tag (unused). Returns the block count.
+long read_block_count_41(Tokens& in) {
   const auto blocks = in.number<long>();
-  in.number<long>();  // total node count
-  in.number<long>();  // min tag
-  in.number<long>();  // max tag
+  for (int unused = 0; unused < 3; ++unused) {
+    in.number<long>();
+  }
+  return blocks;
+}
+
+void read_nodes_41(Tokens& in, RawMesh& raw) {
+  const long blocks = read_block_count_41(in);
   for (long b = 0; b < blocks; ++b) {
     in.number<int>();  // entity dimension
     in.number<int>();  // entity tag
@@ -126,10 +133,7 @@ void read_element_nodes(Tokens& in, int type, RawMesh& raw) {
 }
 
 void read_elements_41(Tokens& in, RawMesh& raw) {
-  const auto blocks = in.number<long>();
-  in.number<long>();  // total element count
-  in.number<long>();  // min tag
-  in.number<long>();  // max tag
+  const long blocks = read_block_count_41(in);
   for (long b = 0; b < blocks; ++b) {
     in.number<int>();  // entity dimension
     in.number<int>();  // entity tag

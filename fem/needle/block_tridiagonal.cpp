@@ -23,7 +23,6 @@ void BlockTridiagonal::set_zero() {
 bool BlockTridiagonal::factorize() {
   // Block LU (Thomas algorithm): S_0 = D_0, S_i = D_i - L_{i-1} S_{i-1}^-1 U_{i-1}. The lower
   // blocks are replaced by L_{i-1} S_{i-1}^-1, the multipliers of the forward sweep.
-  const double scale = diagonal_.empty() ? 1.0 : diagonal_[0].cwiseAbs().maxCoeff();
   for (int i = 0; i < block_count(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     Block S = diagonal_[k];
@@ -31,8 +30,8 @@ bool BlockTridiagonal::factorize() {
       S -= lower_[k - 1] * upper_[k - 1];
     }
     schur_[k].compute(S);
-    if (!std::isfinite(schur_[k].determinant()) ||
-        schur_[k].rcond() < 1e-14 * (S.cwiseAbs().maxCoeff() > 0 ? 1.0 : scale)) {
+    // rcond is relative (1 / condition number), so no scale enters the test.
+    if (!std::isfinite(schur_[k].determinant()) || schur_[k].rcond() < 1e-14) {
       return false;
     }
     if (i + 1 < block_count()) {

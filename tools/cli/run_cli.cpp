@@ -23,15 +23,12 @@ int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char*
       }
     }
     return kExitOk;
-  } catch (const config::ConfigError& error) {
-    std::cerr << app.get_name() << ": error: " << error.what() << '\n';
-    return kExitInvalidInput;
-  } catch (const fem::MeshError& error) {  // a bad mesh file is bad input too
-    std::cerr << app.get_name() << ": error: " << error.what() << '\n';
-    return kExitInvalidInput;
   } catch (const std::exception& error) {
     std::cerr << app.get_name() << ": error: " << error.what() << '\n';
-    return kExitFailure;
+    // Bad configuration and bad mesh files are the user's input; anything else is a failure.
+    const bool bad_input = dynamic_cast<const config::ConfigError*>(&error) != nullptr ||
+                           dynamic_cast<const fem::MeshError*>(&error) != nullptr;
+    return bad_input ? kExitInvalidInput : kExitFailure;
   }
 }
 

@@ -9,7 +9,8 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
-#include "config/start_pose.hpp"
+
+#include "config/layers.hpp"
 #include "fem/sim/equilibrium.hpp"
 #include "fem/sim/scenario_models.hpp"
 #include "tools/cli/json_pose.hpp"
@@ -26,16 +27,6 @@ struct EquilibriumOptions {
   std::string out_dir;
   bool vtk = false;
 };
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw config::ConfigError(file.string() + ": cannot open the gel mesh file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 nlohmann::json needle_summary(const fem::NeedleEquilibrium& needle) {
   const fem::NeedleState& state = needle.result.state;
@@ -119,12 +110,13 @@ void print_text(const nlohmann::json& summary) {
 
 void run(const EquilibriumOptions& options) {
   const config::Scenario scenario = options.scenario.load();
-  const config::StartPose start = config::plan_start_pose(scenario);
-  const Eigen::Isometry3d X_WB = scenario.robot.X_WR * start.X_RB;
+  const Eigen::Isometry3d X_WB = scenario.robot.X_WR * scenario.start.X_RB;
   std::optional<fem::TetMesh> mesh;
   if (scenario.equilibrium.bodies != config::Bodies::needle) {
     mesh = fem::make_gel_mesh(
-        scenario.gel, scenario.gel.is_box() ? std::string() : read_text(scenario.gel.mesh_file));
+        scenario.gel, scenario.gel.is_box()
+                          ? std::string()
+                          : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
   }
   const fem::Equilibrium result = fem::solve_equilibrium(scenario, X_WB, std::move(mesh));
   nlohmann::json summary{

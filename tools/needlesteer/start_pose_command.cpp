@@ -8,7 +8,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include "config/start_pose.hpp"
+#include "config/scenario.hpp"
 #include "tools/cli/json_pose.hpp"
 #include "tools/cli/scenario_options.hpp"
 #include "tools/needlesteer/commands.hpp"
@@ -74,7 +74,7 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
 
 void run(const StartPoseOptions& options) {
   const config::Scenario scenario = options.scenario.load();
-  const config::StartPose start = config::plan_start_pose(scenario);  // reachable: load checked
+  const config::StartPose& start = scenario.start;
   if (options.json) {
     std::cout << start_pose_json(scenario, start).dump(2) << '\n';
   } else {
