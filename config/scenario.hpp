@@ -85,18 +85,27 @@ struct ComplianceConfig {
   double max_age_s = 0.0;       ///< async: an older linearisation is a fault
 };
 
-struct SetpointKnot {
+/// A knot of a piecewise-linear function of time.
+struct Knot {
   double t_s = 0.0;
-  double c = 0.0;  ///< progress along the path, [0, 1]
+  double value = 0.0;
 };
 
 struct RunConfig {
   double rate_Hz = 0.0;
   double setpoint_speed_per_s = 0.0;            ///< dc/dt when no schedule is given
-  std::vector<SetpointKnot> setpoint_schedule;  ///< piecewise-linear c(t); empty: use the speed
+  std::vector<Knot> setpoint_schedule;  ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
   double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
   std::filesystem::path output_dir;
   bool write_vtk = false;
+};
+
+/// `needlesteer run --controller replay`: the robot follows a given joint motion.
+struct ReplayConfig {
+  std::filesystem::path joints_file;  ///< CSV with t_s and q1_rad..q6_rad columns; empty: push
+  /// Piecewise-linear advance (m) of the needle base along the needle's axis from the start
+  /// pose against time, by inverse kinematics (retraction where it decreases).
+  std::vector<Knot> push;
 };
 
 enum class LoadTarget { needle_node, gel_node, gel_region };
@@ -150,6 +159,7 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   ComplianceConfig compliance;
   RunConfig run;
+  ReplayConfig replay;
   LoadConfig load;
   EquilibriumConfig equilibrium;
   StartPose start;  ///< solved and checked reachable by the loader

@@ -215,27 +215,28 @@ ComplianceConfig read_compliance(TableReader table) {
   return compliance;
 }
 
-std::vector<SetpointKnot> read_schedule(TableReader& table) {
-  std::vector<SetpointKnot> schedule;
-  for (const auto& row : table.rows("setpoint_schedule", 2)) {
-    const std::size_t index = schedule.size();
-    const SetpointKnot knot{row[0], row[1]};
-    if (knot.t_s < 0.0 || (index > 0 && knot.t_s <= schedule.back().t_s)) {
-      table.fail_element("setpoint_schedule", index, "times t_s must be >= 0 and increasing");
+// [[t_s, value], ...] with increasing times from 0 and values in range.
+std::vector<Knot> read_knots(TableReader& table, const std::string& key, const Range& values) {
+  std::vector<Knot> knots;
+  for (const auto& row : table.rows(key, 2)) {
+    const std::size_t index = knots.size();
+    const Knot knot{row[0], row[1]};
+    if (knot.t_s < 0.0 || (index > 0 && knot.t_s <= knots.back().t_s)) {
+      table.fail_element(key, index, "times t_s must be >= 0 and increasing");
     }
-    if (knot.c < 0.0 || knot.c > 1.0) {
-      table.fail_element("setpoint_schedule", index, "progress c must be in [0, 1]");
+    if (!values.contains(knot.value)) {
+      table.fail_element(key, index, "value out of range: allowed " + values.describe());
     }
-    schedule.push_back(knot);
+    knots.push_back(knot);
   }
-  return schedule;
+  return knots;
 }
 
 RunConfig read_run(TableReader table) {
   RunConfig run;
   run.rate_Hz = table.number("rate_Hz", Range::left_open(0.0, 1000.0));
   run.setpoint_speed_per_s = table.number("setpoint_speed_per_s", Range::left_open(0.0, 10.0));
-  run.setpoint_schedule = read_schedule(table);
+  run.setpoint_schedule = read_knots(table, "setpoint_schedule", Range::closed(0.0, 1.0));
   run.start_standoff_m = table.number("start_standoff_m", Range::left_open(0.0, 0.1));
   run.output_dir = table.text("output_dir");  // relative to the working directory, like a CLI path
   run.write_vtk = table.boolean("write_vtk");
@@ -261,6 +262,20 @@ PointLoad read_point_load(TableReader table) {
   load.force_W_N = table.vector3("force_N", Range::closed(-1e4, 1e4));
   table.finish();
   return load;
+}
+
+ReplayConfig read_replay(TableReader table, const std::filesystem::path& base_dir) {
+  ReplayConfig replay;
+  const std::string joints_file = table.text("joints_file");
+  if (!joints_file.empty()) {
+    replay.joints_file = base_dir / joints_file;
+  }
+  replay.push = read_knots(table, "push", Range::closed(-0.5, 0.5));
+  if (replay.push.size() < 2) {
+    table.fail("push", "needs at least two knots [t_s, advance_m]");
+  }
+  table.finish();
+  return replay;
 }
 
 LoadConfig read_load(TableReader table) {
@@ -298,6 +313,7 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.obstacles = read_obstacles(root, scenario.gel, scenario.trajectory);
   scenario.compliance = read_compliance(root.table("compliance"));
   scenario.run = read_run(root.table("run"));
+  scenario.replay = read_replay(root.table("replay"), base_dir);
   scenario.load = read_load(root.table("load"));
   scenario.equilibrium = read_equilibrium(root.table("equilibrium"));
   root.finish();

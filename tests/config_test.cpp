@@ -140,7 +140,7 @@ TEST_CASE("Out-of-range material values name file, line, key, value and range",
 TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
   CHECK(load_error("[needle]\ninner_radius_m = 0.001\n") ==
         "scenario.toml:2: needle.inner_radius_m = 0.001: must be < needle.outer_radius_m = "
-        "0.000454 (0 for a solid needle)");
+        "0.000635 (0 for a solid needle)");
   CHECK(load_error("[[obstacles]]\ncenter_m = [0.046, 0.03, 0.05]\nradius_m = 0.004\n") ==
         "scenario.toml:3: obstacles[0].radius_m = 0.004: the path passes through this obstacle: "
         "it comes within 0.001288 m of the centre");
@@ -188,7 +188,7 @@ TEST_CASE("Command-line overrides reach any key and are validated like the file"
   CHECK(scenario.interaction.puncture_force_N == 2.5);
   CHECK(scenario.gel.target_nodes == 600);
   REQUIRE(scenario.run.setpoint_schedule.size() == 3);
-  CHECK(scenario.run.setpoint_schedule[1].c == 0.5);
+  CHECK(scenario.run.setpoint_schedule[1].value == 0.5);
 
   CHECK(override_error({"gel.young_modulus_Pa=-1"}) ==
         "command line --set gel.young_modulus_Pa=-1: gel.young_modulus_Pa = -1: out of range: "

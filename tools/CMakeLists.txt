@@ -1,7 +1,7 @@
 # Code shared by the command-line programs: scenario options, logging, JSON output of poses.
 needlesteer_library(needlesteer_cli
   SOURCES cli/scenario_options.cpp cli/logging.cpp cli/json_pose.cpp cli/run_cli.cpp
-          cli/vtk_writer.cpp
+          cli/vtk_writer.cpp cli/joints_csv.cpp cli/insertion_trace.cpp
   PUBLIC needlesteer_config needlesteer_sim CLI11::CLI11 spdlog::spdlog
          nlohmann_json::nlohmann_json)
 
@@ -9,6 +9,7 @@ add_executable(needlesteer
   needlesteer/main.cpp
   needlesteer/kinematics_command.cpp
   needlesteer/start_pose_command.cpp
-  needlesteer/equilibrium_command.cpp)
+  needlesteer/equilibrium_command.cpp
+  needlesteer/run_command.cpp)
 target_link_libraries(needlesteer PRIVATE needlesteer_cli)
 needlesteer_target_defaults(needlesteer)

@@ -20,6 +20,16 @@ void BlockTridiagonal::set_zero() {
   }
 }
 
+void BlockTridiagonal::symmetrize() {
+  for (Block& block : diagonal_) {
+    block = (0.5 * (block + block.transpose())).eval();
+  }
+  for (std::size_t i = 0; i < upper_.size(); ++i) {
+    upper_[i] = 0.5 * (upper_[i] + lower_[i].transpose());
+    lower_[i] = upper_[i].transpose();
+  }
+}
+
 bool BlockTridiagonal::factorize() {
   // Block LU (Thomas algorithm): S_0 = D_0, S_i = D_i - L_{i-1} S_{i-1}^-1 U_{i-1}. The lower
   // blocks are replaced by L_{i-1} S_{i-1}^-1, the multipliers of the forward sweep.

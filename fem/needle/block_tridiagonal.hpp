@@ -22,6 +22,8 @@ class BlockTridiagonal {
   Block& lower(int i) { return lower_[static_cast<std::size_t>(i)]; }  ///< block (i+1, i)
   Block& upper(int i) { return upper_[static_cast<std::size_t>(i)]; }  ///< block (i, i+1)
 
+  /// Replaces the matrix by its symmetric part (A + A^T) / 2 (before factorize()).
+  void symmetrize();
   /// Factorises in place; false when a Schur complement is singular (the structure is unstable).
   bool factorize();
   /// b <- A^-1 b, after factorize().

@@ -3,9 +3,11 @@
 namespace needlesteer::fem {
 
 void assemble_needle_tangent(const NeedleModel& model, const NeedleState& state,
-                             BlockTridiagonal& K_free, Eigen::VectorXd& g) {
+                             BlockTridiagonal& K, Eigen::VectorXd& g) {
   g.setZero(6 * model.node_count());
-  K_free.set_zero();
+  K.set_zero();
+  // Node j is block j - first_node: with the base clamped its row and column are dropped.
+  const int first_node = model.node_count() - K.block_count();
   BeamVector g_e;
   BeamMatrix K_e;
   for (int e = 0; e < static_cast<int>(model.elements.size()); ++e) {
@@ -13,13 +15,13 @@ void assemble_needle_tangent(const NeedleModel& model, const NeedleState& state,
     beam_element_tangent(model.section, model.elements[k], state.nodes[k], state.nodes[k + 1], g_e,
                          K_e);
     g.segment<12>(6 * e) += g_e;
-    // Free node j is block j - 1; node 0 (the base) is clamped.
-    if (e > 0) {
-      K_free.diagonal(e - 1) += K_e.topLeftCorner<6, 6>();
-      K_free.upper(e - 1) += K_e.topRightCorner<6, 6>();
-      K_free.lower(e - 1) += K_e.bottomLeftCorner<6, 6>();
+    const int i = e - first_node;  // block of node e (negative: clamped)
+    if (i >= 0) {
+      K.diagonal(i) += K_e.topLeftCorner<6, 6>();
+      K.upper(i) += K_e.topRightCorner<6, 6>();
+      K.lower(i) += K_e.bottomLeftCorner<6, 6>();
     }
-    K_free.diagonal(e) += K_e.bottomRightCorner<6, 6>();
+    K.diagonal(i + 1) += K_e.bottomRightCorner<6, 6>();
   }
 }
 

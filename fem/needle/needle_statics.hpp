@@ -32,8 +32,10 @@ NeedleStaticResult solve_needle_static(const NeedleModel& model, const NeedleSta
                                        const Eigen::VectorXd& f_ext,
                                        const NeedleStaticOptions& options);
 
-/// Assembles the tangent of the free nodes 1..n-1 (base clamped) and the full internal force.
+/// Assembles the tangent K and the full internal force g. K has one block per node it solves
+/// for: node_count() - 1 blocks for nodes 1..n-1 with the base clamped, or node_count() blocks
+/// with the base free (held by a constraint instead).
 void assemble_needle_tangent(const NeedleModel& model, const NeedleState& state,
-                             BlockTridiagonal& K_free, Eigen::VectorXd& g);
+                             BlockTridiagonal& K, Eigen::VectorXd& g);
 
 }  // namespace needlesteer::fem

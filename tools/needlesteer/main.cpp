@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       tools::add_kinematics_command(app),
       tools::add_start_pose_command(app),
       tools::add_equilibrium_command(app),
+      tools::add_run_command(app),
   };
   return cli::run_cli(app, commands, argc, argv, [&] { cli::setup_logging(log_level); });
 }

@@ -1,0 +1,84 @@
+#pragma once
+// The constraint rows of one step (paper section III, collision detection): for every
+// constraint its violation delta (m, rad) at the current positions and its rows of
+// H = d delta / d p over the needle's dofs (6 per node: displacement, spin) and the gel's dofs
+// (3 per node), grouped into the blocks the NLCP solver works on. Each constraint keeps a
+// persistent id and the world direction of each of its rows, so last step's multipliers can
+// warm-start this step's even when a row's direction has turned.
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "fem/constraint/compliance.hpp"
+#include "fem/constraint/nlcp_solver.hpp"
+
+namespace needlesteer::fem {
+
+enum class ConstraintKind { base, tip_contact, anchor };  ///< chi, phi, psi
+
+/// One constraint: its block of rows and, per row, the world direction along which its
+/// multiplier acts (6-vectors: force, moment; a point row has no moment part).
+struct ConstraintRecord {
+  int id = 0;
+  ConstraintKind kind = ConstraintKind::base;
+  int first_row = 0;  ///< its rows are first_row .. first_row + directions.cols() - 1
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> directions;
+};
+
+/// Linear interpolation weights of a point between two nodes (a shaft point of the needle, or
+/// up to 4 gel nodes of a tetrahedron or triangle).
+struct PointWeights {
+  std::array<int, 4> nodes{};
+  std::array<double, 4> weights{};
+  int count = 0;
+};
+
+class ConstraintRows {
+ public:
+  void clear();
+
+  /// Starts a constraint; then each of its blocks with begin_block, and the block's rows with
+  /// the functions below.
+  void begin(int id, ConstraintKind kind);
+  /// Starts a block with the given law (kind, friction, bounds) within the current constraint.
+  void begin_block(const ConstraintBlock& law);
+  /// A row delta = direction . (x_needle(a) - x_gel(b)) + delta0, where x_needle(a) and x_gel(b)
+  /// interpolate node positions (either side may be empty).
+  void add_point_row(const Eigen::Vector3d& direction, const PointWeights& needle,
+                     const PointWeights& gel, double delta0);
+  /// A row on one needle node's 6 dofs: delta = selector . (dx, spin) + delta0.
+  void add_node_row(int needle_node, const Eigen::Matrix<double, 6, 1>& selector, double delta0);
+
+  /// Builds H_n (rows x 6 needle nodes) and H_v (rows x 3 gel nodes).
+  void finish(int needle_nodes, Eigen::Index gel_nodes);
+
+  [[nodiscard]] int rows() const { return static_cast<int>(delta0_.size()); }
+  [[nodiscard]] const std::vector<ConstraintBlock>& blocks() const { return blocks_; }
+  [[nodiscard]] const std::vector<ConstraintRecord>& records() const { return records_; }
+  [[nodiscard]] Eigen::Map<const Eigen::VectorXd> delta0() const {
+    return {delta0_.data(), static_cast<Eigen::Index>(delta0_.size())};
+  }
+  [[nodiscard]] const ConstraintJacobian& H_needle() const { return H_n_; }
+  [[nodiscard]] const ConstraintJacobian& H_gel() const { return H_v_; }
+
+  /// The multipliers of this step's rows from world forces of last step's constraints with the
+  /// same id (previous: id -> 6-vector); rows of new constraints start at 0.
+  void warm_start(const std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& previous,
+                  Eigen::VectorXd& lambda) const;
+  /// The world force (and moment) of every constraint, for the next step's warm start.
+  void world_forces(const Eigen::VectorXd& lambda,
+                    std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& forces) const;
+
+ private:
+  std::vector<ConstraintBlock> blocks_;
+  std::vector<ConstraintRecord> records_;
+  std::vector<double> delta0_;
+  std::vector<Eigen::Triplet<double>> needle_entries_;
+  std::vector<Eigen::Triplet<double>> gel_entries_;
+  ConstraintJacobian H_n_;
+  ConstraintJacobian H_v_;
+};
+
+}  // namespace needlesteer::fem

@@ -1,0 +1,57 @@
+#include "fem/sim/insertion_model.hpp"
+
+#include "fem/mesh/boundary.hpp"
+#include "fem/sim/scenario_models.hpp"
+
+namespace needlesteer::fem {
+
+Eigen::Isometry3d InsertionModel::needle_base(const robot::JointVector& q_rad) const {
+  return X_WR * chain.flange_pose(q_rad) * X_EB;
+}
+
+namespace {
+
+// The first beam's block of its base node at rest (the stiffness of that node with the next one
+// held): a "ghost beam" holding the needle's base, see InsertionModel::base_stiffness.
+BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
+  const NeedleState rest = rest_state(needle);
+  BeamVector g;
+  BeamMatrix K;
+  beam_element_tangent(needle.section, needle.elements.front(), rest.nodes[0], rest.nodes[1], g,
+                       K);
+  const BlockTridiagonal::Block block = K.topLeftCorner<6, 6>();
+  return 0.5 * (block + block.transpose());
+}
+
+}  // namespace
+
+InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
+                                    const InsertionOptions& options) {
+  InsertionModel model;
+  model.gel = make_gel_model(scenario.gel, std::move(mesh));
+  model.surface = extract_boundary(model.gel.mesh);
+  model.gel_rest_W = scenario.gel.X_WG * model.gel.mesh.rest_positions_G_m;
+  model.chain = scenario.robot.chain;
+  model.X_WR = scenario.robot.X_WR;
+  model.X_EB = scenario.robot.X_EB;
+  model.needle = make_needle_model(scenario.needle, model.needle_base(scenario.start.ik.q_rad));
+  model.interaction = scenario.interaction;
+  model.p_WEntry = scenario.start.p_WEntry;
+  model.u_WPath = scenario.start.u_WPath;
+  model.base_stiffness = first_beam_base_block(model.needle);
+  model.options = options;
+  return model;
+}
+
+InsertionData::InsertionData(const InsertionModel& model)
+    : needle(rest_state(model.needle)),
+      x_gel(model.gel_rest_W),
+      gel_assembly(model.gel),
+      K_gel(gel_assembly.pattern()),
+      K_needle(model.needle.node_count()) {
+  gel_factor.analyze(K_gel);
+  f_gel.setZero(model.gel.dof_count());
+  dx_gel_all.setZero(model.gel.dof_count());
+}
+
+}  // namespace needlesteer::fem

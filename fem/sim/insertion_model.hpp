@@ -1,0 +1,106 @@
+#pragma once
+// The forward insertion simulation of the paper's section III as a Model / Data pair
+// (ARCHITECTURE.md section 7): InsertionModel is built once from a scenario and never changes;
+// InsertionData holds the state (needle, gel, contact phase, anchors) and every buffer a step
+// needs. Everything is in the world frame W: the gel's nodes are its rest positions carried by
+// X_WG (corotational elements do not mind the rigid placement).
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "config/scenario.hpp"
+#include "fem/constraint/constraint_rows.hpp"
+#include "fem/constraint/sliding_anchor.hpp"
+#include "fem/constraint/tip_contact.hpp"
+#include "fem/gel/gel_model.hpp"
+#include "fem/needle/block_tridiagonal.hpp"
+#include "fem/needle/needle_model.hpp"
+#include "robot/serial_chain.hpp"
+
+namespace needlesteer::fem {
+
+struct InsertionOptions {
+  /// The tip-surface contact phi is built when the signed gap is below this (m): larger than one
+  /// step's advance, so a contact is never missed.
+  double contact_alarm_m = 0.002;
+  NlcpOptions nlcp;
+  /// Gel tangent of the linearised step; consistent falls back to eq. (1) where not positive
+  /// definite.
+  Tangent gel_tangent = Tangent::consistent;
+};
+
+struct InsertionModel {
+  GelModel gel;  ///< mesh and Dirichlet conditions in G
+  BoundarySurface surface;
+  Eigen::Matrix3Xd gel_rest_W;  ///< rest positions in W
+  NeedleModel needle;           ///< at rest at the start pose's needle base
+  robot::SerialChain chain = robot::SerialChain::rv1a();
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_EB = Eigen::Isometry3d::Identity();
+  config::InteractionConfig interaction;
+  Eigen::Vector3d p_WEntry = Eigen::Vector3d::Zero();  ///< entry point at rest
+  Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< path's first tangent
+  /// Stiffness added to the base node's block of the needle tangent: a free needle's tangent is
+  /// singular (6 rigid modes) and chi holds the base instead. chi prescribes the base's motion
+  /// exactly, so this block changes only chi's multiplier, never the motion of the other nodes;
+  /// it is the first beam's own block at rest, which keeps W well conditioned.
+  BlockTridiagonal::Block base_stiffness = BlockTridiagonal::Block::Zero();
+  InsertionOptions options;
+
+  /// Needle base pose X_WB for joint positions q (rad).
+  [[nodiscard]] Eigen::Isometry3d needle_base(const robot::JointVector& q_rad) const;
+};
+
+/// Builds the model from a validated scenario and its gel mesh (in G), the needle placed at the
+/// scenario's start pose.
+InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
+                                    const InsertionOptions& options = {});
+
+enum class ContactPhase {
+  approach,   ///< the tip is away from the gel
+  contact,    ///< the tip presses on the surface (phi active)
+  punctured,  ///< the shaft slides through anchors (psi)
+};
+
+/// Multipliers of last step by constraint id (world force and moment), for warm starts.
+using ConstraintForces = std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>;
+
+struct InsertionData {
+  // State.
+  NeedleState needle;
+  Eigen::Matrix3Xd x_gel;  ///< gel node positions in W
+  ContactPhase phase = ContactPhase::approach;
+  std::vector<Anchor> anchors;  ///< in creation order: the entry anchor first
+  int next_anchor_id = 2;       ///< 0 is chi, 1 is phi
+  ConstraintForces forces;      ///< last step's multipliers
+  int steps = 0;
+
+  // Linearisation (free motion).
+  GelAssembly gel_assembly;
+  SymmetricLower K_gel;
+  SparseCholesky gel_factor;
+  Eigen::VectorXd f_gel;        ///< internal forces, all gel dofs
+  Eigen::VectorXd b_gel;        ///< -f_gel over the free dofs
+  Eigen::VectorXd dx_gel_free;  ///< free motion over the gel's free dofs
+  Eigen::VectorXd dx_gel_all;   ///< the same over all gel dofs (fixed ones 0)
+  BlockTridiagonal K_needle;
+  Eigen::VectorXd g_needle;
+  Eigen::VectorXd dx_needle_free;
+  Eigen::VectorXd dx_needle;  ///< free plus corrective motion (6 per node)
+  Eigen::VectorXd dx_gel;     ///< the same over the gel's free dofs
+
+  // Constraints (collision detection, compliance, solve).
+  std::optional<TipContact> contact;
+  ConstraintRows rows;
+  ComplianceWorkspace needle_workspace;
+  ComplianceWorkspace gel_workspace;
+  Eigen::MatrixXd W;
+  Eigen::MatrixXd W_gel;
+  Eigen::VectorXd delta_free;
+  Eigen::VectorXd lambda;
+  Eigen::VectorXd delta;
+
+  explicit InsertionData(const InsertionModel& model);
+};
+
+}  // namespace needlesteer::fem

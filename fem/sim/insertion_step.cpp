@@ -1,0 +1,269 @@
+#include "fem/sim/insertion_step.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "fem/constraint/base_constraint.hpp"
+#include "fem/needle/needle_statics.hpp"
+
+namespace needlesteer::fem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Milliseconds since `since`, which is moved on to now.
+double lap_ms(Clock::time_point& since) {
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+  since = now;
+  return ms;
+}
+
+constexpr int kBaseId = 0;
+constexpr int kTipContactId = 1;
+
+// FM, needle: x_free = K^-1 (-g) with the base node free (chi holds it) and regularised.
+bool needle_free_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
+  assemble_needle_tangent(model.needle, data.needle, data.K_needle, data.g_needle);
+  data.K_needle.diagonal(0) += model.base_stiffness;
+  data.K_needle.symmetrize();  // drops the spin-consistent skew part (-1/2 [m]x): W symmetric
+  if (!data.K_needle.factorize()) {
+    fault = "needle tangent is singular";
+    return false;
+  }
+  data.dx_needle_free = -data.g_needle;
+  data.K_needle.solve(data.dx_needle_free);
+  return true;
+}
+
+// FM, gel: x_free = K^-1 (-f_int) over the free dofs.
+bool gel_free_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
+  data.gel_assembly.assemble(model.gel, data.x_gel, model.options.gel_tangent, data.K_gel,
+                             data.f_gel);
+  FactorStatus status = data.gel_factor.factorize(data.K_gel);
+  if (!status.ok && model.options.gel_tangent == Tangent::consistent) {
+    data.gel_assembly.assemble(model.gel, data.x_gel, Tangent::corotated, data.K_gel, data.f_gel);
+    status = data.gel_factor.factorize(data.K_gel);
+  }
+  if (!status.ok) {
+    fault = "gel tangent is not positive definite: " + status.message;
+    return false;
+  }
+  data.b_gel.resize(model.gel.free_count);
+  for (std::size_t dof = 0; dof < model.gel.free_index.size(); ++dof) {
+    const int k = model.gel.free_index[dof];
+    if (k >= 0) {
+      data.b_gel[k] = -data.f_gel[static_cast<Eigen::Index>(dof)];
+    }
+  }
+  data.gel_factor.solve(data.b_gel, data.dx_gel_free);
+  return true;
+}
+
+// Gel dofs (all of them, fixed ones 0) from a vector over the free dofs.
+void scatter_free(const GelModel& gel, const Eigen::VectorXd& over_free, Eigen::VectorXd& all) {
+  all.setZero(gel.dof_count());
+  for (std::size_t dof = 0; dof < gel.free_index.size(); ++dof) {
+    const int k = gel.free_index[dof];
+    if (k >= 0) {
+      all[static_cast<Eigen::Index>(dof)] = over_free[k];
+    }
+  }
+}
+
+// A new anchor at the gel material point where the tip is, once the tip is d_n beyond the deepest
+// anchor; anchors the needle has been pulled back past are removed.
+void update_anchors(const InsertionModel& model, InsertionData& data) {
+  const TetMesh& mesh = model.gel.mesh;
+  double deepest_m = -1.0;
+  std::erase_if(data.anchors, [&](const Anchor& anchor) {
+    const Eigen::Vector3d p = anchor_position(mesh, data.x_gel, anchor);
+    const ShaftPoint shaft = closest_shaft_point(model.needle, data.needle, p);
+    if (anchor_left_behind(model.needle, shaft, p)) {
+      return true;
+    }
+    deepest_m = std::max(deepest_m, shaft.arc_length_m);
+    return false;
+  });
+  if (data.anchors.empty()) {
+    data.phase = ContactPhase::approach;  // pulled out of the gel: the surface holds again
+    return;
+  }
+  if (model.needle.length_m - deepest_m < model.interaction.anchor_spacing_m) {
+    return;
+  }
+  const std::optional<TetLocation> at_tip =
+      TetLocator(mesh, data.x_gel).locate(data.needle.tip());
+  if (at_tip) {
+    data.anchors.push_back({data.next_anchor_id++, at_tip->tet, at_tip->barycentric});
+  }
+}
+
+// CD: the constraint rows of chi, phi (before puncture) or psi (after it), and their H.
+void detect_collisions(const InsertionModel& model, InsertionData& data,
+                       const Eigen::Isometry3d& X_WB) {
+  ConstraintRows& rows = data.rows;
+  rows.clear();
+  add_base_constraint(rows, kBaseId,
+                      base_violation(data.needle.nodes[0], X_WB, model.needle.X_WB_rest.linear()));
+  data.contact.reset();
+  if (data.phase == ContactPhase::punctured) {
+    update_anchors(model, data);
+  }
+  if (data.phase != ContactPhase::punctured) {
+    const SurfaceLocator locator(model.surface, data.x_gel);
+    data.contact = detect_tip_contact(model.surface, locator, data.x_gel, data.needle.tip(),
+                                      model.options.contact_alarm_m);
+    if (data.contact) {
+      add_tip_contact(rows, kTipContactId, *data.contact, model.needle.node_count() - 1,
+                      model.interaction.tip_friction_coefficient);
+    }
+  }
+  for (const Anchor& anchor : data.anchors) {
+    const Eigen::Vector3d p = anchor_position(model.gel.mesh, data.x_gel, anchor);
+    add_sliding_anchor(rows, anchor, model.gel.mesh, p,
+                       closest_shaft_point(model.needle, data.needle, p),
+                       model.interaction.shaft_friction_N);
+  }
+  rows.finish(model.needle.node_count(), model.gel.mesh.node_count());
+}
+
+// CC: W = H_n K_n^-1 H_n^T + H_v K_v^-1 H_v^T (eq. 10). A row whose needle compliance is not
+// positive means the needle's tangent lost positive definiteness: it buckles (the axial load has
+// reached its critical load), and no linearised step can follow it.
+bool compute_compliance(const InsertionModel& model, InsertionData& data, std::string& fault) {
+  needle_compliance(data.rows.H_needle(), data.K_needle, data.needle_workspace, data.W);
+  if ((data.W.diagonal().array() <= 0.0).any()) {
+    fault = "the needle buckles: its tangent stiffness is no longer positive definite";
+    return false;
+  }
+  gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_factor, data.gel_workspace,
+                 data.W_gel);
+  data.W += data.W_gel;
+  return true;
+}
+
+// SC: W lambda = delta - H x_free (eq. 11), then the corrective motion, applied to the state.
+bool solve_constraints(const InsertionModel& model, InsertionData& data, StepReport& report) {
+  scatter_free(model.gel, data.dx_gel_free, data.dx_gel_all);
+  data.delta_free = data.rows.delta0();
+  data.delta_free += data.rows.H_needle() * data.dx_needle_free;
+  data.delta_free += data.rows.H_gel() * data.dx_gel_all;
+  data.rows.warm_start(data.forces, data.lambda);
+  report.nlcp = solve_nlcp(data.W, data.delta_free, data.rows.blocks(), model.options.nlcp,
+                           data.lambda, data.delta);
+  data.dx_needle = data.dx_needle_free;
+  data.dx_needle.noalias() += data.needle_workspace.solution * data.lambda;
+  data.dx_gel = data.dx_gel_free;
+  data.dx_gel.noalias() += data.gel_workspace.solution * data.lambda;
+  if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() ||
+      !data.lambda.allFinite()) {
+    report.fault = "the constraint solve produced a non-finite motion";
+    return false;
+  }
+  for (std::size_t i = 0; i < data.needle.nodes.size(); ++i) {
+    const Eigen::Index at = 6 * static_cast<Eigen::Index>(i);
+    data.needle.nodes[i].x += data.dx_needle.segment<3>(at);
+    data.needle.nodes[i].R =
+        rotate_by_spin(data.dx_needle.segment<3>(at + 3), data.needle.nodes[i].R);
+  }
+  scatter_free(model.gel, data.dx_gel, data.dx_gel_all);
+  data.x_gel.reshaped() += data.dx_gel_all;
+  data.rows.world_forces(data.lambda, data.forces);
+  return true;
+}
+
+// The gel material point under the contact point: the triangle's owner tetrahedron with the
+// triangle's barycentric weights on its nodes.
+Anchor entry_anchor(const InsertionModel& model, const TipContact& contact, int id) {
+  Anchor anchor;
+  anchor.id = id;
+  anchor.tet = model.surface.owner_tets[contact.surface.triangle];
+  const Tet& tet = model.gel.mesh.tets[anchor.tet];
+  for (int k = 0; k < 3; ++k) {
+    const auto local = std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
+    anchor.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
+  }
+  return anchor;
+}
+
+// The multiplier on the first row of the constraint of a kind, summed over those constraints.
+double sum_first_rows(const InsertionData& data, ConstraintKind kind, int row_offset) {
+  double sum = 0.0;
+  for (const ConstraintRecord& record : data.rows.records()) {
+    if (record.kind == kind) {
+      sum += data.lambda[record.first_row + row_offset];
+    }
+  }
+  return sum;
+}
+
+// The puncture switch: phi's normal force reached p_f.
+void update_contact_phase(const InsertionModel& model, InsertionData& data, StepReport& report) {
+  if (!data.contact) {
+    return;
+  }
+  report.contact_force_N = sum_first_rows(data, ConstraintKind::tip_contact, 0);
+  data.phase = report.contact_force_N > 0.0 ? ContactPhase::contact : ContactPhase::approach;
+  if (report.contact_force_N >= model.interaction.puncture_force_N) {
+    data.anchors.push_back(entry_anchor(model, *data.contact, data.next_anchor_id++));
+    data.phase = ContactPhase::punctured;
+    report.punctured_now = true;
+  }
+}
+
+void describe_state(const InsertionModel& model, const InsertionData& data, StepReport& report) {
+  report.phase = data.phase;
+  report.anchors = static_cast<int>(data.anchors.size());
+  report.shaft_friction_N = -sum_first_rows(data, ConstraintKind::anchor, 2);
+  report.p_WTip = data.needle.tip();
+  report.tip_depth_m = (report.p_WTip - model.p_WEntry).dot(model.u_WPath);
+  double shallowest_m = model.needle.length_m;
+  for (const Anchor& anchor : data.anchors) {
+    const Eigen::Vector3d p = anchor_position(model.gel.mesh, data.x_gel, anchor);
+    shallowest_m =
+        std::min(shallowest_m, closest_shaft_point(model.needle, data.needle, p).arc_length_m);
+  }
+  report.inserted_length_m = model.needle.length_m - shallowest_m;
+  report.gel_max_displacement_m = (data.x_gel - model.gel_rest_W).colwise().norm().maxCoeff();
+  report.needle_max_deflection_m = needle_deflection(model.needle, data.needle);
+}
+
+}  // namespace
+
+double needle_deflection(const NeedleModel& model, const NeedleState& state) {
+  const Eigen::Vector3d axis = state.nodes[0].R * model.elements[0].R0.col(0);
+  double largest = 0.0;
+  for (const BeamNodeState& node : state.nodes) {
+    const Eigen::Vector3d d = node.x - state.nodes[0].x;
+    largest = std::max(largest, (d - d.dot(axis) * axis).norm());
+  }
+  return largest;
+}
+
+StepReport step(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot) {
+  StepReport report;
+  Clock::time_point lap = Clock::now();
+  if (!needle_free_motion(model, data, report.fault) ||
+      !gel_free_motion(model, data, report.fault)) {
+    report.ok = false;
+    return report;
+  }
+  report.times.fm_ms = lap_ms(lap);
+  detect_collisions(model, data, model.needle_base(q_robot));
+  report.constraint_rows = data.rows.rows();
+  report.times.cd_ms = lap_ms(lap);
+  report.ok = compute_compliance(model, data, report.fault);
+  report.times.cc_ms = lap_ms(lap);
+  report.ok = report.ok && solve_constraints(model, data, report);
+  report.times.sc_ms = lap_ms(lap);
+  if (report.ok) {
+    update_contact_phase(model, data, report);
+    ++data.steps;
+  }
+  describe_state(model, data, report);
+  return report;
+}
+
+}  // namespace needlesteer::fem

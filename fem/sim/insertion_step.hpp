@@ -1,0 +1,50 @@
+#pragma once
+// One step of the forward simulation in the `sync` compliance mode (ARCHITECTURE.md section 2):
+// the robot at q_robot, one linearised Newton step of the coupled equilibrium (paper eqs. 4-11)
+// in the paper's five phases, everything recomputed:
+//   FM  free motion x_free = K^-1 b for the needle (block-tridiagonal) and the gel (CHOLMOD);
+//   CD  collision detection: chi, phi before puncture, psi after it (anchors added and removed);
+//   CC  compliance W = H_n K_n^-1 H_n^T + H_v K_v^-1 H_v^T (eq. 10);
+//   SC  the constraint solve W lambda = delta - H x_free (eq. 11), warm-started by constraint id,
+//       and the corrective motion p = x_free + K^-1 H^T lambda;
+// then the puncture switch: when phi's normal force reaches p_f the tip punctures and the entry
+// point becomes the first anchor. Repeating the step with the robot still converges to the
+// fully converged equilibrium of the same constrained problem (the paper's footnote 1).
+#include <string>
+
+#include "fem/sim/insertion_model.hpp"
+
+namespace needlesteer::fem {
+
+struct PhaseTimes {
+  double fm_ms = 0.0;
+  double cd_ms = 0.0;
+  double cc_ms = 0.0;
+  double sc_ms = 0.0;
+  [[nodiscard]] double total_ms() const { return fm_ms + cd_ms + cc_ms + sc_ms; }
+};
+
+struct StepReport {
+  bool ok = true;
+  std::string fault;  ///< why the step failed (the state is then left as it was)
+  PhaseTimes times;
+  NlcpResult nlcp;
+  int constraint_rows = 0;
+  ContactPhase phase = ContactPhase::approach;  ///< after the step
+  bool punctured_now = false;                   ///< the puncture happened in this step
+  double contact_force_N = 0.0;                 ///< phi's normal multiplier (0 without contact)
+  double shaft_friction_N = 0.0;  ///< axial force of all anchors resisting insertion
+  int anchors = 0;
+  Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
+  double tip_depth_m = 0.0;        ///< (tip - entry point at rest) . path tangent, signed
+  double inserted_length_m = 0.0;  ///< shaft length beyond the shallowest anchor
+  double gel_max_displacement_m = 0.0;
+  double needle_max_deflection_m = 0.0;  ///< largest node distance from the base's axis
+};
+
+StepReport step(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot);
+
+/// Largest distance of a needle node from the straight line of the base node's axis.
+double needle_deflection(const NeedleModel& model, const NeedleState& state);
+
+}  // namespace needlesteer::fem

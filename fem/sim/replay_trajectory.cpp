@@ -1,0 +1,51 @@
+#include "fem/sim/replay_trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "config/config_error.hpp"
+#include "config/range.hpp"
+
+namespace needlesteer::fem {
+
+double push_advance(const std::vector<config::Knot>& push, double t_s) {
+  if (t_s <= push.front().t_s) {
+    return push.front().value;
+  }
+  const auto after = std::upper_bound(push.begin(), push.end(), t_s,
+                                      [](double t, const config::Knot& k) { return t < k.t_s; });
+  if (after == push.end()) {
+    return push.back().value;
+  }
+  const config::Knot& a = *(after - 1);
+  const double s = (t_s - a.t_s) / (after->t_s - a.t_s);
+  return a.value + s * (after->value - a.value);
+}
+
+robot::JointTrajectory straight_push(const config::Scenario& scenario) {
+  const std::vector<config::Knot>& push = scenario.replay.push;
+  const double dt = 1.0 / scenario.run.rate_Hz;
+  const auto steps = static_cast<int>(std::ceil(push.back().t_s / dt - 1e-9));
+  robot::IkTarget target;
+  robot::IkOptions options;
+  options.restarts = 0;  // stay on the branch of the previous sample
+  robot::JointTrajectory trajectory;
+  robot::JointVector q = scenario.start.ik.q_rad;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    target.X_RT = scenario.start.X_RB;
+    target.X_RT.translation() += push_advance(push, t) * scenario.start.X_RB.linear().col(2);
+    const robot::IkResult ik = robot::solve_ik(scenario.robot.chain, scenario.robot.X_EB, target, q,
+                                               options);
+    if (!ik.converged) {
+      throw config::ConfigError(scenario.source + ": replay.push: at t = " +
+                                config::format_rounded(t, 3) + " s the needle base is " +
+                                robot::describe(ik));
+    }
+    q = ik.q_rad;
+    trajectory.add(t, q);
+  }
+  return trajectory;
+}
+
+}  // namespace needlesteer::fem
