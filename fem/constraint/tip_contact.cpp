@@ -11,10 +11,8 @@ std::optional<TipContact> detect_tip_contact(const BoundarySurface& surface,
   TipContact contact;
   contact.surface = locator.closest(tip);
   contact.triangle = surface.triangles[contact.surface.triangle];
-  const Eigen::Vector3d a = x_gel.col(contact.triangle[0]);
-  const Eigen::Vector3d b = x_gel.col(contact.triangle[1]);
-  const Eigen::Vector3d c = x_gel.col(contact.triangle[2]);
-  contact.normal_W = (b - a).cross(c - a).normalized();
+  contact.normal_W =
+      smooth_normal(surface, x_gel, contact.surface.triangle, contact.surface.barycentric);
   contact.gap_m = contact.normal_W.dot(tip - contact.surface.point);
   if (contact.gap_m >= alarm_m) {
     return std::nullopt;

@@ -15,7 +15,7 @@ namespace needlesteer::fem {
 struct TipContact {
   SurfacePoint surface;       ///< closest point of the deformed boundary
   Triangle triangle{};        ///< its nodes
-  Eigen::Vector3d normal_W;   ///< outward unit normal of the deformed triangle
+  Eigen::Vector3d normal_W;   ///< outward unit normal there (smooth_normal of the deformed surface)
   double gap_m = 0.0;         ///< signed: negative when the tip is inside
 };
 

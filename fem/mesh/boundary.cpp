@@ -1,6 +1,7 @@
 #include "fem/mesh/boundary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 #include <unordered_map>
 
@@ -76,7 +77,39 @@ BoundarySurface extract_boundary(const TetMesh& mesh) {
   }
   std::sort(sorted.nodes.begin(), sorted.nodes.end());
   sorted.nodes.erase(std::unique(sorted.nodes.begin(), sorted.nodes.end()), sorted.nodes.end());
+  sorted.node_triangles.resize(static_cast<std::size_t>(mesh.node_count()));
+  for (std::size_t i = 0; i < sorted.triangles.size(); ++i) {
+    for (const NodeIndex n : sorted.triangles[i]) {
+      sorted.node_triangles[static_cast<std::size_t>(n)].push_back(i);
+    }
+  }
   return sorted;
+}
+
+Eigen::Vector3d vertex_normal(const BoundarySurface& surface, const Eigen::Matrix3Xd& x,
+                              NodeIndex node) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const std::size_t i : surface.node_triangles[static_cast<std::size_t>(node)]) {
+    const Triangle& t = surface.triangles[i];
+    const auto at = static_cast<std::size_t>(std::find(t.begin(), t.end(), node) - t.begin());
+    const Eigen::Vector3d p = x.col(t[at]);
+    const Eigen::Vector3d a = x.col(t[(at + 1) % 3]) - p;
+    const Eigen::Vector3d b = x.col(t[(at + 2) % 3]) - p;
+    const Eigen::Vector3d normal = a.cross(b);
+    const double angle = std::atan2(normal.norm(), a.dot(b));
+    sum += angle * normal.normalized();
+  }
+  return sum.normalized();
+}
+
+Eigen::Vector3d smooth_normal(const BoundarySurface& surface, const Eigen::Matrix3Xd& x,
+                              std::size_t triangle, const Eigen::Vector3d& barycentric) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    sum += barycentric[k] *
+           vertex_normal(surface, x, surface.triangles[triangle][static_cast<std::size_t>(k)]);
+  }
+  return sum.normalized();
 }
 
 }  // namespace needlesteer::fem
