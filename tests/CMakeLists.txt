@@ -46,3 +46,8 @@ needlesteer_test(needle_tests
 needlesteer_test(constraint_tests
   SOURCES nlcp_test.cpp compliance_test.cpp allocation_counter.cpp
   LIBS needlesteer_constraint needlesteer_gel)
+
+needlesteer_test(insertion_tests
+  SOURCES insertion_test.cpp
+  LIBS needlesteer_sim)
+target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

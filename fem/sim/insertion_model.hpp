@@ -23,7 +23,8 @@ struct InsertionOptions {
   /// The tip-surface contact phi is built when the signed gap is below this (m): larger than one
   /// step's advance, so a contact is never missed.
   double contact_alarm_m = 0.002;
-  NlcpOptions nlcp;
+  /// Gauss-Seidel converges slowly on the anchors' lateral rows, which the stiff needle couples.
+  NlcpOptions nlcp{.max_iterations = 2000};
   /// Gel tangent of the linearised step; consistent falls back to eq. (1) where not positive
   /// definite.
   Tangent gel_tangent = Tangent::consistent;
