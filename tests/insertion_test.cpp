@@ -1,6 +1,7 @@
 // The forward insertion simulation (issue 4): chi alone, the puncture switch, sliding anchors,
 // and the convergence of the repeated linearised step to the fully converged equilibrium.
 #include <algorithm>
+#include <cmath>
 
 #include <catch2/catch.hpp>
 
@@ -238,4 +239,30 @@ TEST_CASE("Repeating the linearised step at a fixed robot converges to the const
   // 1.0e-9 m in contact and 1.1e-11 m punctured, gel below 1e-13 m).
   CHECK(max_node_distance(needle.state, data.needle) < 2.0 * tolerance);
   CHECK((gel.x - data.x_gel).colwise().norm().maxCoeff() < 2.0 * tolerance);
+}
+
+TEST_CASE("A thin needle pressed on the surface buckles at Euler's load: a fault, not a crash",
+          "[insertion]") {
+  // 20 G: free-standing (clamped at the base, free at the tip) it buckles at
+  // P = pi^2 E I / (4 L^2) = 0.92 N, below p_f.
+  Insertion insertion({"needle.outer_radius_m=0.000454", "needle.inner_radius_m=0.0003015",
+                       "interaction.puncture_force_N=3.0"});
+  const fem::BeamSection& section = insertion.model.needle.section;
+  const double L = insertion.model.needle.length_m;
+  const double euler_N = M_PI * M_PI * section.bending_stiffness_Nm2() / (4.0 * L * L);
+  std::vector<double> forces{0.0};
+  fem::StepReport report;
+  for (int k = 1; k < 200; ++k) {
+    report = fem::step(insertion.model, insertion.data, insertion.q_at_step(k));
+    if (!report.ok) {
+      break;
+    }
+    forces.push_back(report.contact_force_N);
+  }
+  REQUIRE_FALSE(report.ok);
+  CHECK_THAT(report.fault, Catch::Matchers::Contains("buckles"));
+  // The step that faults starts from the needle loaded by the last force; the one before was
+  // still stable: Euler's load lies between them (1 % for the ghost clamp and the imperfection).
+  CHECK(forces.back() >= 0.99 * euler_N);
+  CHECK(forces[forces.size() - 2] <= 1.01 * euler_N);
 }

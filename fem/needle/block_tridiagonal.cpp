@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
+
 namespace needlesteer::fem {
 
 BlockTridiagonal::BlockTridiagonal(int block_count)
@@ -31,6 +33,7 @@ void BlockTridiagonal::symmetrize() {
 }
 
 bool BlockTridiagonal::factorize() {
+  positive_definite_ = true;
   // Block LU (Thomas algorithm): S_0 = D_0, S_i = D_i - L_{i-1} S_{i-1}^-1 U_{i-1}. The lower
   // blocks are replaced by L_{i-1} S_{i-1}^-1, the multipliers of the forward sweep.
   for (int i = 0; i < block_count(); ++i) {
@@ -40,6 +43,8 @@ bool BlockTridiagonal::factorize() {
       S -= lower_[k - 1] * upper_[k - 1];
     }
     schur_[k].compute(S);
+    // A symmetric matrix is positive definite exactly when every Schur complement is.
+    positive_definite_ = positive_definite_ && Eigen::LLT<Block>(S).info() == Eigen::Success;
     // rcond is relative (1 / condition number), so no scale enters the test.
     if (!std::isfinite(schur_[k].determinant()) || schur_[k].rcond() < 1e-14) {
       return false;

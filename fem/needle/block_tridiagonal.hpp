@@ -26,6 +26,9 @@ class BlockTridiagonal {
   void symmetrize();
   /// Factorises in place; false when a Schur complement is singular (the structure is unstable).
   bool factorize();
+  /// After factorize() of a symmetric matrix: whether it is positive definite (every Schur
+  /// complement has a Cholesky factorisation). For the needle's tangent, false means buckling.
+  [[nodiscard]] bool positive_definite() const { return positive_definite_; }
   /// b <- A^-1 b, after factorize().
   void solve(Eigen::Ref<Eigen::VectorXd> b) const;
   /// y = A x (before factorize()).
@@ -35,7 +38,8 @@ class BlockTridiagonal {
   std::vector<Block> diagonal_;
   std::vector<Block> lower_;
   std::vector<Block> upper_;
-  std::vector<Eigen::PartialPivLU<Block>> schur_;  // LU of S_i = D_i - L_{i-1} S_{i-1}^-1 U_{i-1}
+  std::vector<Eigen::PartialPivLU<Block>> schur_;
+  bool positive_definite_ = false;  // LU of S_i = D_i - L_{i-1} S_{i-1}^-1 U_{i-1}
 };
 
 }  // namespace needlesteer::fem

@@ -12,7 +12,12 @@ Eigen::Isometry3d InsertionModel::needle_base(const robot::JointVector& q_rad) c
 namespace {
 
 // The first beam's block of its base node at rest (the stiffness of that node with the next one
-// held): a "ghost beam" holding the needle's base, see InsertionModel::base_stiffness.
+// held), times kGhostScale: a short, stiff "ghost beam" holding the needle's base, see
+// InsertionModel::base_stiffness. Stiffer means weaker coupling between chi and the other rows
+// in W (faster Gauss-Seidel) and a ghost too short (about h / 20) to lower the needle's buckling
+// load by more than 0.5 %; the price is a large share of chi's multiplier, which is discarded.
+constexpr double kGhostScale = 1e4;
+
 BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
   const NeedleState rest = rest_state(needle);
   BeamVector g;
@@ -20,7 +25,7 @@ BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
   beam_element_tangent(needle.section, needle.elements.front(), rest.nodes[0], rest.nodes[1], g,
                        K);
   const BlockTridiagonal::Block block = K.topLeftCorner<6, 6>();
-  return 0.5 * (block + block.transpose());
+  return 0.5 * kGhostScale * (block + block.transpose());
 }
 
 }  // namespace

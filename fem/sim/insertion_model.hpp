@@ -43,8 +43,8 @@ struct InsertionModel {
   Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< path's first tangent
   /// Stiffness added to the base node's block of the needle tangent: a free needle's tangent is
   /// singular (6 rigid modes) and chi holds the base instead. chi prescribes the base's motion
-  /// exactly, so this block changes only chi's multiplier, never the motion of the other nodes;
-  /// it is the first beam's own block at rest, which keeps W well conditioned.
+  /// exactly, so this block changes only chi's multiplier, never the motion of the other nodes
+  /// (a stiff "ghost beam", see make_insertion_model).
   BlockTridiagonal::Block base_stiffness = BlockTridiagonal::Block::Zero();
   InsertionOptions options;
 

@@ -28,8 +28,10 @@ bool needle_free_motion(const InsertionModel& model, InsertionData& data, std::s
   assemble_needle_tangent(model.needle, data.needle, data.K_needle, data.g_needle);
   data.K_needle.diagonal(0) += model.base_stiffness;
   data.K_needle.symmetrize();  // drops the spin-consistent skew part (-1/2 [m]x): W symmetric
-  if (!data.K_needle.factorize()) {
-    fault = "needle tangent is singular";
+  // Not positive definite: the axial load has reached the needle's critical load, it buckles,
+  // and no linearised step can follow it (the constraint solve would diverge).
+  if (!data.K_needle.factorize() || !data.K_needle.positive_definite()) {
+    fault = "the needle buckles: its tangent stiffness is no longer positive definite";
     return false;
   }
   data.dx_needle_free = -data.g_needle;
@@ -129,19 +131,12 @@ void detect_collisions(const InsertionModel& model, InsertionData& data,
   rows.finish(model.needle.node_count(), model.gel.mesh.node_count());
 }
 
-// CC: W = H_n K_n^-1 H_n^T + H_v K_v^-1 H_v^T (eq. 10). A row whose needle compliance is not
-// positive means the needle's tangent lost positive definiteness: it buckles (the axial load has
-// reached its critical load), and no linearised step can follow it.
-bool compute_compliance(const InsertionModel& model, InsertionData& data, std::string& fault) {
+// CC: W = H_n K_n^-1 H_n^T + H_v K_v^-1 H_v^T (eq. 10).
+void compute_compliance(const InsertionModel& model, InsertionData& data) {
   needle_compliance(data.rows.H_needle(), data.K_needle, data.needle_workspace, data.W);
-  if ((data.W.diagonal().array() <= 0.0).any()) {
-    fault = "the needle buckles: its tangent stiffness is no longer positive definite";
-    return false;
-  }
   gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_factor, data.gel_workspace,
                  data.W_gel);
   data.W += data.W_gel;
-  return true;
 }
 
 // SC: W lambda = delta - H x_free (eq. 11), then the corrective motion, applied to the state.
@@ -254,9 +249,9 @@ StepReport step(const InsertionModel& model, InsertionData& data, const robot::J
   detect_collisions(model, data, model.needle_base(q_robot));
   report.constraint_rows = data.rows.rows();
   report.times.cd_ms = lap_ms(lap);
-  report.ok = compute_compliance(model, data, report.fault);
+  compute_compliance(model, data);
   report.times.cc_ms = lap_ms(lap);
-  report.ok = report.ok && solve_constraints(model, data, report);
+  report.ok = solve_constraints(model, data, report);
   report.times.sc_ms = lap_ms(lap);
   if (report.ok) {
     update_contact_phase(model, data, report);
