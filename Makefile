@@ -4,8 +4,10 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
+PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build demo test lint format sanitize clean
+.PHONY: all deps configure build demo figures test lint format sanitize clean
 
 all: build
 
@@ -20,10 +22,20 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The most complete end-to-end path that exists: load and validate the built-in default
-# scenario, place the robot at the start pose, print joints and poses.
+# The most complete end-to-end path that exists: the forward insertion simulation on the
+# built-in default scenario (the robot pushes the needle straight in: --controller replay),
+# its summary printed, its files and plot in results/demo.
 demo: build
-	@$(BUILD_DIR)/tools/needlesteer start-pose
+	@$(BUILD_DIR)/tools/needlesteer run --controller replay --out results/demo
+	@$(PYTHON) tools/plot/plot_insertion.py results/demo --title "needlesteer demo: straight push"
+
+# The figures of docs/ (generated, not committed): docs/figures/*.png.
+figures: build
+	@$(BUILD_DIR)/tools/needlesteer run config/scenarios/straight_insertion.toml \
+	  --controller replay --out $(BUILD_DIR)/figures/straight_insertion
+	@mkdir -p docs/figures
+	@$(PYTHON) tools/plot/plot_insertion.py $(BUILD_DIR)/figures/straight_insertion \
+	  --out docs/figures/straight_insertion.png --title "straight_insertion.toml"
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -6,3 +6,7 @@ needlesteer_target_defaults(kinematics_bench)
 add_executable(mechanics_bench mechanics_bench.cpp)
 target_link_libraries(mechanics_bench PRIVATE needlesteer_gel needlesteer_needle)
 needlesteer_target_defaults(mechanics_bench)
+
+add_executable(insertion_bench insertion_bench.cpp)
+target_link_libraries(insertion_bench PRIVATE needlesteer_sim)
+needlesteer_target_defaults(insertion_bench)
