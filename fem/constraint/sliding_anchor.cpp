@@ -38,11 +38,14 @@ Eigen::Vector3d anchor_position(const TetMesh& mesh, const Eigen::Matrix3Xd& x_g
 
 bool anchor_left_behind(const NeedleModel& model, const ShaftPoint& shaft,
                         const Eigen::Vector3d& p_anchor) {
+  // A micrometre beyond the end, far below one step's motion: an anchor just created at the tip
+  // is not removed by rounding when the robot stops.
+  constexpr double kBeyond_m = 1e-6;
   const double ahead = shaft.tangent_W.dot(p_anchor - shaft.point);
   const bool at_tip = shaft.element + 1 == static_cast<int>(model.elements.size()) &&
                       shaft.xi >= 1.0;
   const bool at_base = shaft.element == 0 && shaft.xi <= 0.0;
-  return (at_tip && ahead > 0.0) || (at_base && ahead < 0.0);
+  return (at_tip && ahead > kBeyond_m) || (at_base && ahead < -kBeyond_m);
 }
 
 void add_sliding_anchor(ConstraintRows& rows, const Anchor& anchor, const TetMesh& mesh,
