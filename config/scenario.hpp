@@ -60,10 +60,11 @@ struct InteractionConfig {
 
 /// Inverse controller (paper section IV).
 struct ControllerConfig {
-  double dq_rad = 0.0;         ///< finite-difference joint perturbation of eq. (14)
-  double blend_depth_m = 0.0;  ///< d: depth over which theta1 hands over to theta2
-  double tolerance_m = 0.0;    ///< epsilon: tip error below which no correction is made
-  double damping = 0.0;        ///< damping of the pseudo-inverse (m^2 on the normal matrix)
+  double dq_rad = 0.0;          ///< finite-difference joint perturbation of eq. (14)
+  double blend_depth_m = 0.0;   ///< d: depth over which theta1 hands over to theta2
+  double tolerance_m = 0.0;     ///< epsilon: tip error below which no correction is made
+  double angle_weight_m = 0.0;  ///< weight of the angle row of T against the tip error (m/rad)
+  double damping = 0.0;         ///< damping of the pseudo-inverse (m^2 on the normal matrix)
   double max_joint_step_rad = 0.0;
 };
 
@@ -93,8 +94,9 @@ struct Knot {
 
 struct RunConfig {
   double rate_Hz = 0.0;
-  double setpoint_speed_per_s = 0.0;            ///< dc/dt when no schedule is given
-  std::vector<Knot> setpoint_schedule;  ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
+  double setpoint_speed_per_s = 0.0;  ///< dc/dt when no schedule is given
+  std::vector<Knot>
+      setpoint_schedule;          ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
   double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
   std::filesystem::path output_dir;
   bool write_vtk = false;

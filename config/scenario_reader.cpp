@@ -153,6 +153,7 @@ ControllerConfig read_controller(TableReader table) {
   controller.dq_rad = table.number("dq_rad", Range::left_open(0.0, 0.5));
   controller.blend_depth_m = table.number("blend_depth_m", Range::left_open(0.0, 1.0));
   controller.tolerance_m = table.number("tolerance_m", Range::at_least(0.0));
+  controller.angle_weight_m = table.number("angle_weight_m", Range::closed(0.0, 1.0));
   controller.damping = table.number("damping", Range::at_least(0.0));
   controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
   table.finish();

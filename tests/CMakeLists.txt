@@ -51,3 +51,7 @@ needlesteer_test(insertion_tests
   SOURCES insertion_test.cpp
   LIBS needlesteer_sim)
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(inverse_tests
+  SOURCES inverse_test.cpp
+  LIBS needlesteer_inverse)

@@ -135,9 +135,10 @@ TEST_CASE("Puncture: the contact force grows with indentation and the tip punctu
   CHECK(last.anchors == 1);  // the entry point becomes the first anchor
 }
 
-TEST_CASE("Sliding: the shaft follows the base, anchors every d_n, friction saturates, "
-          "retraction removes anchors",
-          "[insertion]") {
+TEST_CASE(
+    "Sliding: the shaft follows the base, anchors every d_n, friction saturates, "
+    "retraction removes anchors",
+    "[insertion]") {
   const double d_n = 0.008;
   const double mu_n = 0.05;
   // 10 mm/s (0.25 mm a step) down to a 30 mm advance, then back up to 12 mm.
@@ -167,8 +168,8 @@ TEST_CASE("Sliding: the shaft follows the base, anchors every d_n, friction satu
   // Anchor k appears once the tip is d_n beyond anchor k - 1, within one step's advance.
   REQUIRE(created_at_m.size() >= 3);
   for (std::size_t k = 2; k < created_at_m.size(); ++k) {
-    CHECK_THAT(created_at_m[k] - created_at_m[k - 1], WithinAbs(d_n + 0.5 * advance_per_step,
-                                                                0.5 * advance_per_step + 1e-4));
+    CHECK_THAT(created_at_m[k] - created_at_m[k - 1],
+               WithinAbs(d_n + 0.5 * advance_per_step, 0.5 * advance_per_step + 1e-4));
   }
   const int anchors_in = previous.anchors;
   // Retraction: the anchors the tip is pulled back past go, the others stay on the shaft.
@@ -178,9 +179,9 @@ TEST_CASE("Sliding: the shaft follows the base, anchors every d_n, friction satu
   }
   CHECK(previous.phase == fem::ContactPhase::punctured);
   CHECK(previous.anchors < anchors_in);
-  const auto expected_left = std::count_if(created_at_m.begin(), created_at_m.end(), [&](double at) {
-    return at < previous.inserted_length_m + 1e-3;
-  });
+  const auto expected_left =
+      std::count_if(created_at_m.begin(), created_at_m.end(),
+                    [&](double at) { return at < previous.inserted_length_m + 1e-3; });
   CHECK(previous.anchors == expected_left);
 }
 
@@ -195,26 +196,31 @@ double state_change(const fem::NeedleState& needle_a, const Eigen::Matrix3Xd& ge
 
 }  // namespace
 
-TEST_CASE("Repeating the linearised step at a fixed robot converges to the constrained "
-          "equilibrium (the paper's footnote 1)",
-          "[insertion]") {
+TEST_CASE(
+    "Repeating the linearised step at a fixed robot converges to the constrained "
+    "equilibrium (the paper's footnote 1)",
+    "[insertion]") {
   const bool punctured = GENERATE(false, true);
   CAPTURE(punctured);
   // Before puncture: pressing 2 mm into the surface (p_f out of reach); after it: 10 mm inside.
-  Insertion insertion({punctured ? "interaction.puncture_force_N=1.0"
-                                 : "interaction.puncture_force_N=20.0"});
+  Insertion insertion(
+      {punctured ? "interaction.puncture_force_N=1.0" : "interaction.puncture_force_N=20.0"});
   const int k = insertion.run_until(1, [&](const fem::StepReport& r) {
     return punctured ? r.inserted_length_m > 0.01 : r.tip_depth_m > 0.002;
   });
   const robot::JointVector q = insertion.q_at_step(k);
   fem::InsertionData& data = insertion.data;
   double change = 1.0;
+  fem::StepReport last;
   for (int it = 0; it < 50 && change > 1e-12; ++it) {
     const fem::NeedleState needle_before = data.needle;
     const Eigen::Matrix3Xd gel_before = data.x_gel;
-    REQUIRE(fem::step(insertion.model, data, q).ok);
+    last = fem::step(insertion.model, data, q);
+    REQUIRE(last.ok);
     change = state_change(needle_before, gel_before, data.needle, data.x_gel);
   }
+  // Warm-started by constraint id from the converged multipliers: nothing left to solve.
+  CHECK(last.nlcp.iterations <= 1);
   // Converged to the constraint solver's tolerance (1e-9 m): below it, the solver leaves the
   // warm-started multipliers alone (measured: 1.2e-9 m in contact, 1.8e-12 m punctured).
   const double tolerance = insertion.model.options.nlcp.tolerance_m;

@@ -25,8 +25,8 @@ const std::string kFast =
     " --set gel.target_nodes=600 --set 'replay.push=[[0.0, 0.0], [1.5, 0.015]]'";
 
 nlohmann::json run_replay(const TemporaryFolder& out, const std::string& extra = "") {
-  const auto result = run_program(kTool + " run " + kStraight + kFast + " --controller replay --out " +
-                                  out.path().string() + extra);
+  const auto result = run_program(kTool + " run " + kStraight + kFast +
+                                  " --controller replay --out " + out.path().string() + extra);
   INFO(result.err);
   REQUIRE(result.status == 0);
   std::ifstream in(out.path() / "summary.json");
@@ -48,9 +48,9 @@ TEST_CASE("needlesteer run punctures, inserts and writes trace.csv and summary.j
           "[cli][run]") {
   const TemporaryFolder out;
   const nlohmann::json summary = run_replay(out);
-  for (const char* key : {"punctured", "puncture_step", "max_contact_force_N", "anchors_max",
-                          "insertion_depth_mm", "gel_max_displacement_mm",
-                          "needle_max_deflection_mm", "steps", "step_time_ms_median"}) {
+  for (const char* key :
+       {"punctured", "puncture_step", "max_contact_force_N", "anchors_max", "insertion_depth_mm",
+        "gel_max_displacement_mm", "needle_max_deflection_mm", "steps", "step_time_ms_median"}) {
     CAPTURE(key);
     CHECK(summary.contains(key));
   }
@@ -99,15 +99,15 @@ TEST_CASE("needlesteer run --joints replays the joints of a trace", "[cli][run]"
 
 TEST_CASE("needlesteer run names a bad joints file with exit status 2", "[cli][run]") {
   const needlesteer::testing::ScenarioFile joints("t_s,q1_rad,q2_rad\n0,0,0\n", "joints.csv");
-  const auto result = run_program(kTool + " run " + kStraight + kFast + " --joints " +
-                                  joints.path().string());
+  const auto result = run_program(kTool + " run " + kStraight + kFast +
+                                  " --controller replay --joints " + joints.path().string());
   CHECK(result.status == 2);
   CHECK_THAT(result.err, Contains("joints.csv:1: missing column \"q3_rad\""));
   const needlesteer::testing::ScenarioFile bad_number(
       "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0,1,0,0,0\n0.1,0,zero,1,0,0,0\n",
       "joints.csv");
-  const auto bad = run_program(kTool + " run " + kStraight + kFast + " --joints " +
-                               bad_number.path().string());
+  const auto bad = run_program(kTool + " run " + kStraight + kFast +
+                               " --controller replay --joints " + bad_number.path().string());
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("joints.csv:3: column 3 = \"zero\": not a finite number"));
 }
@@ -119,7 +119,7 @@ TEST_CASE("needlesteer run stops on a FAULT with its reason, exit status 1 and t
   const auto result =
       run_program(kTool + " run " + kStraight + kFast +
                   " --set needle.outer_radius_m=0.000454 --set needle.inner_radius_m=0.0003015"
-                  " --set interaction.puncture_force_N=3 --out " +
+                  " --set interaction.puncture_force_N=3 --controller replay --out " +
                   out.path().string());
   CHECK(result.status == 1);
   CHECK_THAT(result.err, Contains("FAULT at step") && Contains("the needle buckles"));

@@ -97,8 +97,8 @@ void ConstraintRows::world_forces(
     std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& forces) const {
   forces.clear();
   for (const ConstraintRecord& record : records_) {
-    forces.emplace_back(record.id, record.directions *
-                                       lambda.segment(record.first_row, record.directions.cols()));
+    forces.emplace_back(
+        record.id, record.directions * lambda.segment(record.first_row, record.directions.cols()));
   }
 }
 

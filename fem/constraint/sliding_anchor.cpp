@@ -42,8 +42,8 @@ bool anchor_left_behind(const NeedleModel& model, const ShaftPoint& shaft,
   // is not removed by rounding when the robot stops.
   constexpr double kBeyond_m = 1e-6;
   const double ahead = shaft.tangent_W.dot(p_anchor - shaft.point);
-  const bool at_tip = shaft.element + 1 == static_cast<int>(model.elements.size()) &&
-                      shaft.xi >= 1.0;
+  const bool at_tip =
+      shaft.element + 1 == static_cast<int>(model.elements.size()) && shaft.xi >= 1.0;
   const bool at_base = shaft.element == 0 && shaft.xi <= 0.0;
   return (at_tip && ahead > kBeyond_m) || (at_base && ahead < -kBeyond_m);
 }

@@ -3,8 +3,9 @@
 // and barycentric coordinates: it moves with the tissue, no remeshing) paired with the closest
 // point of the needle shaft, re-projected every step. Rows, with tau the shaft tangent there and
 // (t1, t2) perpendicular to it:
-//     lateral  delta_k = t_k . (x_shaft - x_anchor), bilateral: the shaft passes through the anchor;
-//     axial    delta_a = tau . (motion of x_shaft - motion of x_anchor) this step, a bounded row
+//     lateral  delta_k = t_k . (x_shaft - x_anchor), bilateral: the shaft passes through the
+//     anchor; axial    delta_a = tau . (motion of x_shaft - motion of x_anchor) this step, a
+//     bounded row
 //              |lambda_a| <= mu_n: the tissue sticks to the shaft below the threshold and slips
 //              at it (the friction the shaft meets along the cut).
 // x_shaft interpolates the two nodes of the beam it lies on (linear, as the element's chord).
@@ -22,8 +23,8 @@ struct Anchor {
 
 /// The closest point of the needle's polyline to a point.
 struct ShaftPoint {
-  int element = 0;       ///< the beam it lies on (nodes element, element + 1)
-  double xi = 0.0;       ///< position along that beam, [0, 1]
+  int element = 0;  ///< the beam it lies on (nodes element, element + 1)
+  double xi = 0.0;  ///< position along that beam, [0, 1]
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   Eigen::Vector3d tangent_W = Eigen::Vector3d::UnitZ();  ///< unit, towards the tip
   double arc_length_m = 0.0;  ///< from the base, at the rest length of the beams

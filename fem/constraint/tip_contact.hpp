@@ -13,10 +13,10 @@
 namespace needlesteer::fem {
 
 struct TipContact {
-  SurfacePoint surface;       ///< closest point of the deformed boundary
-  Triangle triangle{};        ///< its nodes
-  Eigen::Vector3d normal_W;   ///< outward unit normal there (smooth_normal of the deformed surface)
-  double gap_m = 0.0;         ///< signed: negative when the tip is inside
+  SurfacePoint surface;      ///< closest point of the deformed boundary
+  Triangle triangle{};       ///< its nodes
+  Eigen::Vector3d normal_W;  ///< outward unit normal there (smooth_normal of the deformed surface)
+  double gap_m = 0.0;        ///< signed: negative when the tip is inside
 };
 
 /// The tip's closest boundary point when the signed gap is below alarm_m (the proximity

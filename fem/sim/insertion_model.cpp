@@ -22,8 +22,7 @@ BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
   const NeedleState rest = rest_state(needle);
   BeamVector g;
   BeamMatrix K;
-  beam_element_tangent(needle.section, needle.elements.front(), rest.nodes[0], rest.nodes[1], g,
-                       K);
+  beam_element_tangent(needle.section, needle.elements.front(), rest.nodes[0], rest.nodes[1], g, K);
   const BlockTridiagonal::Block block = K.topLeftCorner<6, 6>();
   return 0.5 * kGhostScale * (block + block.transpose());
 }

@@ -71,9 +71,10 @@ struct InsertionData {
   NeedleState needle;
   Eigen::Matrix3Xd x_gel;  ///< gel node positions in W
   ContactPhase phase = ContactPhase::approach;
-  std::vector<Anchor> anchors;  ///< in creation order: the entry anchor first
-  int next_anchor_id = 2;       ///< 0 is chi, 1 is phi
-  ConstraintForces forces;      ///< last step's multipliers
+  std::vector<Anchor> anchors;     ///< in creation order: the entry anchor first
+  int next_anchor_id = 2;          ///< 0 is chi, 1 is phi
+  ConstraintForces forces;         ///< last step's multipliers
+  double inserted_length_m = 0.0;  ///< shaft beyond the shallowest anchor, after the last step
   int steps = 0;
 
   // Linearisation (free motion).

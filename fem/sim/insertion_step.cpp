@@ -95,8 +95,7 @@ void update_anchors(const InsertionModel& model, InsertionData& data) {
   if (model.needle.length_m - deepest_m < model.interaction.anchor_spacing_m) {
     return;
   }
-  const std::optional<TetLocation> at_tip =
-      TetLocator(mesh, data.x_gel).locate(data.needle.tip());
+  const std::optional<TetLocation> at_tip = TetLocator(mesh, data.x_gel).locate(data.needle.tip());
   if (at_tip) {
     data.anchors.push_back({data.next_anchor_id++, at_tip->tet, at_tip->barycentric});
   }
@@ -139,22 +138,22 @@ void compute_compliance(const InsertionModel& model, InsertionData& data) {
   data.W += data.W_gel;
 }
 
-// SC: W lambda = delta - H x_free (eq. 11), then the corrective motion, applied to the state.
-bool solve_constraints(const InsertionModel& model, InsertionData& data, StepReport& report) {
+// delta_free = delta0 + H x_free for every row (chi's for the robot pose of detect_collisions).
+void compute_free_violation(const InsertionModel& model, InsertionData& data) {
   scatter_free(model.gel, data.dx_gel_free, data.dx_gel_all);
   data.delta_free = data.rows.delta0();
   data.delta_free += data.rows.H_needle() * data.dx_needle_free;
   data.delta_free += data.rows.H_gel() * data.dx_gel_all;
-  data.rows.warm_start(data.forces, data.lambda);
-  report.nlcp = solve_nlcp(data.W, data.delta_free, data.rows.blocks(), model.options.nlcp,
-                           data.lambda, data.delta);
+}
+
+// The corrective motion of data.lambda applied to the state: p = x_free + K^-1 H^T lambda.
+bool apply_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
   data.dx_needle = data.dx_needle_free;
   data.dx_needle.noalias() += data.needle_workspace.solution * data.lambda;
   data.dx_gel = data.dx_gel_free;
   data.dx_gel.noalias() += data.gel_workspace.solution * data.lambda;
-  if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() ||
-      !data.lambda.allFinite()) {
-    report.fault = "the constraint solve produced a non-finite motion";
+  if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() || !data.lambda.allFinite()) {
+    fault = "the constraint solve produced a non-finite motion";
     return false;
   }
   for (std::size_t i = 0; i < data.needle.nodes.size(); ++i) {
@@ -177,7 +176,8 @@ Anchor entry_anchor(const InsertionModel& model, const TipContact& contact, int 
   anchor.tet = model.surface.owner_tets[contact.surface.triangle];
   const Tet& tet = model.gel.mesh.tets[anchor.tet];
   for (int k = 0; k < 3; ++k) {
-    const auto local = std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
+    const auto* const local =
+        std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
     anchor.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
   }
   return anchor;
@@ -237,27 +237,85 @@ double needle_deflection(const NeedleModel& model, const NeedleState& state) {
   return largest;
 }
 
-StepReport step(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot) {
-  StepReport report;
+bool linearize(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot,
+               StepReport& report) {
   Clock::time_point lap = Clock::now();
   if (!needle_free_motion(model, data, report.fault) ||
       !gel_free_motion(model, data, report.fault)) {
     report.ok = false;
-    return report;
+    return false;
   }
   report.times.fm_ms = lap_ms(lap);
   detect_collisions(model, data, model.needle_base(q_robot));
   report.constraint_rows = data.rows.rows();
   report.times.cd_ms = lap_ms(lap);
   compute_compliance(model, data);
+  compute_free_violation(model, data);
+  data.rows.warm_start(data.forces, data.lambda);
   report.times.cc_ms = lap_ms(lap);
-  report.ok = solve_constraints(model, data, report);
-  report.times.sc_ms = lap_ms(lap);
+  return true;
+}
+
+NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
+                           const robot::JointVector& q_robot, Eigen::VectorXd& lambda) {
+  // Only chi's violation depends on the robot (its H is the identity on the base node).
+  data.delta_free.head<6>() = base_violation(data.needle.nodes[0], model.needle_base(q_robot),
+                                             model.needle.X_WB_rest.linear()) +
+                              data.dx_needle_free.head<6>();
+  return solve_nlcp(data.W, data.delta_free, data.rows.blocks(), model.options.nlcp, lambda,
+                    data.delta);
+}
+
+BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& lambda, int node) {
+  const Eigen::Index at = 6 * node;
+  const Eigen::Matrix<double, 6, 1> dx = data.dx_needle_free.segment<6>(at) +
+                                         data.needle_workspace.solution.middleRows<6>(at) * lambda;
+  const BeamNodeState& now = data.needle.nodes[static_cast<std::size_t>(node)];
+  return {now.x + dx.head<3>(), rotate_by_spin(dx.tail<3>(), now.R)};
+}
+
+Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
+                                const Eigen::VectorXd& lambda, const Anchor& point) {
+  const Tet& tet = model.gel.mesh.tets[point.tet];
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const NodeIndex n = tet[static_cast<std::size_t>(k)];
+    Eigen::Vector3d x = data.x_gel.col(n);
+    for (int c = 0; c < 3; ++c) {
+      const int f =
+          model.gel.free_index[3 * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
+      if (f >= 0) {
+        x[c] += data.dx_gel_free[f] + data.gel_workspace.solution.row(f).dot(lambda);
+      }
+    }
+    p += point.barycentric[k] * x;
+  }
+  return p;
+}
+
+bool commit(const InsertionModel& model, InsertionData& data, StepReport& report) {
+  Clock::time_point lap = Clock::now();
+  report.ok = apply_motion(model, data, report.fault);
   if (report.ok) {
     update_contact_phase(model, data, report);
     ++data.steps;
   }
   describe_state(model, data, report);
+  data.inserted_length_m = report.inserted_length_m;
+  report.times.sc_ms += lap_ms(lap);
+  return report.ok;
+}
+
+StepReport step(const InsertionModel& model, InsertionData& data,
+                const robot::JointVector& q_robot) {
+  StepReport report;
+  if (!linearize(model, data, q_robot, report)) {
+    return report;
+  }
+  Clock::time_point lap = Clock::now();
+  report.nlcp = solve_for_robot(model, data, q_robot, data.lambda);
+  report.times.sc_ms = lap_ms(lap);
+  commit(model, data, report);
   return report;
 }
 

@@ -33,7 +33,7 @@ struct StepReport {
   ContactPhase phase = ContactPhase::approach;  ///< after the step
   bool punctured_now = false;                   ///< the puncture happened in this step
   double contact_force_N = 0.0;                 ///< phi's normal multiplier (0 without contact)
-  double shaft_friction_N = 0.0;  ///< axial force of all anchors resisting insertion
+  double shaft_friction_N = 0.0;                ///< axial force of all anchors resisting insertion
   int anchors = 0;
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
   double tip_depth_m = 0.0;        ///< (tip - entry point at rest) . path tangent, signed
@@ -42,7 +42,32 @@ struct StepReport {
   double needle_max_deflection_m = 0.0;  ///< largest node distance from the base's axis
 };
 
-StepReport step(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot);
+/// The forward step: linearize, solve_for_robot (warm-started by constraint id), commit.
+StepReport step(const InsertionModel& model, InsertionData& data,
+                const robot::JointVector& q_robot);
+
+// The step in parts, for the inverse controller's extra constraint solves (paper eq. 14).
+
+/// FM, CD and CC with the robot at q_robot: the linearisation (x_free, H, W) every constraint
+/// solve of this step reuses; data.lambda gets the warm start. False (report.ok = false, with the
+/// fault) when it cannot be built; the state is then unchanged.
+bool linearize(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot,
+               StepReport& report);
+
+/// The constraint solve (eq. 11) for the robot at q_robot, reusing the linearisation: only chi's
+/// violation changes with the robot. lambda holds the warm start on entry and the multipliers on
+/// exit; the committed state is not touched.
+NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
+                           const robot::JointVector& q_robot, Eigen::VectorXd& lambda);
+
+/// A needle node, and a gel material point, as the corrective motion of lambda would leave them.
+BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& lambda, int node);
+Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
+                                const Eigen::VectorXd& lambda, const Anchor& point);
+
+/// Applies the corrective motion of data.lambda (the multipliers of the last solve_for_robot into
+/// it), keeps them for the next warm start, then the puncture switch; fills the report.
+bool commit(const InsertionModel& model, InsertionData& data, StepReport& report);
 
 /// Largest distance of a needle node from the straight line of the base node's axis.
 double needle_deflection(const NeedleModel& model, const NeedleState& state);

@@ -4,23 +4,10 @@
 #include <cmath>
 
 #include "config/config_error.hpp"
+#include "config/knots.hpp"
 #include "config/range.hpp"
 
 namespace needlesteer::fem {
-
-double push_advance(const std::vector<config::Knot>& push, double t_s) {
-  if (t_s <= push.front().t_s) {
-    return push.front().value;
-  }
-  const auto after = std::upper_bound(push.begin(), push.end(), t_s,
-                                      [](double t, const config::Knot& k) { return t < k.t_s; });
-  if (after == push.end()) {
-    return push.back().value;
-  }
-  const config::Knot& a = *(after - 1);
-  const double s = (t_s - a.t_s) / (after->t_s - a.t_s);
-  return a.value + s * (after->value - a.value);
-}
 
 robot::JointTrajectory straight_push(const config::Scenario& scenario) {
   const std::vector<config::Knot>& push = scenario.replay.push;
@@ -34,13 +21,13 @@ robot::JointTrajectory straight_push(const config::Scenario& scenario) {
   for (int k = 0; k <= steps; ++k) {
     const double t = k * dt;
     target.X_RT = scenario.start.X_RB;
-    target.X_RT.translation() += push_advance(push, t) * scenario.start.X_RB.linear().col(2);
-    const robot::IkResult ik = robot::solve_ik(scenario.robot.chain, scenario.robot.X_EB, target, q,
-                                               options);
+    target.X_RT.translation() += config::interpolate(push, t) * scenario.start.X_RB.linear().col(2);
+    const robot::IkResult ik =
+        robot::solve_ik(scenario.robot.chain, scenario.robot.X_EB, target, q, options);
     if (!ik.converged) {
-      throw config::ConfigError(scenario.source + ": replay.push: at t = " +
-                                config::format_rounded(t, 3) + " s the needle base is " +
-                                robot::describe(ik));
+      throw config::ConfigError(scenario.source +
+                                ": replay.push: at t = " + config::format_rounded(t, 3) +
+                                " s the needle base is " + robot::describe(ik));
     }
     q = ik.q_rad;
     trajectory.add(t, q);

@@ -7,9 +7,6 @@
 
 namespace needlesteer::fem {
 
-/// Advance (m) of the push at time t_s: piecewise linear through the knots, held after the last.
-double push_advance(const std::vector<config::Knot>& push, double t_s);
-
 /// Samples the push at run.rate_Hz from t = 0 to its last knot, each IK seeded with the previous
 /// joints. Throws config::ConfigError when the push leaves the robot's reach or joint limits.
 robot::JointTrajectory straight_push(const config::Scenario& scenario);

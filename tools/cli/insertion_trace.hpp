@@ -15,11 +15,34 @@ namespace needlesteer::cli {
 /// The name of a contact phase in files ("approach", "contact", "punctured").
 const char* phase_name(fem::ContactPhase phase);
 
+/// How well the tip follows the path after a step (on the committed state).
+struct Tracking {
+  double c = 0.0;  ///< the setpoint
+  Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
+  double target_error_m = 0.0;  ///< |t(c) - tip|
+  double path_error_m = 0.0;    ///< tip to the deformed path
+  double theta1_rad = 0.0;
+  double theta2_rad = 0.0;
+  double w2 = 0.0;
+  double obstacle_clearance_m = 0.0;  ///< smallest gap between the shaft and an obstacle
+  unsigned obstacles_hit_mask = 0;    ///< bit i: the shaft penetrates obstacle i now
+  double path_max_displacement_m = 0.0;
+  int constraint_solves = 1;
+};
+
+struct StepRecord {
+  int step = 0;
+  double t_s = 0.0;
+  robot::JointVector q_rad = robot::JointVector::Zero();
+  fem::StepReport report;
+  Tracking tracking;
+};
+
 class TraceWriter {
  public:
   /// Creates the file and writes the header; throws std::runtime_error when it cannot.
   explicit TraceWriter(const std::filesystem::path& file);
-  void write(int step, double t_s, const robot::JointVector& q_rad, const fem::StepReport& report);
+  void write(const StepRecord& record);
 
  private:
   std::ofstream out_;
@@ -28,8 +51,8 @@ class TraceWriter {
 /// Statistics over a run's steps.
 class RunStatistics {
  public:
-  void add(int step, const fem::StepReport& report);
-  /// The summary keys of issue 4 (and the phase-time medians), in the units their names say.
+  void add(const StepRecord& record);
+  /// The summary keys of issues 4 and 5, in the units their names say.
   [[nodiscard]] nlohmann::json to_json() const;
 
  private:
@@ -40,10 +63,15 @@ class RunStatistics {
   int anchors_max_ = 0;
   double gel_max_displacement_m_ = 0.0;
   double needle_max_deflection_m_ = 0.0;
+  double path_max_displacement_m_ = 0.0;
   int nlcp_iterations_max_ = 0;
   double nlcp_violation_max_m_ = 0.0;
   int nlcp_unconverged_ = 0;
-  fem::StepReport last_;
+  std::vector<double> target_errors_m_;  ///< from the puncture on
+  std::vector<double> path_errors_m_;
+  double obstacle_min_clearance_m_ = 1e9;
+  unsigned obstacles_hit_mask_ = 0;
+  StepRecord last_;
   std::vector<fem::PhaseTimes> times_;
 };
 

@@ -22,7 +22,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
     while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) {
       field.remove_prefix(1);
     }
-    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
+    while (!field.empty() &&
+           (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
       field.remove_suffix(1);
     }
     fields.push_back(field);
@@ -86,7 +87,8 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
         throw config::ConfigError(where + ": only " + std::to_string(fields.size()) +
                                   " columns, the header has more");
       }
-      values[k] = parse_field(fields[columns[k]], where + ": column " + std::to_string(columns[k] + 1));
+      values[k] =
+          parse_field(fields[columns[k]], where + ": column " + std::to_string(columns[k] + 1));
     }
     if (!trajectory.empty() && values[0] <= trajectory.duration_s()) {
       throw config::ConfigError(where + ": t_s = " + std::string(fields[columns[0]]) +

@@ -1,21 +1,18 @@
-// `needlesteer run`: the forward insertion simulation driven by a joint-space trajectory
-// (--controller replay): from a CSV file, or the scenario's straight push. Writes DIR/trace.csv,
-// DIR/summary.json and, with --vtk, DIR/vtk/ frames.
-#include <cmath>
+// `needlesteer run`: an insertion driven by a controller: inverse (the inverse FE step of the
+// paper, the default), rigid (the naive rigid-model baseline, replayed in the deformable
+// simulation) or replay (a given joint motion: --joints FILE.csv or the scenario's [replay]).
+// Writes DIR/trace.csv, DIR/summary.json, DIR/scene.json and, with --vtk, DIR/vtk/ frames.
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include "config/layers.hpp"
-#include "fem/sim/insertion_step.hpp"
-#include "fem/sim/replay_trajectory.hpp"
-#include "fem/sim/scenario_models.hpp"
-#include "tools/cli/insertion_trace.hpp"
+#include "tools/cli/insertion_run.hpp"
 #include "tools/cli/joints_csv.hpp"
 #include "tools/cli/scenario_options.hpp"
-#include "tools/cli/vtk_writer.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -24,96 +21,58 @@ namespace {
 
 struct RunOptions {
   cli::ScenarioOptions scenario;
-  std::string controller = "replay";
+  cli::Controller controller = cli::Controller::inverse;
   std::string joints_file;
   std::string out_dir;
   bool vtk = false;
   int vtk_every = 10;
 };
 
-robot::JointTrajectory replay_trajectory(const RunOptions& options,
-                                         const config::Scenario& scenario) {
+std::optional<robot::JointTrajectory> replay_joints(const RunOptions& options,
+                                                    const config::Scenario& scenario) {
+  if (options.controller != cli::Controller::replay) {
+    return std::nullopt;
+  }
   if (!options.joints_file.empty()) {
     return cli::read_joints_csv(options.joints_file);
   }
   if (!scenario.replay.joints_file.empty()) {
     return cli::read_joints_csv(scenario.replay.joints_file);
   }
-  return fem::straight_push(scenario);
-}
-
-void write_frame(const std::filesystem::path& dir, int step, const fem::InsertionModel& model,
-                 const fem::InsertionData& data, const fem::NeedleState& needle_rest) {
-  const std::string stem = fmt::format("{:05d}", step);
-  cli::write_gel_vtu(dir / ("gel_" + stem + ".vtu"), model.gel.mesh, data.x_gel,
-                     data.x_gel - model.gel_rest_W);
-  cli::write_needle_vtu(dir / ("needle_" + stem + ".vtu"), data.needle, needle_rest);
+  return std::nullopt;  // the scenario's straight push
 }
 
 void print_summary(const nlohmann::json& s) {
   std::cout << fmt::format(
-      "{} steps; punctured: {}{}; max contact force {:.3f} N; inserted {:.1f} mm; anchors max "
-      "{}; gel max displacement {:.2f} mm; needle max deflection {:.2f} mm; step time median "
-      "{:.1f} ms\n",
-      s["steps"].get<int>(), s["punctured"].get<bool>() ? "yes" : "no",
-      s["punctured"].get<bool>() ? fmt::format(" (step {})", s["puncture_step"].get<int>()) : "",
-      s["max_contact_force_N"].get<double>(), s["insertion_depth_mm"].get<double>(),
-      s["anchors_max"].get<int>(), s["gel_max_displacement_mm"].get<double>(),
-      s["needle_max_deflection_mm"].get<double>(), s["step_time_ms_median"].get<double>());
+      "{} controller, {} steps{}; punctured: {}; inserted {:.1f} mm; target error mean {:.3f} "
+      "mm, max {:.3f} mm, final {:.3f} mm; path error mean {:.3f} mm, max {:.3f} mm; obstacle "
+      "hits {}; gel max displacement {:.2f} mm; needle max deflection {:.2f} mm; max contact "
+      "force {:.3f} N; anchors max {}; step time median {:.1f} ms\n",
+      s["controller"].get<std::string>(), s["steps"].get<int>(),
+      s["completed"].get<bool>() ? "" : " (FAULT)", s["punctured"].get<bool>() ? "yes" : "no",
+      s["insertion_depth_mm"].get<double>(), s["target_error_mean_mm"].get<double>(),
+      s["target_error_max_mm"].get<double>(), s["final_target_error_mm"].get<double>(),
+      s["path_error_mean_mm"].get<double>(), s["path_error_max_mm"].get<double>(),
+      s["obstacle_hits"].get<int>(), s["gel_max_displacement_mm"].get<double>(),
+      s["needle_max_deflection_mm"].get<double>(), s["max_contact_force_N"].get<double>(),
+      s["anchors_max"].get<int>(), s["step_time_ms_median"].get<double>());
 }
 
 void run(const RunOptions& options) {
-  const config::Scenario scenario = options.scenario.load();
-  const robot::JointTrajectory trajectory = replay_trajectory(options, scenario);
-  const fem::TetMesh mesh = fem::make_gel_mesh(
-      scenario.gel, scenario.gel.is_box()
-                        ? std::string()
-                        : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
-  const fem::InsertionModel model = fem::make_insertion_model(scenario, mesh);
-  fem::InsertionData data(model);
-  const fem::NeedleState needle_rest = data.needle;
-
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? scenario.run.output_dir : std::filesystem::path(options.out_dir);
-  std::filesystem::create_directories(dir);
-  const bool vtk = options.vtk || scenario.run.write_vtk;
-  if (vtk) {
-    std::filesystem::create_directories(dir / "vtk");
-  }
-  cli::TraceWriter trace(dir / "trace.csv");
-  cli::RunStatistics statistics;
-  const double dt = 1.0 / scenario.run.rate_Hz;
-  const auto steps = static_cast<int>(std::ceil(trajectory.duration_s() / dt - 1e-9));
-  spdlog::info("{} nodes, {} tets; {} steps of {} ms", mesh.node_count(), mesh.tet_count(), steps,
-               dt * 1e3);
-  std::string fault;
-  for (int k = 1; k <= steps; ++k) {
-    const double t = k * dt;
-    const robot::JointVector q = trajectory.at(t);
-    const fem::StepReport report = fem::step(model, data, q);
-    if (!report.ok) {
-      fault = fmt::format("step {} (t = {:.3f} s): {}", k, t, report.fault);
-      break;
-    }
-    trace.write(k, t, q, report);
-    statistics.add(k, report);
-    if (vtk && (k % options.vtk_every == 0 || k == steps)) {
-      write_frame(dir / "vtk", k, model, data, needle_rest);
-    }
-  }
-  nlohmann::json summary = statistics.to_json();
-  summary["scenario"] = scenario.source;
-  summary["controller"] = options.controller;
-  summary["mode"] = "sync";
-  summary["nodes"] = mesh.node_count();
-  summary["tets"] = mesh.tet_count();
-  summary["puncture_force_N"] = scenario.interaction.puncture_force_N;
-  summary["fault"] = fault.empty() ? nlohmann::json() : nlohmann::json(fault);
-  std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
-  print_summary(summary);
-  spdlog::info("wrote {} and {}", (dir / "trace.csv").string(), (dir / "summary.json").string());
-  if (!fault.empty()) {
-    throw std::runtime_error("FAULT at " + fault);
+  cli::RunRequest request;
+  request.scenario = options.scenario.load();
+  request.controller = options.controller;
+  request.joints = replay_joints(options, request.scenario);
+  request.out_dir = options.out_dir.empty() ? request.scenario.run.output_dir
+                                            : std::filesystem::path(options.out_dir);
+  request.vtk = options.vtk || request.scenario.run.write_vtk;
+  request.vtk_every = options.vtk_every;
+  request.progress = ::isatty(STDERR_FILENO) == 1;
+  const cli::RunResult result = cli::run_insertion(request);
+  print_summary(result.summary);
+  spdlog::info("wrote {}/trace.csv, summary.json and scene.json", request.out_dir.string());
+  if (!result.fault.empty()) {
+    throw std::runtime_error("FAULT at " + result.fault);
   }
 }
 
@@ -123,14 +82,21 @@ cli::Command add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = cli::add_scenario_command(
       app, "run",
-      "Insertion simulation; --controller replay follows a joint trajectory (--joints FILE.csv "
-      "or the scenario's [replay] push); writes DIR/trace.csv and DIR/summary.json",
+      "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
+      "DIR/trace.csv, DIR/summary.json and DIR/scene.json",
       options->scenario);
-  command->add_option("--controller", options->controller, "Who moves the robot")
-      ->check(CLI::IsMember({"replay"}))
-      ->capture_default_str();
+  command
+      ->add_option("--controller", options->controller,
+                   "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
+                   "deformable simulation; replay: --joints FILE.csv or the scenario's push")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, cli::Controller>{{"inverse", cli::Controller::inverse},
+                                                 {"rigid", cli::Controller::rigid},
+                                                 {"replay", cli::Controller::replay}},
+          CLI::ignore_case))
+      ->default_str("inverse");
   command->add_option("--joints", options->joints_file,
-                      "CSV of t_s, q1_rad..q6_rad to replay (default: replay.joints_file, else "
+                      "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");
   command->add_option("--out", options->out_dir, "Output folder (default: run.output_dir)");
   command->add_flag("--vtk", options->vtk, "Also write VTK frames to DIR/vtk (ParaView)");

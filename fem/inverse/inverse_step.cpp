@@ -1,0 +1,130 @@
+#include "fem/inverse/inverse_step.hpp"
+
+#include "fem/inverse/finite_difference.hpp"
+
+namespace needlesteer::fem {
+
+InverseOptions inverse_options(const config::Scenario& scenario) {
+  InverseOptions options;
+  options.dq_rad = scenario.controller.dq_rad;
+  options.blend_depth_m = scenario.controller.blend_depth_m;
+  options.tolerance_m = scenario.controller.tolerance_m;
+  options.angle_weight_m = scenario.controller.angle_weight_m;
+  options.limits.damping = scenario.controller.damping;
+  options.limits.max_step_rad = scenario.controller.max_joint_step_rad;
+  options.limits.period_s = 1.0 / scenario.run.rate_Hz;
+  return options;
+}
+
+namespace {
+
+// The objective's inputs from a needle's tip and base nodes and the gel points' positions.
+template <class PointPosition>
+Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
+                         const BeamNodeState& tip, const EmbeddedPath& path, double c,
+                         const PointPosition& position, double inserted_m,
+                         const InverseOptions& options) {
+  const PathPoint target = path.at(c, position);
+  ObjectiveInputs in;
+  in.p_tip = tip.x;
+  in.u_tip = tip.R * model.needle.elements.back().R0.col(0);
+  in.p_base = base.x;
+  in.u_base = base.R * model.needle.elements.front().R0.col(0);
+  in.p_target = target.p_W;
+  in.u_path = target.tangent_W;
+  in.p_entry = position(path.points().front());
+  in.inserted_depth_m = inserted_m;
+  return evaluate_objective(in, options.blend_depth_m, options.angle_weight_m);
+}
+
+// The objective on the state the corrective motion of lambda would leave.
+Objective corrected_objective(const InsertionModel& model, const InsertionData& data,
+                              const EmbeddedPath& path, double c, const Eigen::VectorXd& lambda,
+                              const InverseOptions& options) {
+  const auto position = [&](const MaterialPoint& p) {
+    return corrected_point(model, data, lambda, p);
+  };
+  return objective_from(model, corrected_node(data, lambda, 0),
+                        corrected_node(data, lambda, model.needle.node_count() - 1), path, c,
+                        position, data.inserted_length_m, options);
+}
+
+}  // namespace
+
+Objective committed_objective(const InsertionModel& model, const InsertionData& data,
+                              const EmbeddedPath& path, double c, const InverseOptions& options) {
+  const auto position = [&](const MaterialPoint& p) {
+    return anchor_position(model.gel.mesh, data.x_gel, p);
+  };
+  return objective_from(model, data.needle.nodes.front(), data.needle.nodes.back(), path, c,
+                        position, data.inserted_length_m, options);
+}
+
+InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
+                           const EmbeddedPath& path, double c, const robot::JointVector& q,
+                           const InverseOptions& options) {
+  InverseReport report;
+  report.q_command = q;
+  if (!linearize(model, data, q, report.step)) {
+    return report;
+  }
+  // Steps 2 and 3: T at q and at q + dq e_i, each from one constraint solve on the same H, W.
+  const Eigen::VectorXd lambda_q = [&] {
+    Eigen::VectorXd lambda = data.lambda;
+    solve_for_robot(model, data, q, lambda);
+    return lambda;
+  }();
+  report.before = corrected_objective(model, data, path, c, lambda_q, options);
+  report.constraint_solves = 1;
+  robot::JointVector dq = robot::JointVector::Zero();
+  if (report.before.e.norm() > options.tolerance_m) {
+    Eigen::VectorXd lambda;
+    const auto T_of = [&](const robot::JointVector& q_i) {
+      lambda = lambda_q;
+      solve_for_robot(model, data, q_i, lambda);
+      ++report.constraint_solves;
+      return corrected_objective(model, data, path, c, lambda, options).T;
+    };
+    report.J = finite_difference_jacobian(T_of, q, report.before.T, options.dq_rad);
+    dq = joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits);
+  }
+  // Steps 4 and 5: move the robot, solve once more, commit.
+  report.q_command = q + dq;
+  data.lambda = lambda_q;
+  report.step.nlcp = solve_for_robot(model, data, report.q_command, data.lambda);
+  ++report.constraint_solves;
+  report.after = corrected_objective(model, data, path, c, data.lambda, options);
+  commit(model, data, report.step);
+  return report;
+}
+
+Objective rigid_objective(const InsertionModel& model, const EmbeddedPath& path, double c,
+                          const robot::JointVector& q, const InverseOptions& options) {
+  const Eigen::Isometry3d X_WB = model.needle_base(q);
+  const Eigen::Matrix3d R = X_WB.linear() * model.needle.X_WB_rest.linear().transpose();
+  const BeamNodeState base{X_WB.translation(), R};
+  const BeamNodeState tip{X_WB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m), R};
+  const auto position = [&](const MaterialPoint& p) {
+    return anchor_position(model.gel.mesh, model.gel_rest_W, p);
+  };
+  // Rigid: the shaft is inside once the tip has passed the entry point along the needle.
+  const Eigen::Vector3d p_entry = position(path.points().front());
+  const double inserted_m = std::max(0.0, (tip.x - p_entry).dot(X_WB.linear().col(2)));
+  return objective_from(model, base, tip, path, c, position, inserted_m, options);
+}
+
+robot::JointVector rigid_inverse_step(const InsertionModel& model, const EmbeddedPath& path,
+                                      double c, const robot::JointVector& q,
+                                      const InverseOptions& options) {
+  const Objective at_q = rigid_objective(model, path, c, q, options);
+  if (at_q.e.norm() <= options.tolerance_m) {
+    return q;
+  }
+  const auto T_of = [&](const robot::JointVector& q_i) {
+    return rigid_objective(model, path, c, q_i, options).T;
+  };
+  const ObjectiveJacobian J = finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad);
+  return q + joint_step(J, at_q.T, q, model.chain.limits(), options.limits);
+}
+
+}  // namespace needlesteer::fem

@@ -1,0 +1,60 @@
+#pragma once
+// The inverse finite-element step (paper section IV, Algorithm 1), one per control period:
+//  1. linearise the coupled model with the robot at q (FM, CD, CC: x_free, H, W);
+//  2. solve the constraints for q and evaluate the objective T on the corrected state;
+//  3. for each joint, solve the constraints again with the robot moved by dq (only chi's
+//     violation changes; H and W are reused) and evaluate T: the Jacobian J of eq. (14);
+//  4. dq = the damped pseudo-inverse step on J dq = -T, within the joint position and speed limits;
+//  5. solve the constraints for q + dq and commit the corrective motion.
+// The committed state is touched only in step 5: every other solve is evaluated through the
+// corrective motion it would apply (corrected_node, corrected_point).
+//
+// The rigid ("naive") baseline runs the same loop on pure kinematics: a rigid needle on the robot
+// and a rigid gel (the path at rest).
+#include "config/scenario.hpp"
+#include "fem/inverse/embedded_path.hpp"
+#include "fem/inverse/joint_step.hpp"
+#include "fem/inverse/objective.hpp"
+#include "fem/sim/insertion_step.hpp"
+
+namespace needlesteer::fem {
+
+struct InverseOptions {
+  double dq_rad = 0.01;
+  double blend_depth_m = 0.02;
+  double tolerance_m = 0.0;      ///< tip errors below it are not corrected
+  double angle_weight_m = 0.01;  ///< weight of the angle row (m/rad), see evaluate_objective
+  JointStepLimits limits;
+};
+
+/// From the scenario's [controller] and run.rate_Hz.
+InverseOptions inverse_options(const config::Scenario& scenario);
+
+struct InverseReport {
+  StepReport step;   ///< the committed step (ok = false with the fault on failure)
+  Objective before;  ///< at the start of the step, robot at q
+  Objective after;   ///< on the committed state, robot at q_command
+  robot::JointVector q_command = robot::JointVector::Zero();
+  ObjectiveJacobian J = ObjectiveJacobian::Zero();
+  int constraint_solves = 0;
+};
+
+/// One inverse step towards t(c) from joints q.
+InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
+                           const EmbeddedPath& path, double c, const robot::JointVector& q,
+                           const InverseOptions& options);
+
+/// The objective on the committed state (no correction pending), e.g. after a forward step.
+Objective committed_objective(const InsertionModel& model, const InsertionData& data,
+                              const EmbeddedPath& path, double c, const InverseOptions& options);
+
+/// The rigid baseline: the objective for a rigid needle at joints q and the path at rest.
+Objective rigid_objective(const InsertionModel& model, const EmbeddedPath& path, double c,
+                          const robot::JointVector& q, const InverseOptions& options);
+
+/// One step of the rigid baseline: the joints it commands next.
+robot::JointVector rigid_inverse_step(const InsertionModel& model, const EmbeddedPath& path,
+                                      double c, const robot::JointVector& q,
+                                      const InverseOptions& options);
+
+}  // namespace needlesteer::fem

@@ -1,0 +1,44 @@
+#pragma once
+// The objective T of the inverse step (paper eq. 13), in R^4: the tip error e = t - n (m; t the
+// desired point, n the tip) and one angle row w1 theta1 + w2 theta2 (rad):
+//   theta1, the angle between the tip's direction and the path's tangent at t;
+//   theta2, the angle between the needle base's direction and the direction from the base to the
+//           entry point (the needle pivots about its entry hole instead of tearing it).
+// The blend follows the paper's prose (ARCHITECTURE.md section 1), not its formula for k, which
+// contradicts it: outside the gel only theta1 counts (w1 = 1, w2 = 0); deeper than d (the blend
+// depth) only theta2 (w1 = 0, w2 = 1); linearly in between, by the inserted depth.
+#include <Eigen/Core>
+
+namespace needlesteer::fem {
+
+/// What the objective is evaluated from (all in W).
+struct ObjectiveInputs {
+  Eigen::Vector3d p_tip = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u_tip = Eigen::Vector3d::UnitZ();  ///< unit tip direction
+  Eigen::Vector3d p_base = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u_base = Eigen::Vector3d::UnitZ();   ///< unit needle direction at its base
+  Eigen::Vector3d p_target = Eigen::Vector3d::Zero();  ///< t(c)
+  Eigen::Vector3d u_path = Eigen::Vector3d::UnitZ();   ///< path tangent at t(c)
+  Eigen::Vector3d p_entry = Eigen::Vector3d::Zero();
+  double inserted_depth_m = 0.0;  ///< 0 before puncture
+};
+
+struct Objective {
+  Eigen::Vector4d T = Eigen::Vector4d::Zero();  ///< (e, angle_weight (w1 theta1 + w2 theta2))
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  double theta1_rad = 0.0;
+  double theta2_rad = 0.0;
+  double w2 = 0.0;  ///< blend weight of theta2 (w1 = 1 - w2)
+};
+
+/// Angle between two vectors, [0, pi], accurate near 0 (atan2 of |a x b| and a . b).
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// The angle row is T[3] = angle_weight_m (w1 theta1 + w2 theta2): a weight (m/rad) that puts the
+/// angles in the same unit as e, so that the damped and limited steps, which do not solve T = 0
+/// exactly, trade a millimetre of tip error against angle_weight_m^-1 mm of angle, not against a
+/// radian. It does not move the zero of T. Real-time safe.
+Objective evaluate_objective(const ObjectiveInputs& in, double blend_depth_m,
+                             double angle_weight_m);
+
+}  // namespace needlesteer::fem

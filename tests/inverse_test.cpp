@@ -1,0 +1,146 @@
+// The inverse controller's parts (issue 5): the objective's angle rows and blend against hand
+// computations, the finite-difference Jacobian of the tip rows against the robot's analytic
+// Jacobian (rigid needle and gel), and the limited joint step.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "config/scenario_loader.hpp"
+#include "fem/inverse/finite_difference.hpp"
+#include "fem/inverse/inverse_step.hpp"
+#include "fem/sim/scenario_models.hpp"
+
+using namespace needlesteer;
+using Catch::Matchers::WithinAbs;
+
+TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
+  const double a = 0.3;
+  fem::ObjectiveInputs in;
+  in.p_tip = Eigen::Vector3d(0.01, 0.0, 0.0);
+  in.p_target = Eigen::Vector3d(0.01, 0.002, -0.001);
+  in.u_tip = Eigen::Vector3d(0.0, 0.0, -1.0);
+  in.u_path = Eigen::Vector3d(0.0, std::sin(a), -std::cos(a));  // theta1 = a
+  in.p_base = Eigen::Vector3d::Zero();
+  in.u_base = Eigen::Vector3d(1.0, 0.0, 0.0);
+  in.p_entry = Eigen::Vector3d(1.0, 1.0, 0.0);  // theta2 = 45 degrees
+  const double d = 0.02;
+  const double weight = 0.005;
+
+  in.inserted_depth_m = 0.0;  // outside: theta1 only
+  fem::Objective o = fem::evaluate_objective(in, d, weight);
+  CHECK_THAT(o.theta1_rad, WithinAbs(a, 1e-15));
+  CHECK_THAT(o.theta2_rad, WithinAbs(M_PI / 4.0, 1e-15));
+  CHECK(o.w2 == 0.0);
+  CHECK_THAT(o.T[3], WithinAbs(weight * a, 1e-17));
+  CHECK((o.T.head<3>() - Eigen::Vector3d(0.0, 0.002, -0.001)).norm() < 1e-18);
+
+  in.inserted_depth_m = 0.25 * d;  // a quarter of the way: 3/4 theta1 + 1/4 theta2
+  o = fem::evaluate_objective(in, d, weight);
+  CHECK_THAT(o.w2, WithinAbs(0.25, 1e-15));
+  CHECK_THAT(o.T[3], WithinAbs(weight * (0.75 * a + 0.25 * M_PI / 4.0), 1e-16));
+
+  in.inserted_depth_m = 3.0 * d;  // deeper than d: theta2 only
+  o = fem::evaluate_objective(in, d, weight);
+  CHECK(o.w2 == 1.0);
+  CHECK_THAT(o.T[3], WithinAbs(weight * M_PI / 4.0, 1e-16));
+
+  // Accurate near 0 and near pi, where acos of a dot product is not.
+  CHECK_THAT(fem::angle_between(Eigen::Vector3d::UnitX(), Eigen::Vector3d(1.0, 1e-9, 0.0)),
+             WithinAbs(1e-9, 1e-22));
+  CHECK_THAT(fem::angle_between(Eigen::Vector3d::UnitX(), Eigen::Vector3d(-1.0, 1e-9, 0.0)),
+             WithinAbs(M_PI - 1e-9, 1e-15));
+}
+
+namespace {
+
+struct RigidSetup {
+  RigidSetup()
+      : scenario(config::load_scenario(std::nullopt, {"gel.target_nodes=600"})),
+        model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
+        path(model.gel.mesh, model.gel_rest_W, points_W(scenario)) {}
+
+  static std::vector<Eigen::Vector3d> points_W(const config::Scenario& scenario) {
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector3d& p : scenario.trajectory.points_G_m) {
+      points.push_back(scenario.gel.X_WG * p);
+    }
+    return points;
+  }
+
+  config::Scenario scenario;
+  fem::InsertionModel model;
+  fem::EmbeddedPath path;
+};
+
+// The analytic Jacobian of e = t - n for a rigid needle: -dn/dq from the robot's geometric
+// Jacobian of the tip point (the target does not move with the robot).
+Eigen::Matrix<double, 3, 6> analytic_tip_rows(const fem::InsertionModel& model,
+                                              const robot::JointVector& q) {
+  const robot::LinkFrames frames = model.chain.forward_kinematics(q);
+  const Eigen::Isometry3d X_RB = frames.back() * model.X_EB;
+  const Eigen::Vector3d p_RTip = X_RB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m);
+  const robot::Jacobian J = robot::SerialChain::geometric_jacobian(frames, p_RTip);
+  return -model.X_WR.linear() * J.topRows<3>();
+}
+
+}  // namespace
+
+TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot's Jacobian",
+          "[inverse]") {
+  const RigidSetup setup;
+  fem::InverseOptions options = fem::inverse_options(setup.scenario);
+  robot::JointVector q = setup.scenario.start.ik.q_rad;
+  q += (robot::JointVector() << 0.05, -0.03, 0.04, 0.1, -0.05, 0.2).finished();
+  const auto T_of = [&](const robot::JointVector& q_i) {
+    return fem::rigid_objective(setup.model, setup.path, 0.3, q_i, options).T;
+  };
+  const Eigen::Matrix<double, 3, 6> analytic = analytic_tip_rows(setup.model, q);
+  // Forward differences are first-order: error about |d2n/dq2| dq / 2 (0.3 m lever).
+  for (const double dq : {1e-7, setup.scenario.controller.dq_rad}) {
+    CAPTURE(dq);
+    const fem::ObjectiveJacobian J = fem::finite_difference_jacobian(T_of, q, T_of(q), dq);
+    CHECK((J.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
+  }
+}
+
+TEST_CASE("Joint step: damped least squares, scaled to the step limit, clamped to the range",
+          "[inverse]") {
+  robot::JointLimits limits;
+  limits.lower_rad.setConstant(-1.0);
+  limits.upper_rad.setConstant(1.0);
+  limits.speed_max_rad_s.setConstant(10.0);
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;  // T0 = q0, T1 = q1 + q2, T2 = 2 q3, T3 = q5
+  J(1, 1) = 1.0;
+  J(1, 2) = 1.0;
+  J(2, 3) = 2.0;
+  J(3, 5) = 1.0;
+  const Eigen::Vector4d T(0.001, 0.002, 0.004, -0.003);
+  fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  // The minimum-norm solution of J dq = -T.
+  const robot::JointVector expected =
+      (robot::JointVector() << -0.001, -0.001, -0.001, -0.002, 0.0, 0.003).finished();
+  CHECK((dq - expected).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK((J * dq + T).norm() < 1e-15);
+
+  step.max_step_rad = 0.0015;  // the whole step scales by 0.5: same direction
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  CHECK((dq - 0.5 * expected).cwiseAbs().maxCoeff() < 1e-15);
+
+  step.max_step_rad = 1.0;  // speed limit 0.04 rad/s over 25 ms = 0.001 rad: scale by 1/3
+  limits.speed_max_rad_s.setConstant(0.04);
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  CHECK((dq - expected / 3.0).cwiseAbs().maxCoeff() < 1e-15);
+
+  limits.speed_max_rad_s.setConstant(10.0);  // at the upper limit of joint 5: it stays there
+  robot::JointVector q = robot::JointVector::Zero();
+  q[5] = 1.0;
+  dq = fem::joint_step(J, T, q, limits, step);
+  CHECK(dq[5] == 0.0);
+  CHECK_THAT(dq[3], WithinAbs(expected[3], 1e-15));
+
+  step.damping = 1e-3;  // damping shortens the step
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).norm() <
+        expected.norm());
+}

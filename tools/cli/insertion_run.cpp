@@ -1,0 +1,262 @@
+#include "tools/cli/insertion_run.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "config/knots.hpp"
+#include "config/layers.hpp"
+#include "fem/inverse/inverse_step.hpp"
+#include "fem/sim/replay_trajectory.hpp"
+#include "fem/sim/scenario_models.hpp"
+#include "tools/cli/insertion_trace.hpp"
+#include "tools/cli/json_pose.hpp"
+#include "tools/cli/vtk_writer.hpp"
+
+namespace needlesteer::cli {
+
+const char* controller_name(Controller controller) {
+  switch (controller) {
+    case Controller::inverse:
+      return "inverse";
+    case Controller::rigid:
+      return "rigid";
+    case Controller::replay:
+      return "replay";
+  }
+  return "?";
+}
+
+namespace {
+
+// The run keeps going this long after the setpoint reaches 1, so the tip can settle.
+constexpr double kSettle_s = 0.5;
+
+struct EmbeddedObstacle {
+  fem::MaterialPoint center;
+  double radius_m = 0.0;
+};
+
+// Everything a run needs besides the simulation's own model and data.
+struct Scene {
+  fem::EmbeddedPath path;
+  std::vector<Eigen::Vector3d> path_rest_W;
+  std::vector<EmbeddedObstacle> obstacles;
+};
+
+Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
+  std::vector<Eigen::Vector3d> points_W;
+  for (const Eigen::Vector3d& p_G : scenario.trajectory.points_G_m) {
+    points_W.push_back(scenario.gel.X_WG * p_G);
+  }
+  Scene scene{fem::EmbeddedPath(model.gel.mesh, model.gel_rest_W, points_W), points_W, {}};
+  for (const config::Obstacle& obstacle : scenario.obstacles) {
+    scene.obstacles.push_back({fem::embed_point(model.gel.mesh, model.gel_rest_W,
+                                                scenario.gel.X_WG * obstacle.center_G_m),
+                               obstacle.radius_m});
+  }
+  return scene;
+}
+
+double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + u * ab)).norm();
+}
+
+Tracking measure(const config::Scenario& scenario, const fem::InsertionModel& model,
+                 const fem::InsertionData& data, const Scene& scene, double c) {
+  Tracking k;
+  k.c = c;
+  const fem::Objective objective =
+      fem::committed_objective(model, data, scene.path, c, fem::inverse_options(scenario));
+  k.p_WTarget = data.needle.tip() + objective.e;
+  k.target_error_m = objective.e.norm();
+  k.theta1_rad = objective.theta1_rad;
+  k.theta2_rad = objective.theta2_rad;
+  k.w2 = objective.w2;
+  k.path_error_m = scene.path.distance(data.needle.tip(), data.x_gel);
+  const std::vector<Eigen::Vector3d> vertices = scene.path.vertices(data.x_gel);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    k.path_max_displacement_m =
+        std::max(k.path_max_displacement_m, (vertices[i] - scene.path_rest_W[i]).norm());
+  }
+  k.obstacle_clearance_m = 1e9;
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+    const Eigen::Vector3d center =
+        fem::anchor_position(model.gel.mesh, data.x_gel, scene.obstacles[o].center);
+    double gap = 1e9;
+    for (std::size_t i = 0; i + 1 < data.needle.nodes.size(); ++i) {
+      gap = std::min(gap,
+                     segment_distance(center, data.needle.nodes[i].x, data.needle.nodes[i + 1].x) -
+                         scene.obstacles[o].radius_m);
+    }
+    k.obstacle_clearance_m = std::min(k.obstacle_clearance_m, gap);
+    if (gap < 0.0) {
+      k.obstacles_hit_mask |= 1U << o;
+    }
+  }
+  return k;
+}
+
+// One control step of the chosen controller; q is the robot's command, updated.
+fem::StepReport control_step(const RunRequest& request, const fem::InsertionModel& model,
+                             fem::InsertionData& data, const Scene& scene,
+                             const robot::JointTrajectory* joints, double t, double c,
+                             robot::JointVector& q, int& solves) {
+  const fem::InverseOptions options = fem::inverse_options(request.scenario);
+  switch (request.controller) {
+    case Controller::inverse: {
+      const fem::InverseReport report = fem::inverse_step(model, data, scene.path, c, q, options);
+      solves = report.constraint_solves;
+      q = report.q_command;
+      return report.step;
+    }
+    case Controller::rigid:
+      q = fem::rigid_inverse_step(model, scene.path, c, q, options);
+      break;
+    case Controller::replay:
+      q = joints->at(t);
+      break;
+  }
+  solves = 1;
+  return fem::step(model, data, q);
+}
+
+void write_frame(const std::filesystem::path& dir, int step, const fem::InsertionModel& model,
+                 const fem::InsertionData& data, const fem::NeedleState& needle_rest) {
+  const std::string stem = fmt::format("{:05d}", step);
+  write_gel_vtu(dir / ("gel_" + stem + ".vtu"), model.gel.mesh, data.x_gel,
+                data.x_gel - model.gel_rest_W);
+  write_needle_vtu(dir / ("needle_" + stem + ".vtu"), data.needle, needle_rest);
+}
+
+// The deformed scene at the end, for the plot script: needle, path, obstacles, and the gel's
+// boundary nodes near the path's plane.
+nlohmann::json scene_json(const fem::InsertionModel& model, const fem::InsertionData& data,
+                          const Scene& scene) {
+  nlohmann::json needle = nlohmann::json::array();
+  for (const fem::BeamNodeState& node : data.needle.nodes) {
+    needle.push_back(to_json(node.x));
+  }
+  nlohmann::json path_rest = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : scene.path_rest_W) {
+    path_rest.push_back(to_json(p));
+  }
+  nlohmann::json path = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : scene.path.vertices(data.x_gel)) {
+    path.push_back(to_json(p));
+  }
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const EmbeddedObstacle& o : scene.obstacles) {
+    obstacles.push_back(
+        {{"center_m", to_json(fem::anchor_position(model.gel.mesh, data.x_gel, o.center))},
+         {"radius_m", o.radius_m}});
+  }
+  nlohmann::json surface_rest = nlohmann::json::array();
+  nlohmann::json surface = nlohmann::json::array();
+  for (const fem::NodeIndex n : model.surface.nodes) {
+    surface_rest.push_back(to_json(model.gel_rest_W.col(n)));
+    surface.push_back(to_json(data.x_gel.col(n)));
+  }
+  return {{"frame", "world"},        {"needle_m", needle},     {"path_rest_m", path_rest},
+          {"path_m", path},          {"obstacles", obstacles}, {"gel_surface_rest_m", surface_rest},
+          {"gel_surface_m", surface}};
+}
+
+void print_progress(int k, int steps, const StepRecord& record) {
+  const int width = 30;
+  const int filled = width * k / steps;
+  std::cerr << fmt::format(
+                   "\r[{}{}] {:3d}% step {}/{}  c {:.2f}  depth {:5.1f} mm  error {:.3f} mm",
+                   std::string(static_cast<std::size_t>(filled), '#'),
+                   std::string(static_cast<std::size_t>(width - filled), ' '), 100 * k / steps, k,
+                   steps, record.tracking.c, record.report.inserted_length_m * 1e3,
+                   record.tracking.target_error_m * 1e3)
+            << (k == steps ? "\n" : "") << std::flush;
+}
+
+int step_count(const RunRequest& request, const robot::JointTrajectory* joints) {
+  const double duration_s = request.controller == Controller::replay
+                                ? joints->duration_s()
+                                : config::setpoint_end_s(request.scenario.run) + kSettle_s;
+  return static_cast<int>(std::ceil(duration_s * request.scenario.run.rate_Hz - 1e-9));
+}
+
+}  // namespace
+
+RunResult run_insertion(const RunRequest& request) {
+  const config::Scenario& scenario = request.scenario;
+  std::optional<robot::JointTrajectory> push;
+  const robot::JointTrajectory* joints = request.joints ? &*request.joints : nullptr;
+  if (request.controller == Controller::replay && joints == nullptr) {
+    push = fem::straight_push(scenario);
+    joints = &*push;
+  }
+  const fem::TetMesh mesh = fem::make_gel_mesh(
+      scenario.gel, scenario.gel.is_box()
+                        ? std::string()
+                        : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
+  const fem::InsertionModel model = fem::make_insertion_model(scenario, mesh);
+  fem::InsertionData data(model);
+  const fem::NeedleState needle_rest = data.needle;
+  const Scene scene = embed_scene(scenario, model);
+
+  std::filesystem::create_directories(request.out_dir);
+  if (request.vtk) {
+    std::filesystem::create_directories(request.out_dir / "vtk");
+  }
+  TraceWriter trace(request.out_dir / "trace.csv");
+  RunStatistics statistics;
+  const double dt = 1.0 / scenario.run.rate_Hz;
+  const int steps = step_count(request, joints);
+  spdlog::info("{} controller, {} nodes, {} tets; {} steps of {} ms",
+               controller_name(request.controller), mesh.node_count(), mesh.tet_count(), steps,
+               dt * 1e3);
+  RunResult result;
+  robot::JointVector q = scenario.start.ik.q_rad;
+  for (int k = 1; k <= steps; ++k) {
+    StepRecord record;
+    record.step = k;
+    record.t_s = k * dt;
+    const double c = config::setpoint_at(scenario.run, record.t_s);
+    record.report = control_step(request, model, data, scene, joints, record.t_s, c, q,
+                                 record.tracking.constraint_solves);
+    if (!record.report.ok) {
+      result.fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
+      break;
+    }
+    record.q_rad = q;
+    const int solves = record.tracking.constraint_solves;
+    record.tracking = measure(scenario, model, data, scene, c);
+    record.tracking.constraint_solves = solves;
+    trace.write(record);
+    statistics.add(record);
+    if (request.vtk && (k % request.vtk_every == 0 || k == steps)) {
+      write_frame(request.out_dir / "vtk", k, model, data, needle_rest);
+    }
+    if (request.progress) {
+      print_progress(k, steps, record);
+    }
+  }
+  result.summary = statistics.to_json();
+  result.summary["completed"] = result.fault.empty();
+  result.summary["reached_target"] =
+      result.fault.empty() && result.summary["final_target_error_mm"].get<double>() <= 1.0;
+  result.summary["scenario"] = scenario.source;
+  result.summary["controller"] = controller_name(request.controller);
+  result.summary["mode"] = "sync";
+  result.summary["nodes"] = mesh.node_count();
+  result.summary["tets"] = mesh.tet_count();
+  result.summary["puncture_force_N"] = scenario.interaction.puncture_force_N;
+  result.summary["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
+  std::ofstream(request.out_dir / "summary.json") << result.summary.dump(2) << '\n';
+  std::ofstream(request.out_dir / "scene.json") << scene_json(model, data, scene).dump() << '\n';
+  return result;
+}
+
+}  // namespace needlesteer::cli

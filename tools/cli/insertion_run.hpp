@@ -1,0 +1,40 @@
+#pragma once
+// One insertion run of `needlesteer run` (and of each value of `needlesteer sweep`): the
+// simulation driven by a controller (inverse: the inverse FE step of the paper; rigid: the same
+// loop on pure kinematics, replayed in the deformable simulation; replay: a given joint motion),
+// the tracking measured on the deformable state every step, the files written to the output
+// folder: trace.csv, summary.json, scene.json (for the plots) and optional VTK frames.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "config/scenario.hpp"
+#include "robot/joint_trajectory.hpp"
+
+namespace needlesteer::cli {
+
+enum class Controller { inverse, rigid, replay };
+
+const char* controller_name(Controller controller);
+
+struct RunRequest {
+  config::Scenario scenario;
+  Controller controller = Controller::inverse;
+  std::optional<robot::JointTrajectory> joints;  ///< replay: the motion (else the scenario's push)
+  std::filesystem::path out_dir;
+  bool vtk = false;
+  int vtk_every = 10;
+  bool progress = false;  ///< a progress line on stderr
+};
+
+struct RunResult {
+  nlohmann::json summary;
+  std::string fault;  ///< empty when the run completed
+};
+
+/// Runs and writes the files; throws for bad input (config::ConfigError) and unwritable files.
+RunResult run_insertion(const RunRequest& request);
+
+}  // namespace needlesteer::cli
