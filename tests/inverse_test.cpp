@@ -141,6 +141,5 @@ TEST_CASE("Joint step: damped least squares, scaled to the step limit, clamped t
   CHECK_THAT(dq[3], WithinAbs(expected[3], 1e-15));
 
   step.damping = 1e-3;  // damping shortens the step
-  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).norm() <
-        expected.norm());
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).norm() < expected.norm());
 }

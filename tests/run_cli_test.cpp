@@ -130,3 +130,21 @@ TEST_CASE("needlesteer run stops on a FAULT with its reason, exit status 1 and t
   CHECK(lines_of(out.path() / "trace.csv").size() ==
         static_cast<std::size_t>(summary["steps"].get<int>()) + 1);
 }
+
+TEST_CASE("needlesteer sweep runs once per value and tabulates the results", "[cli][sweep]") {
+  const TemporaryFolder out;
+  const auto result = run_program(kTool + " sweep " + kStraight + kFast +
+                                  " --controller replay --param interaction.puncture_force_N"
+                                  " --values 0.5,1.2 --out " +
+                                  out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const std::vector<std::string> csv = lines_of(out.path() / "sweep.csv");
+  REQUIRE(csv.size() == 3);
+  CHECK_THAT(csv[0], Contains("interaction.puncture_force_N,completed,target_error_mean_mm"));
+  CHECK_THAT(csv[1], Contains("0.5,true"));
+  CHECK_THAT(csv[2], Contains("1.2,true"));
+  CHECK(std::filesystem::is_regular_file(out.path() / "interaction.puncture_force_N=0.5" /
+                                         "summary.json"));
+  CHECK_THAT(result.out, Contains("| interaction.puncture_force_N | completed |"));
+}

@@ -11,6 +11,7 @@ add_executable(needlesteer
   needlesteer/kinematics_command.cpp
   needlesteer/start_pose_command.cpp
   needlesteer/equilibrium_command.cpp
-  needlesteer/run_command.cpp)
+  needlesteer/run_command.cpp
+  needlesteer/sweep_command.cpp)
 target_link_libraries(needlesteer PRIVATE needlesteer_cli)
 needlesteer_target_defaults(needlesteer)

@@ -30,6 +30,21 @@ const char* controller_name(Controller controller) {
   return "?";
 }
 
+void add_controller_option(CLI::App& command, Controller& controller) {
+  command
+      .add_option_function<std::string>(
+          "--controller",
+          [&controller](const std::string& name) {
+            controller = name == "rigid"    ? Controller::rigid
+                         : name == "replay" ? Controller::replay
+                                            : Controller::inverse;
+          },
+          "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
+          "deformable simulation; replay: --joints FILE.csv or the scenario's push")
+      ->check(CLI::IsMember({"inverse", "rigid", "replay"}))
+      ->default_str("inverse");
+}
+
 namespace {
 
 // The run keeps going this long after the setpoint reaches 1, so the tip can settle.
@@ -187,75 +202,98 @@ int step_count(const RunRequest& request, const robot::JointTrajectory* joints) 
   return static_cast<int>(std::ceil(duration_s * request.scenario.run.rate_Hz - 1e-9));
 }
 
+// The simulation of one run and what it writes as it goes.
+struct Run {
+  const RunRequest& request;
+  std::optional<robot::JointTrajectory> push;
+  const robot::JointTrajectory* joints = nullptr;
+  fem::TetMesh mesh;
+  fem::InsertionModel model;
+  fem::InsertionData data;
+  fem::NeedleState needle_rest;
+  Scene scene;
+
+  explicit Run(const RunRequest& r)
+      : request(r),
+        push(r.controller == Controller::replay && !r.joints
+                 ? std::optional<robot::JointTrajectory>(fem::straight_push(r.scenario))
+                 : std::nullopt),
+        joints(r.joints ? &*r.joints : (push ? &*push : nullptr)),
+        mesh(fem::make_gel_mesh(
+            r.scenario.gel,
+            r.scenario.gel.is_box()
+                ? std::string()
+                : config::read_text_file(r.scenario.gel.mesh_file, "gel mesh file"))),
+        model(fem::make_insertion_model(r.scenario, mesh)),
+        data(model),
+        needle_rest(data.needle),
+        scene(embed_scene(r.scenario, model)) {}
+
+  // One control step and its measurement; false (with the fault) when the step failed.
+  bool advance(int k, robot::JointVector& q, StepRecord& record, std::string& fault) {
+    record.step = k;
+    record.t_s = k / request.scenario.run.rate_Hz;
+    const double c = config::setpoint_at(request.scenario.run, record.t_s);
+    int solves = 1;
+    record.report = control_step(request, model, data, scene, joints, record.t_s, c, q, solves);
+    if (!record.report.ok) {
+      fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
+      return false;
+    }
+    record.q_rad = q;
+    record.tracking = measure(request.scenario, model, data, scene, c);
+    record.tracking.constraint_solves = solves;
+    return true;
+  }
+};
+
+void complete_summary(const RunRequest& request, const Run& run, RunResult& result) {
+  nlohmann::json& s = result.summary;
+  s["completed"] = result.fault.empty();
+  s["reached_target"] = result.fault.empty() && s["final_target_error_mm"].get<double>() <= 1.0;
+  s["scenario"] = request.scenario.source;
+  s["controller"] = controller_name(request.controller);
+  s["mode"] = "sync";
+  s["nodes"] = run.mesh.node_count();
+  s["tets"] = run.mesh.tet_count();
+  s["puncture_force_N"] = request.scenario.interaction.puncture_force_N;
+  s["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
+}
+
 }  // namespace
 
 RunResult run_insertion(const RunRequest& request) {
-  const config::Scenario& scenario = request.scenario;
-  std::optional<robot::JointTrajectory> push;
-  const robot::JointTrajectory* joints = request.joints ? &*request.joints : nullptr;
-  if (request.controller == Controller::replay && joints == nullptr) {
-    push = fem::straight_push(scenario);
-    joints = &*push;
-  }
-  const fem::TetMesh mesh = fem::make_gel_mesh(
-      scenario.gel, scenario.gel.is_box()
-                        ? std::string()
-                        : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
-  const fem::InsertionModel model = fem::make_insertion_model(scenario, mesh);
-  fem::InsertionData data(model);
-  const fem::NeedleState needle_rest = data.needle;
-  const Scene scene = embed_scene(scenario, model);
-
+  Run run(request);
   std::filesystem::create_directories(request.out_dir);
   if (request.vtk) {
     std::filesystem::create_directories(request.out_dir / "vtk");
   }
   TraceWriter trace(request.out_dir / "trace.csv");
   RunStatistics statistics;
-  const double dt = 1.0 / scenario.run.rate_Hz;
-  const int steps = step_count(request, joints);
-  spdlog::info("{} controller, {} nodes, {} tets; {} steps of {} ms",
-               controller_name(request.controller), mesh.node_count(), mesh.tet_count(), steps,
-               dt * 1e3);
+  const int steps = step_count(request, run.joints);
+  spdlog::info("{} controller, {} nodes, {} tets; {} steps", controller_name(request.controller),
+               run.mesh.node_count(), run.mesh.tet_count(), steps);
   RunResult result;
-  robot::JointVector q = scenario.start.ik.q_rad;
+  robot::JointVector q = request.scenario.start.ik.q_rad;
   for (int k = 1; k <= steps; ++k) {
     StepRecord record;
-    record.step = k;
-    record.t_s = k * dt;
-    const double c = config::setpoint_at(scenario.run, record.t_s);
-    record.report = control_step(request, model, data, scene, joints, record.t_s, c, q,
-                                 record.tracking.constraint_solves);
-    if (!record.report.ok) {
-      result.fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
+    if (!run.advance(k, q, record, result.fault)) {
       break;
     }
-    record.q_rad = q;
-    const int solves = record.tracking.constraint_solves;
-    record.tracking = measure(scenario, model, data, scene, c);
-    record.tracking.constraint_solves = solves;
     trace.write(record);
     statistics.add(record);
     if (request.vtk && (k % request.vtk_every == 0 || k == steps)) {
-      write_frame(request.out_dir / "vtk", k, model, data, needle_rest);
+      write_frame(request.out_dir / "vtk", k, run.model, run.data, run.needle_rest);
     }
     if (request.progress) {
       print_progress(k, steps, record);
     }
   }
   result.summary = statistics.to_json();
-  result.summary["completed"] = result.fault.empty();
-  result.summary["reached_target"] =
-      result.fault.empty() && result.summary["final_target_error_mm"].get<double>() <= 1.0;
-  result.summary["scenario"] = scenario.source;
-  result.summary["controller"] = controller_name(request.controller);
-  result.summary["mode"] = "sync";
-  result.summary["nodes"] = mesh.node_count();
-  result.summary["tets"] = mesh.tet_count();
-  result.summary["puncture_force_N"] = scenario.interaction.puncture_force_N;
-  result.summary["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
+  complete_summary(request, run, result);
   std::ofstream(request.out_dir / "summary.json") << result.summary.dump(2) << '\n';
-  std::ofstream(request.out_dir / "scene.json") << scene_json(model, data, scene).dump() << '\n';
+  std::ofstream(request.out_dir / "scene.json")
+      << scene_json(run.model, run.data, run.scene).dump() << '\n';
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
@@ -18,6 +19,9 @@ namespace needlesteer::cli {
 enum class Controller { inverse, rigid, replay };
 
 const char* controller_name(Controller controller);
+
+/// Registers --controller inverse|rigid|replay (default inverse) on a command.
+void add_controller_option(CLI::App& command, Controller& controller);
 
 struct RunRequest {
   config::Scenario scenario;

@@ -56,23 +56,23 @@ class RunStatistics {
   [[nodiscard]] nlohmann::json to_json() const;
 
  private:
-  int steps_ = 0;
-  std::optional<int> puncture_step_;
+  StepRecord last_;
+  std::vector<fem::PhaseTimes> times_;
+  std::vector<double> target_errors_m_;  ///< from the puncture on
+  std::vector<double> path_errors_m_;
   double puncture_tip_depth_m_ = 0.0;
   double max_contact_force_N_ = 0.0;
-  int anchors_max_ = 0;
   double gel_max_displacement_m_ = 0.0;
   double needle_max_deflection_m_ = 0.0;
   double path_max_displacement_m_ = 0.0;
-  int nlcp_iterations_max_ = 0;
   double nlcp_violation_max_m_ = 0.0;
-  int nlcp_unconverged_ = 0;
-  std::vector<double> target_errors_m_;  ///< from the puncture on
-  std::vector<double> path_errors_m_;
   double obstacle_min_clearance_m_ = 1e9;
+  std::optional<int> puncture_step_;
+  int steps_ = 0;
+  int anchors_max_ = 0;
+  int nlcp_iterations_max_ = 0;
+  int nlcp_unconverged_ = 0;
   unsigned obstacles_hit_mask_ = 0;
-  StepRecord last_;
-  std::vector<fem::PhaseTimes> times_;
 };
 
 }  // namespace needlesteer::cli

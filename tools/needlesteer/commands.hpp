@@ -14,8 +14,13 @@ cli::Command add_start_pose_command(CLI::App& app);
 /// `needlesteer equilibrium [SCENARIO] [--set k=v]... [--out DIR] [--vtk]`
 cli::Command add_equilibrium_command(CLI::App& app);
 
-/// `needlesteer run [SCENARIO] [--set k=v]... [--controller replay] [--joints FILE.csv]
+/// `needlesteer run [SCENARIO] [--set k=v]... [--controller inverse|rigid|replay] [--joints
+/// FILE.csv]
 /// [--out DIR] [--vtk]`
 cli::Command add_run_command(CLI::App& app);
+
+/// `needlesteer sweep [SCENARIO] [--set k=v]... --param KEY --values a,b,c [--controller ...]
+/// [--out DIR]`
+cli::Command add_sweep_command(CLI::App& app);
 
 }  // namespace needlesteer::tools

@@ -15,10 +15,9 @@ int main(int argc, char** argv) {
   std::string log_level = "warn";
   cli::add_log_level_option(app, log_level);
   const std::vector<cli::Command> commands{
-      tools::add_kinematics_command(app),
-      tools::add_start_pose_command(app),
-      tools::add_equilibrium_command(app),
-      tools::add_run_command(app),
+      tools::add_kinematics_command(app),  tools::add_start_pose_command(app),
+      tools::add_equilibrium_command(app), tools::add_run_command(app),
+      tools::add_sweep_command(app),
   };
   return cli::run_cli(app, commands, argc, argv, [&] { cli::setup_logging(log_level); });
 }

@@ -85,16 +85,7 @@ cli::Command add_run_command(CLI::App& app) {
       "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
       "DIR/trace.csv, DIR/summary.json and DIR/scene.json",
       options->scenario);
-  command
-      ->add_option("--controller", options->controller,
-                   "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
-                   "deformable simulation; replay: --joints FILE.csv or the scenario's push")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, cli::Controller>{{"inverse", cli::Controller::inverse},
-                                                 {"rigid", cli::Controller::rigid},
-                                                 {"replay", cli::Controller::replay}},
-          CLI::ignore_case))
-      ->default_str("inverse");
+  cli::add_controller_option(*command, options->controller);
   command->add_option("--joints", options->joints_file,
                       "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");
