@@ -67,6 +67,11 @@ TEST_CASE("needlesteer run punctures, inserts and writes trace.csv and summary.j
   CHECK_THAT(trace[0], Contains("contact_force_N") && Contains("anchors") &&
                            Contains("fm_ms,cd_ms,cc_ms,sc_ms"));
   CHECK_THAT(trace[60], Contains("punctured"));
+  // Per constraint and step, by persistent id: chi (id 0) every step, then the anchors (2, 3, ...).
+  const std::vector<std::string> constraints = lines_of(out.path() / "constraints.csv");
+  CHECK_THAT(constraints[0], Contains("step,id,kind,rows,force_x_N"));
+  CHECK_THAT(constraints[1], Contains("1,0,chi,6,"));
+  CHECK_THAT(constraints.back(), Contains(",psi,3,"));
 }
 
 TEST_CASE("needlesteer run: --set interaction.puncture_force_N moves the puncture", "[cli][run]") {

@@ -269,6 +269,7 @@ RunResult run_insertion(const RunRequest& request) {
     std::filesystem::create_directories(request.out_dir / "vtk");
   }
   TraceWriter trace(request.out_dir / "trace.csv");
+  ConstraintTraceWriter constraints(request.out_dir / "constraints.csv");
   RunStatistics statistics;
   const int steps = step_count(request, run.joints);
   spdlog::info("{} controller, {} nodes, {} tets; {} steps", controller_name(request.controller),
@@ -281,6 +282,7 @@ RunResult run_insertion(const RunRequest& request) {
       break;
     }
     trace.write(record);
+    constraints.write(k, run.data);
     statistics.add(record);
     if (request.vtk && (k % request.vtk_every == 0 || k == steps)) {
       write_frame(request.out_dir / "vtk", k, run.model, run.data, run.needle_rest);

@@ -56,6 +56,26 @@ void TraceWriter::write(const StepRecord& record) {
                       r.times.cd_ms, r.times.cc_ms, r.times.sc_ms, r.times.total_ms());
 }
 
+ConstraintTraceWriter::ConstraintTraceWriter(const std::filesystem::path& file) : out_(file) {
+  if (!out_) {
+    throw std::runtime_error(file.string() + ": cannot write the constraint trace");
+  }
+  out_ << "step,id,kind,rows,force_x_N,force_y_N,force_z_N,moment_x_Nm,moment_y_Nm,moment_z_Nm\n";
+}
+
+void ConstraintTraceWriter::write(int step, const fem::InsertionData& data) {
+  const std::vector<fem::ConstraintRecord>& records = data.rows.records();
+  for (std::size_t i = 0; i < records.size() && i < data.forces.size(); ++i) {
+    const fem::ConstraintRecord& record = records[i];
+    const char* kind = record.kind == fem::ConstraintKind::base          ? "chi"
+                       : record.kind == fem::ConstraintKind::tip_contact ? "phi"
+                                                                         : "psi";
+    const Eigen::Matrix<double, 6, 1>& f = data.forces[i].second;
+    out_ << fmt::format("{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", step, record.id,
+                        kind, record.directions.cols(), f[0], f[1], f[2], f[3], f[4], f[5]);
+  }
+}
+
 void RunStatistics::add(const StepRecord& record) {
   const fem::StepReport& report = record.report;
   steps_ = record.step;

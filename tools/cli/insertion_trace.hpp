@@ -48,6 +48,18 @@ class TraceWriter {
   std::ofstream out_;
 };
 
+/// DIR/constraints.csv: one row per constraint and step, by persistent id: its kind and the world
+/// force (N) and moment (N m, chi only) of its multipliers. chi's force includes the ghost
+/// clamp's share (docs/simulation.md), so it is not the robot's reaction.
+class ConstraintTraceWriter {
+ public:
+  explicit ConstraintTraceWriter(const std::filesystem::path& file);
+  void write(int step, const fem::InsertionData& data);
+
+ private:
+  std::ofstream out_;
+};
+
 /// Statistics over a run's steps.
 class RunStatistics {
  public:
