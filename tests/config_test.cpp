@@ -218,3 +218,18 @@ TEST_CASE("A mesh file is resolved from the scenario's folder and must exist", "
   CHECK_THAT(load_error("[gel]\nmesh_file = \"gel.msh\"\n"),
              Contains("gel.mesh_file = \"gel.msh\": no such file: "));
 }
+
+TEST_CASE("Every shipped scenario loads, with its start pose reached", "[config][scenarios]") {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "config/scenarios")) {
+    if (entry.path().extension() != ".toml") {
+      continue;
+    }
+    CAPTURE(entry.path().filename().string());
+    const Scenario scenario = load_scenario(entry.path());
+    CHECK(scenario.start.ik.converged);
+    ++count;
+  }
+  CHECK(count >= 4);  // simple, cantilever, straight_insertion, complex
+}
