@@ -42,20 +42,28 @@ std::optional<robot::JointTrajectory> replay_joints(const RunOptions& options,
   return std::nullopt;  // the scenario's straight push
 }
 
-void print_summary(const nlohmann::json& s) {
+// The forward simulation's quantities (issue 4): what a replay shows.
+void print_insertion(const nlohmann::json& s) {
   std::cout << fmt::format(
-      "{} controller, {} steps{}; punctured: {}; inserted {:.1f} mm; target error mean {:.3f} "
-      "mm, max {:.3f} mm, final {:.3f} mm; path error mean {:.3f} mm, max {:.3f} mm; obstacle "
-      "hits {}; gel max displacement {:.2f} mm; needle max deflection {:.2f} mm; max contact "
-      "force {:.3f} N; anchors max {}; step time median {:.1f} ms\n",
+      "{} controller, {} steps{}; punctured: {}{}; max contact force {:.3f} N; inserted {:.1f} "
+      "mm; anchors max {}; gel max displacement {:.2f} mm; needle max deflection {:.2f} mm; "
+      "step time median {:.1f} ms\n",
       s["controller"].get<std::string>(), s["steps"].get<int>(),
       s["completed"].get<bool>() ? "" : " (FAULT)", s["punctured"].get<bool>() ? "yes" : "no",
-      s["insertion_depth_mm"].get<double>(), s["target_error_mean_mm"].get<double>(),
-      s["target_error_max_mm"].get<double>(), s["final_target_error_mm"].get<double>(),
-      s["path_error_mean_mm"].get<double>(), s["path_error_max_mm"].get<double>(),
-      s["obstacle_hits"].get<int>(), s["gel_max_displacement_mm"].get<double>(),
-      s["needle_max_deflection_mm"].get<double>(), s["max_contact_force_N"].get<double>(),
-      s["anchors_max"].get<int>(), s["step_time_ms_median"].get<double>());
+      s["punctured"].get<bool>() ? fmt::format(" (step {})", s["puncture_step"].get<int>()) : "",
+      s["max_contact_force_N"].get<double>(), s["insertion_depth_mm"].get<double>(),
+      s["anchors_max"].get<int>(), s["gel_max_displacement_mm"].get<double>(),
+      s["needle_max_deflection_mm"].get<double>(), s["step_time_ms_median"].get<double>());
+}
+
+// How well a controller followed the path (issue 5).
+void print_tracking(const nlohmann::json& s) {
+  std::cout << fmt::format(
+      "target error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm; path error mean {:.3f} mm, "
+      "max {:.3f} mm; obstacle hits {}\n",
+      s["target_error_mean_mm"].get<double>(), s["target_error_max_mm"].get<double>(),
+      s["final_target_error_mm"].get<double>(), s["path_error_mean_mm"].get<double>(),
+      s["path_error_max_mm"].get<double>(), s["obstacle_hits"].get<int>());
 }
 
 void run(const RunOptions& options) {
@@ -69,7 +77,10 @@ void run(const RunOptions& options) {
   request.vtk_every = options.vtk_every;
   request.progress = ::isatty(STDERR_FILENO) == 1;
   const cli::RunResult result = cli::run_insertion(request);
-  print_summary(result.summary);
+  print_insertion(result.summary);
+  if (request.controller != cli::Controller::replay) {  // a replay does not follow the path
+    print_tracking(result.summary);
+  }
   spdlog::info("wrote {}/trace.csv, summary.json and scene.json", request.out_dir.string());
   if (!result.fault.empty()) {
     throw std::runtime_error("FAULT at " + result.fault);
