@@ -4,14 +4,14 @@
 #include <limits>
 #include <stdexcept>
 
-#include "fem/mesh/spatial_queries.hpp"
+#include "config/scenario_geometry.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
 namespace needlesteer::fem {
 
-MaterialPoint embed_point(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
-                          const Eigen::Vector3d& p_W) {
-  const std::optional<TetLocation> location = TetLocator(mesh, rest_W).locate(p_W, 1e-7);
+MaterialPoint embed_point(const TetLocator& rest_locator, const Eigen::Vector3d& p_W) {
+  // 1e-7: points on the boundary (the entry point) count as inside.
+  const std::optional<TetLocation> location = rest_locator.locate(p_W, 1e-7);
   if (!location) {
     throw std::invalid_argument("the point lies outside the gel");
   }
@@ -19,6 +19,11 @@ MaterialPoint embed_point(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
   point.tet = location->tet;
   point.barycentric = location->barycentric;
   return point;
+}
+
+MaterialPoint embed_point(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
+                          const Eigen::Vector3d& p_W) {
+  return embed_point(TetLocator(mesh, rest_W), p_W);
 }
 
 EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
@@ -30,11 +35,8 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
   const TetLocator locator(mesh, rest_W);
   arc_m_.push_back(0.0);
   for (std::size_t i = 0; i < points_W.size(); ++i) {
-    const std::optional<TetLocation> location = locator.locate(points_W[i], 1e-7);
-    if (!location) {
-      throw std::invalid_argument("path point " + std::to_string(i) + " lies outside the gel");
-    }
-    points_.push_back({static_cast<int>(i), location->tet, location->barycentric});
+    points_.push_back(embed_point(locator, points_W[i]));
+    points_.back().id = static_cast<int>(i);
     if (i > 0) {
       arc_m_.push_back(arc_m_.back() + (points_W[i] - points_W[i - 1]).norm());
     }
@@ -67,9 +69,7 @@ double EmbeddedPath::distance(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& 
   const std::vector<Eigen::Vector3d> v = vertices(x_gel);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < v.size(); ++i) {
-    const Eigen::Vector3d ab = v[i + 1] - v[i];
-    const double u = std::clamp((p - v[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (p - (v[i] + u * ab)).norm());
+    best = std::min(best, config::distance_to_segment(p, v[i], v[i + 1]));
   }
   return best;
 }

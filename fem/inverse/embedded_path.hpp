@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "fem/constraint/sliding_anchor.hpp"
+#include "fem/mesh/spatial_queries.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
 namespace needlesteer::fem {
@@ -15,8 +16,10 @@ namespace needlesteer::fem {
 /// A gel material point (same embedding as an anchor).
 using MaterialPoint = Anchor;
 
-/// Embeds p_W (a point of the gel at rest, in W) in the rest mesh. Throws std::invalid_argument
-/// when it lies outside the gel.
+/// Embeds p_W (a point of the gel at rest, in W) with a locator on the rest mesh. Throws
+/// std::invalid_argument when it lies outside the gel.
+MaterialPoint embed_point(const TetLocator& rest_locator, const Eigen::Vector3d& p_W);
+/// The same with a locator built for the one point.
 MaterialPoint embed_point(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
                           const Eigen::Vector3d& p_W);
 

@@ -14,8 +14,9 @@ namespace {
 // The first beam's block of its base node at rest (the stiffness of that node with the next one
 // held), times kGhostScale: a short, stiff "ghost beam" holding the needle's base, see
 // InsertionModel::base_stiffness. Stiffer means weaker coupling between chi and the other rows
-// in W (faster Gauss-Seidel) and a ghost too short (about h / 20) to lower the needle's buckling
-// load by more than 0.5 %; the price is a large share of chi's multiplier, which is discarded.
+// in W (faster Gauss-Seidel), and a ghost stiff enough to leave the needle's buckling load at
+// Euler's within 1 % (insertion_tests); the price is a large share of chi's multiplier, which is
+// discarded.
 constexpr double kGhostScale = 1e4;
 
 BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {

@@ -1,6 +1,5 @@
 #include "fem/sim/replay_trajectory.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "config/config_error.hpp"

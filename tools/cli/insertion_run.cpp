@@ -9,6 +9,7 @@
 
 #include "config/knots.hpp"
 #include "config/layers.hpp"
+#include "config/scenario_geometry.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/sim/replay_trajectory.hpp"
 #include "fem/sim/scenario_models.hpp"
@@ -76,19 +77,11 @@ Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& m
   return scene;
 }
 
-double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + u * ab)).norm();
-}
-
-Tracking measure(const config::Scenario& scenario, const fem::InsertionModel& model,
+Tracking measure(const fem::InverseOptions& options, const fem::InsertionModel& model,
                  const fem::InsertionData& data, const Scene& scene, double c) {
   Tracking k;
   k.c = c;
-  const fem::Objective objective =
-      fem::committed_objective(model, data, scene.path, c, fem::inverse_options(scenario));
+  const fem::Objective objective = fem::committed_objective(model, data, scene.path, c, options);
   k.p_WTarget = data.needle.tip() + objective.e;
   k.target_error_m = objective.e.norm();
   k.theta1_rad = objective.theta1_rad;
@@ -106,9 +99,9 @@ Tracking measure(const config::Scenario& scenario, const fem::InsertionModel& mo
         fem::anchor_position(model.gel.mesh, data.x_gel, scene.obstacles[o].center);
     double gap = 1e9;
     for (std::size_t i = 0; i + 1 < data.needle.nodes.size(); ++i) {
-      gap = std::min(gap,
-                     segment_distance(center, data.needle.nodes[i].x, data.needle.nodes[i + 1].x) -
-                         scene.obstacles[o].radius_m);
+      gap = std::min(gap, config::distance_to_segment(center, data.needle.nodes[i].x,
+                                                      data.needle.nodes[i + 1].x) -
+                              scene.obstacles[o].radius_m);
     }
     k.obstacle_clearance_m = std::min(k.obstacle_clearance_m, gap);
     if (gap < 0.0) {
@@ -119,11 +112,10 @@ Tracking measure(const config::Scenario& scenario, const fem::InsertionModel& mo
 }
 
 // One control step of the chosen controller; q is the robot's command, updated.
-fem::StepReport control_step(const RunRequest& request, const fem::InsertionModel& model,
-                             fem::InsertionData& data, const Scene& scene,
-                             const robot::JointTrajectory* joints, double t, double c,
-                             robot::JointVector& q, int& solves) {
-  const fem::InverseOptions options = fem::inverse_options(request.scenario);
+fem::StepReport control_step(const RunRequest& request, const fem::InverseOptions& options,
+                             const fem::InsertionModel& model, fem::InsertionData& data,
+                             const Scene& scene, const robot::JointTrajectory* joints, double t,
+                             double c, robot::JointVector& q, int& solves) {
   switch (request.controller) {
     case Controller::inverse: {
       const fem::InverseReport report = fem::inverse_step(model, data, scene.path, c, q, options);
@@ -205,6 +197,7 @@ int step_count(const RunRequest& request, const robot::JointTrajectory* joints) 
 // The simulation of one run and what it writes as it goes.
 struct Run {
   const RunRequest& request;
+  fem::InverseOptions options;  // derived from the scenario once, used every step
   std::optional<robot::JointTrajectory> push;
   const robot::JointTrajectory* joints = nullptr;
   fem::TetMesh mesh;
@@ -215,6 +208,7 @@ struct Run {
 
   explicit Run(const RunRequest& r)
       : request(r),
+        options(fem::inverse_options(r.scenario)),
         push(r.controller == Controller::replay && !r.joints
                  ? std::optional<robot::JointTrajectory>(fem::straight_push(r.scenario))
                  : std::nullopt),
@@ -235,13 +229,14 @@ struct Run {
     record.t_s = k / request.scenario.run.rate_Hz;
     const double c = config::setpoint_at(request.scenario.run, record.t_s);
     int solves = 1;
-    record.report = control_step(request, model, data, scene, joints, record.t_s, c, q, solves);
+    record.report =
+        control_step(request, options, model, data, scene, joints, record.t_s, c, q, solves);
     if (!record.report.ok) {
       fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
       return false;
     }
     record.q_rad = q;
-    record.tracking = measure(request.scenario, model, data, scene, c);
+    record.tracking = measure(options, model, data, scene, c);
     record.tracking.constraint_solves = solves;
     return true;
   }
