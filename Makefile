@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 # Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
 PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build demo figures test lint format sanitize clean
+.PHONY: all deps configure build demo evaluation figures test lint format sanitize clean
 
 all: build
 
@@ -22,12 +22,16 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The most complete end-to-end path that exists: the forward insertion simulation on the
-# built-in default scenario (the robot pushes the needle straight in: --controller replay),
-# its summary printed, its files and plot in results/demo.
+# The main job offline (until the daemon carries it): the inverse controller inserts the needle
+# along the built-in default scenario's path (simple.toml), its summary printed, its files and
+# plots (errors.png, scene.png) in results/demo.
 demo: build
-	@$(BUILD_DIR)/tools/needlesteer run --controller replay --out results/demo
-	@$(PYTHON) tools/plot/plot_insertion.py results/demo --title "needlesteer demo: straight push"
+	@$(BUILD_DIR)/tools/needlesteer run --controller inverse --out results/demo
+	@$(PYTHON) tools/plot/plot_run.py results/demo --title "needlesteer demo: simple.toml, inverse"
+
+# Every number and figure of docs/EVALUATION.md (about 30 minutes).
+evaluation: build
+	@PYTHON=$(PYTHON) bash scripts/evaluate $(BUILD_DIR)
 
 # The figures of docs/ (generated, not committed): docs/figures/*.png.
 figures: build

@@ -6,6 +6,6 @@ configure_file(default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scena
 
 needlesteer_library(needlesteer_config
   SOURCES range.cpp suggest.cpp toml_reader.cpp layers.cpp scenario_geometry.cpp
-          scenario_reader.cpp start_pose.cpp scenario_loader.cpp knots.cpp
+          scenario_reader.cpp start_pose.cpp scenario_loader.cpp knots.cpp path_spline.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp
   PUBLIC needlesteer_robot tomlplusplus::tomlplusplus Eigen3::Eigen)

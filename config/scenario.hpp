@@ -64,6 +64,7 @@ struct ControllerConfig {
   double blend_depth_m = 0.0;   ///< d: depth over which theta1 hands over to theta2
   double tolerance_m = 0.0;     ///< epsilon: tip error below which no correction is made
   double angle_weight_m = 0.0;  ///< weight of the angle row of T against the tip error (m/rad)
+  double lookahead_m = 0.0;     ///< L: the tip rows of T are read a distance L ahead of the tip
   double damping = 0.0;         ///< damping of the pseudo-inverse (m^2 on the normal matrix)
   double max_joint_step_rad = 0.0;
 };

@@ -1,5 +1,7 @@
 #include "config/scenario_reader.hpp"
 
+#include "config/path_spline.hpp"
+
 #include <numbers>
 
 #include "config/scenario_geometry.hpp"
@@ -154,6 +156,7 @@ ControllerConfig read_controller(TableReader table) {
   controller.blend_depth_m = table.number("blend_depth_m", Range::left_open(0.0, 1.0));
   controller.tolerance_m = table.number("tolerance_m", Range::at_least(0.0));
   controller.angle_weight_m = table.number("angle_weight_m", Range::closed(0.0, 1.0));
+  controller.lookahead_m = table.number("lookahead_m", Range::closed(0.0, 0.1));
   controller.damping = table.number("damping", Range::at_least(0.0));
   controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
   table.finish();
@@ -172,13 +175,21 @@ TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
       table.fail_element("points_m", i, "repeats the previous point: points must be 1 um apart");
     }
   }
+  // The programs follow the spline through the points (config/path_spline.hpp): it must stay
+  // inside the gel too, which a sharp turn near a face can break.
+  for (const Eigen::Vector3d& sample : path_samples_G(trajectory)) {
+    if (gel.is_box() && !box_contains(gel.size_m, sample)) {
+      table.fail("points_m", "the smooth path through these points leaves the gel near " +
+                                 format_vector(sample) + ": move the points off the faces");
+    }
+  }
   table.finish();
   return trajectory;
 }
 
 double path_clearance(const Eigen::Vector3d& p, const TrajectoryConfig& trajectory) {
   double clearance = std::numeric_limits<double>::infinity();
-  const auto& points = trajectory.points_G_m;
+  const std::vector<Eigen::Vector3d> points = path_samples_G(trajectory);
   for (std::size_t i = 1; i < points.size(); ++i) {
     clearance = std::min(clearance, distance_to_segment(p, points[i - 1], points[i]));
   }

@@ -20,7 +20,7 @@ needlesteer_test(config_tests
 target_compile_definitions(config_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(cli_tests
-  SOURCES cli_test.cpp run_cli_test.cpp
+  SOURCES cli_test.cpp run_cli_test.cpp controller_run_test.cpp
   LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")

@@ -25,9 +25,10 @@ TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
   in.p_entry = Eigen::Vector3d(1.0, 1.0, 0.0);  // theta2 = 45 degrees
   const double d = 0.02;
   const double weight = 0.005;
+  const fem::ObjectiveWeights weights{d, weight, 0.0};
 
   in.inserted_depth_m = 0.0;  // outside: theta1 only
-  fem::Objective o = fem::evaluate_objective(in, d, weight);
+  fem::Objective o = fem::evaluate_objective(in, weights);
   CHECK_THAT(o.theta1_rad, WithinAbs(a, 1e-15));
   CHECK_THAT(o.theta2_rad, WithinAbs(M_PI / 4.0, 1e-15));
   CHECK(o.w2 == 0.0);
@@ -35,14 +36,23 @@ TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
   CHECK((o.T.head<3>() - Eigen::Vector3d(0.0, 0.002, -0.001)).norm() < 1e-18);
 
   in.inserted_depth_m = 0.25 * d;  // a quarter of the way: 3/4 theta1 + 1/4 theta2
-  o = fem::evaluate_objective(in, d, weight);
+  o = fem::evaluate_objective(in, weights);
   CHECK_THAT(o.w2, WithinAbs(0.25, 1e-15));
   CHECK_THAT(o.T[3], WithinAbs(weight * (0.75 * a + 0.25 * M_PI / 4.0), 1e-16));
 
   in.inserted_depth_m = 3.0 * d;  // deeper than d: theta2 only
-  o = fem::evaluate_objective(in, d, weight);
+  o = fem::evaluate_objective(in, weights);
   CHECK(o.w2 == 1.0);
   CHECK_THAT(o.T[3], WithinAbs(weight * M_PI / 4.0, 1e-16));
+
+  // The look-ahead: the tip rows compare the points L ahead along the tip and along the path.
+  const double L = 0.01;
+  o = fem::evaluate_objective(in, fem::ObjectiveWeights{d, weight, L});
+  const Eigen::Vector3d ahead_of_target = in.p_target + L * in.u_path;
+  const Eigen::Vector3d ahead_of_tip = in.p_tip + L * in.u_tip;
+  CHECK((o.T.head<3>() - (ahead_of_target - ahead_of_tip)).norm() < 1e-17);
+  CHECK((o.e - Eigen::Vector3d(0.0, 0.002, -0.001)).norm() < 1e-18);  // e is still t - n
+  CHECK_THAT((o.T.head<3>() - o.e).norm(), WithinAbs(2.0 * L * std::sin(a / 2.0), 1e-17));
 
   // Accurate near 0 and near pi, where acos of a dot product is not.
   CHECK_THAT(fem::angle_between(Eigen::Vector3d::UnitX(), Eigen::Vector3d(1.0, 1e-9, 0.0)),
@@ -72,13 +82,15 @@ struct RigidSetup {
   fem::EmbeddedPath path;
 };
 
-// The analytic Jacobian of e = t - n for a rigid needle: -dn/dq from the robot's geometric
-// Jacobian of the tip point (the target does not move with the robot).
+// The analytic Jacobian of the tip rows for a rigid needle: e + L (u_path - u_tip) = t + L u_path
+// - (n + L u_tip), minus the robot's geometric Jacobian of the point L ahead of the tip along the
+// needle (the target and the path do not move with the robot).
 Eigen::Matrix<double, 3, 6> analytic_tip_rows(const fem::InsertionModel& model,
-                                              const robot::JointVector& q) {
+                                              const robot::JointVector& q, double lookahead_m) {
   const robot::LinkFrames frames = model.chain.forward_kinematics(q);
   const Eigen::Isometry3d X_RB = frames.back() * model.X_EB;
-  const Eigen::Vector3d p_RTip = X_RB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m);
+  const Eigen::Vector3d p_RTip =
+      X_RB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m + lookahead_m);
   const robot::Jacobian J = robot::SerialChain::geometric_jacobian(frames, p_RTip);
   return -model.X_WR.linear() * J.topRows<3>();
 }
@@ -94,17 +106,22 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
   const auto T_of = [&](const robot::JointVector& q_i) {
     return fem::rigid_objective(setup.model, setup.path, 0.3, q_i, options).T;
   };
-  const Eigen::Matrix<double, 3, 6> analytic = analytic_tip_rows(setup.model, q);
-  // Forward differences are first-order: error about |d2n/dq2| dq / 2 (0.3 m lever).
-  for (const double dq : {1e-7, setup.scenario.controller.dq_rad}) {
-    CAPTURE(dq);
-    const fem::ObjectiveJacobian J = fem::finite_difference_jacobian(T_of, q, T_of(q), dq);
-    CHECK((J.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
+  for (const double lookahead_m : {0.0, 0.01}) {
+    CAPTURE(lookahead_m);
+    options.weights.lookahead_m = lookahead_m;
+    const Eigen::Matrix<double, 3, 6> analytic = analytic_tip_rows(setup.model, q, lookahead_m);
+    // Forward differences are first-order: error about |d2n/dq2| dq / 2 (0.3 m lever).
+    for (const double dq : {1e-7, setup.scenario.controller.dq_rad}) {
+      CAPTURE(dq);
+      const fem::ObjectiveJacobian J = fem::finite_difference_jacobian(T_of, q, T_of(q), dq);
+      CHECK((J.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
+    }
   }
 }
 
-TEST_CASE("Joint step: damped least squares, scaled to the step limit, clamped to the range",
-          "[inverse]") {
+TEST_CASE(
+    "Joint step: damped least squares, within the step and speed limits, clamped to the range",
+    "[inverse]") {
   robot::JointLimits limits;
   limits.lower_rad.setConstant(-1.0);
   limits.upper_rad.setConstant(1.0);
@@ -124,15 +141,6 @@ TEST_CASE("Joint step: damped least squares, scaled to the step limit, clamped t
   CHECK((dq - expected).cwiseAbs().maxCoeff() < 1e-15);
   CHECK((J * dq + T).norm() < 1e-15);
 
-  step.max_step_rad = 0.0015;  // the whole step scales by 0.5: same direction
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
-  CHECK((dq - 0.5 * expected).cwiseAbs().maxCoeff() < 1e-15);
-
-  step.max_step_rad = 1.0;  // speed limit 0.04 rad/s over 25 ms = 0.001 rad: scale by 1/3
-  limits.speed_max_rad_s.setConstant(0.04);
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
-  CHECK((dq - expected / 3.0).cwiseAbs().maxCoeff() < 1e-15);
-
   limits.speed_max_rad_s.setConstant(10.0);  // at the upper limit of joint 5: it stays there
   robot::JointVector q = robot::JointVector::Zero();
   q[5] = 1.0;
@@ -142,4 +150,34 @@ TEST_CASE("Joint step: damped least squares, scaled to the step limit, clamped t
 
   step.damping = 1e-3;  // damping shortens the step
   CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).norm() < expected.norm());
+}
+
+TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak directions first",
+          "[inverse]") {
+  robot::JointLimits limits;
+  limits.lower_rad.setConstant(-1.0);
+  limits.upper_rad.setConstant(1.0);
+  limits.speed_max_rad_s.setConstant(10.0);
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;   // a strong direction: 1 m/rad
+  J(1, 1) = 0.01;  // a weak one: 10 mm/rad, which asks for 0.1 rad per mm
+  J(2, 2) = 1.0;
+  J(3, 3) = 1.0;
+  const Eigen::Vector4d T(0.001, 0.001, 0.0, 0.0);
+  fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  // Scaling the whole step (0.1 rad down to 0.002) would leave the strong joint 2 % of its
+  // step; the Levenberg-Marquardt step keeps almost all of it, the weak joint at the limit.
+  CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
+  CHECK(dq[0] < -0.99 * 0.001);
+  CHECK(dq[0] > -0.001);
+  // It is the damped step of some damping mu: dq_i = -J_ii T_i / (J_ii^2 + mu) on a diagonal J.
+  const double mu = -J(1, 1) * T[1] / dq[1] - J(1, 1) * J(1, 1);
+  CHECK_THAT(dq[0], WithinAbs(-T[0] / (1.0 + mu), 1e-12));
+
+  step.max_step_rad = 1.0;  // the speed limit binds the same way: 0.08 rad/s over 25 ms
+  limits.speed_max_rad_s.setConstant(0.08);
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
+  CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
 }

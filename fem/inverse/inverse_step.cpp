@@ -7,9 +7,10 @@ namespace needlesteer::fem {
 InverseOptions inverse_options(const config::Scenario& scenario) {
   InverseOptions options;
   options.dq_rad = scenario.controller.dq_rad;
-  options.blend_depth_m = scenario.controller.blend_depth_m;
   options.tolerance_m = scenario.controller.tolerance_m;
-  options.angle_weight_m = scenario.controller.angle_weight_m;
+  options.weights.blend_depth_m = scenario.controller.blend_depth_m;
+  options.weights.angle_weight_m = scenario.controller.angle_weight_m;
+  options.weights.lookahead_m = scenario.controller.lookahead_m;
   options.limits.damping = scenario.controller.damping;
   options.limits.max_step_rad = scenario.controller.max_joint_step_rad;
   options.limits.period_s = 1.0 / scenario.run.rate_Hz;
@@ -34,15 +35,22 @@ Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
   in.u_path = target.tangent_W;
   in.p_entry = position(path.points().front());
   in.inserted_depth_m = inserted_m;
-  return evaluate_objective(in, options.blend_depth_m, options.angle_weight_m);
+  return evaluate_objective(in, options.weights);
 }
+
+// Before the puncture the path is read at rest: the tip pressing on the surface carries the
+// points beneath it away, by as much as it indents, so the carried target would tell the step that
+// pushing harder does not bring the tip closer, and the tip would dwell on the surface while c
+// advances (docs/controller.md).
+bool path_at_rest(const InsertionData& data) { return data.phase != ContactPhase::punctured; }
 
 // The objective on the state the corrective motion of lambda would leave.
 Objective corrected_objective(const InsertionModel& model, const InsertionData& data,
                               const EmbeddedPath& path, double c, const Eigen::VectorXd& lambda,
                               const InverseOptions& options) {
-  const auto position = [&](const MaterialPoint& p) {
-    return corrected_point(model, data, lambda, p);
+  const auto position = [&](const MaterialPoint& p) -> Eigen::Vector3d {
+    return path_at_rest(data) ? anchor_position(model.gel.mesh, model.gel_rest_W, p)
+                              : corrected_point(model, data, lambda, p);
   };
   return objective_from(model, corrected_node(data, lambda, 0),
                         corrected_node(data, lambda, model.needle.node_count() - 1), path, c,

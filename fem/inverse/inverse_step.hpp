@@ -21,9 +21,8 @@ namespace needlesteer::fem {
 
 struct InverseOptions {
   double dq_rad = 0.01;
-  double blend_depth_m = 0.02;
-  double tolerance_m = 0.0;      ///< tip errors below it are not corrected
-  double angle_weight_m = 0.01;  ///< weight of the angle row (m/rad), see evaluate_objective
+  double tolerance_m = 0.0;  ///< tip errors below it are not corrected
+  ObjectiveWeights weights;
   JointStepLimits limits;
 };
 

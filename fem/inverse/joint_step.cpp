@@ -7,25 +7,54 @@
 
 namespace needlesteer::fem {
 
+namespace {
+
+robot::JointVector damped_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
+                               double damping) {
+  Eigen::Matrix4d normal = J * J.transpose();
+  normal.diagonal().array() += damping;
+  return -J.transpose() * normal.ldlt().solve(T);
+}
+
+// How far over its per-step bound the step takes the worst joint (<= 1: it fits).
+double overshoot(const robot::JointVector& dq, const robot::JointLimits& limits,
+                 const JointStepLimits& step) {
+  double worst = 0.0;
+  for (int i = 0; i < dq.size(); ++i) {
+    const double largest = std::min(step.max_step_rad, limits.speed_max_rad_s[i] * step.period_s);
+    worst = std::max(worst, std::abs(dq[i]) / largest);
+  }
+  return worst;
+}
+
+}  // namespace
+
 robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
                               const robot::JointVector& q, const robot::JointLimits& limits,
                               const JointStepLimits& step) {
-  Eigen::Matrix4d normal = J * J.transpose();
-  normal.diagonal().array() += step.damping;
-  robot::JointVector dq = -J.transpose() * normal.ldlt().solve(T);
+  robot::JointVector dq = damped_step(J, T, step.damping);
   if (!dq.allFinite()) {
     return robot::JointVector::Zero();
   }
-  // One scale for the whole step keeps its direction (the tip still moves towards the target).
-  double scale = 1.0;
-  for (int i = 0; i < dq.size(); ++i) {
-    const double largest = std::min(step.max_step_rad, limits.speed_max_rad_s[i] * step.period_s);
-    if (std::abs(dq[i]) > largest) {
-      scale = std::min(scale, largest / std::abs(dq[i]));
+  if (overshoot(dq, limits, step) > 1.0) {
+    // Levenberg-Marquardt: raise the damping until the step fits. Unlike scaling the whole step,
+    // this sheds the weak directions of J first (the ones that ask for large joint motions for
+    // little tip motion) and keeps the well-conditioned ones.
+    double low = std::max(step.damping, 1e-12);
+    double high = low;
+    while (overshoot(damped_step(J, T, high), limits, step) > 1.0 && high < 1e12) {
+      low = high;
+      high *= 10.0;
     }
+    for (int k = 0; k < 40; ++k) {
+      const double mid = std::sqrt(low * high);
+      (overshoot(damped_step(J, T, mid), limits, step) > 1.0 ? low : high) = mid;
+    }
+    dq = damped_step(J, T, high);
+    dq /= std::max(1.0, overshoot(dq, limits, step));
   }
   // Position limits: a joint at its limit stops there, the others keep their step.
-  return limits.clamp(q + scale * dq) - q;
+  return limits.clamp(q + dq) - q;
 }
 
 }  // namespace needlesteer::fem

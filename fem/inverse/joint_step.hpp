@@ -1,9 +1,11 @@
 #pragma once
 // The joint step of the inverse controller (paper section IV): dq solving J dq = -T in the damped
 // least-squares sense (a damped pseudo-inverse: the minimum-norm solution when J has full row
-// rank, bounded near singularities), then limited: the whole step is scaled down so that no joint
-// moves more than max_step_rad (and its speed limit over one period) and none leaves its
-// position limits.
+// rank, bounded near singularities). When it would move a joint more than max_step_rad (or its
+// speed limit over one period), the damping is raised until it does not (Levenberg-Marquardt, by
+// bisection on the damping): the weak directions of J, which ask for large joint motions for
+// little tip motion, are shed first and the well-conditioned ones keep their progress, where
+// scaling the whole step would slow them all. Last, the position limits clamp each joint.
 #include <Eigen/Core>
 
 #include "robot/joint_limits.hpp"

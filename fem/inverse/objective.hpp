@@ -34,11 +34,23 @@ struct Objective {
 /// Angle between two vectors, [0, pi], accurate near 0 (atan2 of |a x b| and a . b).
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
-/// The angle row is T[3] = angle_weight_m (w1 theta1 + w2 theta2): a weight (m/rad) that puts the
-/// angles in the same unit as e, so that the damped and limited steps, which do not solve T = 0
-/// exactly, trade a millimetre of tip error against angle_weight_m^-1 mm of angle, not against a
-/// radian. It does not move the zero of T. Real-time safe.
-Objective evaluate_objective(const ObjectiveInputs& in, double blend_depth_m,
-                             double angle_weight_m);
+struct ObjectiveWeights {
+  double blend_depth_m = 0.02;  ///< d
+  /// The angle row is T[3] = angle_weight_m (w1 theta1 + w2 theta2): a weight (m/rad) that puts
+  /// the angles in the same unit as e, so that the damped and limited steps, which do not solve
+  /// T = 0 exactly, trade a millimetre of tip error against angle_weight_m^-1 mm of angle, not
+  /// against a radian. It does not move the zero of T.
+  double angle_weight_m = 0.005;
+  /// L: the tip rows are T[0..2] = e + L (u_path - u_tip), the error of the point L ahead of the
+  /// tip along its direction against the point L ahead of t along the path's tangent. |u_path -
+  /// u_tip| is theta1 as a vector, so L = 0 is the paper's objective; L > 0 gives the step the
+  /// tip's heading to correct a lateral error with, which the tip's position alone barely has once
+  /// the shaft is held by the gel (docs/controller.md). Zero at the same state as e = 0 on a path
+  /// followed with its tangent.
+  double lookahead_m = 0.0;
+};
+
+/// Real-time safe.
+Objective evaluate_objective(const ObjectiveInputs& in, const ObjectiveWeights& weights);
 
 }  // namespace needlesteer::fem

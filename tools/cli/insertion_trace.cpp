@@ -92,7 +92,11 @@ void RunStatistics::add(const StepRecord& record) {
   nlcp_iterations_max_ = std::max(nlcp_iterations_max_, report.nlcp.iterations);
   nlcp_violation_max_m_ = std::max(nlcp_violation_max_m_, report.nlcp.violation_m);
   nlcp_unconverged_ += report.nlcp.converged ? 0 : 1;
-  if (report.phase == fem::ContactPhase::punctured) {  // errors count from the entry on
+  // Errors count from the entry on: from the first step solved with the tip in the gel. The step
+  // that punctures was solved with the tip pressed on the surface (the switch comes at its end),
+  // and the gel it leaves is still the indented one: the target beneath the tip is carried
+  // millimetres deep until the next solve lets the surface relax.
+  if (report.phase == fem::ContactPhase::punctured && !report.punctured_now) {
     target_errors_m_.push_back(record.tracking.target_error_m);
     path_errors_m_.push_back(record.tracking.path_error_m);
   }

@@ -1,0 +1,59 @@
+// The inverse controller end to end: a short insertion on the default scenario (the first 30 % of
+// the path, 600-node gel) through `needlesteer run`, against thresholds and the rigid baseline.
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "run_program.hpp"
+#include "scenario_file.hpp"
+
+using needlesteer::testing::run_program;
+using needlesteer::testing::TemporaryFolder;
+
+namespace {
+
+const std::string kTool = NEEDLESTEER_TOOL;
+// 6 s to c = 0.3 (23 mm of path), then 0.5 s more: 260 steps.
+const std::string kShort =
+    " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
+
+nlohmann::json run_controller(const TemporaryFolder& out, const std::string& controller) {
+  const auto result = run_program(kTool + " run" + kShort + " --controller " + controller +
+                                  " --out " + out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::ifstream in(out.path() / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("The inverse controller follows the path, and far better than the rigid baseline",
+          "[cli][controller]") {
+  const TemporaryFolder inverse_out;
+  const nlohmann::json inverse = run_controller(inverse_out, "inverse");
+  CHECK(inverse["controller"] == "inverse");
+  CHECK(inverse["mode"] == "sync");
+  CHECK(inverse["completed"] == true);
+  CHECK(inverse["reached_target"] == true);
+  CHECK(inverse["obstacle_hits"] == 0);
+  // Measured 0.168 / 0.562 mm (target) and 0.168 / 0.562 mm (path), final 0.026 mm; the
+  // thresholds are issue 5's targets for the whole insertion.
+  CHECK(inverse["target_error_mean_mm"].get<double>() < 0.25);
+  CHECK(inverse["target_error_max_mm"].get<double>() < 0.9);
+  CHECK(inverse["path_error_mean_mm"].get<double>() < 0.25);
+  CHECK(inverse["path_error_max_mm"].get<double>() < 0.9);
+  CHECK(inverse["final_target_error_mm"].get<double>() < 0.1);
+  // The insertion is real: the needle is in and the gel moved.
+  CHECK(inverse["insertion_depth_mm"].get<double>() > 20.0);
+  CHECK(inverse["gel_max_displacement_mm"].get<double>() > 1.0);
+
+  const TemporaryFolder rigid_out;
+  const nlohmann::json rigid = run_controller(rigid_out, "rigid");
+  CHECK(rigid["controller"] == "rigid");
+  // Measured 1.125 mm: 6.7 times the inverse controller's mean.
+  CHECK(rigid["target_error_mean_mm"].get<double>() >
+        4.0 * inverse["target_error_mean_mm"].get<double>());
+}
