@@ -6,12 +6,16 @@
 #include <catch2/catch.hpp>
 
 #include "config/config_error.hpp"
+#include "config/path_spline.hpp"
+#include "config/scenario_geometry.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
 #include "scenario_file.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using Catch::Matchers::WithinAbs;
+namespace config = needlesteer::config;
 using needlesteer::config::ConfigError;
 using needlesteer::config::load_scenario;
 using needlesteer::config::Scenario;
@@ -143,7 +147,7 @@ TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
         "0.000635 (0 for a solid needle)");
   CHECK(load_error("[[obstacles]]\ncenter_m = [0.046, 0.03, 0.05]\nradius_m = 0.004\n") ==
         "scenario.toml:3: obstacles[0].radius_m = 0.004: the path passes through this obstacle: "
-        "it comes within 0.001288 m of the centre");
+        "it comes within 0.001185 m of the centre");
   CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.01, 0.01, 0.01]\n"),
              StartsWith("scenario.toml:1: missing key obstacles[0].radius_m"));
   CHECK_THAT(
@@ -232,4 +236,47 @@ TEST_CASE("Every shipped scenario loads, with its start pose reached", "[config]
     ++count;
   }
   CHECK(count >= 4);  // simple, cantilever, straight_insertion, complex
+}
+
+TEST_CASE("The path is the spline through its waypoints: smooth, through them, near-uniform",
+          "[config]") {
+  const config::Scenario scenario = config::load_scenario(std::nullopt, {});
+  const std::vector<Eigen::Vector3d>& waypoints = scenario.trajectory.points_G_m;
+  const std::vector<Eigen::Vector3d> samples = config::path_samples_G(scenario.trajectory);
+  REQUIRE(samples.size() > 50);
+  CHECK((samples.front() - waypoints.front()).norm() == 0.0);
+  CHECK((samples.back() - waypoints.back()).norm() == 0.0);
+  // Every waypoint lies on the sampled polyline, to its chord error (h^2 kappa / 8 < 1 um).
+  for (const Eigen::Vector3d& w : waypoints) {
+    double distance = 1.0;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      distance = std::min(distance, config::distance_to_segment(w, samples[i - 1], samples[i]));
+    }
+    CHECK(distance < 1e-6);
+  }
+  // Near-uniform spacing, and the tangent turns by well under a degree per sample where the
+  // waypoints' polyline turns by up to 5 degrees at once.
+  for (std::size_t i = 2; i < samples.size(); ++i) {
+    const Eigen::Vector3d a = samples[i - 1] - samples[i - 2];
+    const Eigen::Vector3d b = samples[i] - samples[i - 1];
+    CHECK(b.norm() < 1.1 * config::kPathSampleSpacing_m);
+    CHECK(b.norm() > 0.8 * config::kPathSampleSpacing_m);
+    CHECK(std::atan2(a.cross(b).norm(), a.dot(b)) < 0.5 * M_PI / 180.0);
+  }
+  // Two waypoints: their straight segment.
+  const std::vector<Eigen::Vector3d> line = config::sample_path_spline(
+      {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, -0.0105)}, config::kPathSampleSpacing_m);
+  REQUIRE(line.size() == 12);
+  CHECK_THAT(line[5].z(), WithinAbs(-0.0105 * 5.0 / 11.0, 1e-15));
+  CHECK(line[5].head<2>().norm() < 1e-15);
+  CHECK_THROWS_AS(config::sample_path_spline({Eigen::Vector3d::Zero()}, 1e-3),
+                  std::invalid_argument);
+}
+
+TEST_CASE("A path whose spline leaves the gel is refused with its key", "[config][errors]") {
+  // A sharp turn right under the top face: the spline overshoots above it.
+  CHECK_THAT(load_error("[trajectory]\npoints_m = [[0.04, 0.03, 0.1], [0.07, 0.03, 0.099], "
+                        "[0.07, 0.03, 0.05]]\n"),
+             Contains("trajectory.points_m") && Contains("the smooth path through these points "
+                                                         "leaves the gel"));
 }
