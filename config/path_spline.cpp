@@ -22,8 +22,22 @@ std::vector<Eigen::Vector3d> sample_path_spline(const std::vector<Eigen::Vector3
   using Spline = Eigen::Spline<double, 3>;
   Eigen::RowVectorXd parameters;
   Eigen::ChordLengths(points, parameters);
-  const int degree = std::min(3, static_cast<int>(waypoints.size()) - 1);
-  const Spline spline = Eigen::SplineFitting<Spline>::Interpolate(points, degree, parameters);
+  const Eigen::Index last = points.cols() - 1;
+  Spline spline;
+  if (last == 1) {
+    spline = Eigen::SplineFitting<Spline>::Interpolate(points, 1, parameters);
+  } else {
+    // Clamped ends: the spline leaves the first waypoint along the first segment and reaches the
+    // last along the last one. Left free, a cubic through an S starts off the other way (by 4
+    // degrees on complex.toml), and the first tangent is the direction the needle enters along.
+    // With u close to the arc-length fraction, dp/du is the unit tangent times the length.
+    Eigen::Matrix3Xd derivatives(3, 2);
+    derivatives.col(0) = (points.col(1) - points.col(0)).normalized() * chord_m;
+    derivatives.col(1) = (points.col(last) - points.col(last - 1)).normalized() * chord_m;
+    const Eigen::Vector2i ends(0, static_cast<int>(last));
+    spline = Eigen::SplineFitting<Spline>::InterpolateWithDerivatives(points, derivatives, ends, 3,
+                                                                      parameters);
+  }
   // Chord-length parameters make u close to the fraction of arc length: uniform u, near-uniform
   // spacing (the path's arc length is measured on the samples themselves).
   const int intervals = std::max(1, static_cast<int>(std::ceil(chord_m / spacing_m)));

@@ -147,7 +147,7 @@ TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
         "0.000635 (0 for a solid needle)");
   CHECK(load_error("[[obstacles]]\ncenter_m = [0.046, 0.03, 0.05]\nradius_m = 0.004\n") ==
         "scenario.toml:3: obstacles[0].radius_m = 0.004: the path passes through this obstacle: "
-        "it comes within 0.001185 m of the centre");
+        "it comes within 0.001171 m of the centre");
   CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.01, 0.01, 0.01]\n"),
              StartsWith("scenario.toml:1: missing key obstacles[0].radius_m"));
   CHECK_THAT(
