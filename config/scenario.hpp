@@ -58,8 +58,13 @@ struct InteractionConfig {
   double anchor_spacing_m = 0.0;          ///< d_n
 };
 
+/// How the Jacobian of eq. (14) is differenced: forward (the paper: 6 constraint solves) or central
+/// (12: second-order accurate, docs/controller.md).
+enum class FiniteDifferences { forward, central };
+
 /// Inverse controller (paper section IV).
 struct ControllerConfig {
+  FiniteDifferences differences = FiniteDifferences::central;
   double dq_rad = 0.0;          ///< finite-difference joint perturbation of eq. (14)
   double blend_depth_m = 0.0;   ///< d: depth over which theta1 hands over to theta2
   double tolerance_m = 0.0;     ///< epsilon: tip error below which no correction is made

@@ -153,6 +153,9 @@ InteractionConfig read_interaction(TableReader table) {
 ControllerConfig read_controller(TableReader table) {
   ControllerConfig controller;
   controller.dq_rad = table.number("dq_rad", Range::left_open(0.0, 0.5));
+  controller.differences = table.choice<FiniteDifferences>(
+      "differences",
+      {{"forward", FiniteDifferences::forward}, {"central", FiniteDifferences::central}});
   controller.blend_depth_m = table.number("blend_depth_m", Range::left_open(0.0, 1.0));
   controller.tolerance_m = table.number("tolerance_m", Range::at_least(0.0));
   controller.angle_weight_m = table.number("angle_weight_m", Range::closed(0.0, 1.0));

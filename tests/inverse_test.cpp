@@ -110,11 +110,16 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
     CAPTURE(lookahead_m);
     options.weights.lookahead_m = lookahead_m;
     const Eigen::Matrix<double, 3, 6> analytic = analytic_tip_rows(setup.model, q, lookahead_m);
-    // Forward differences are first-order: error about |d2n/dq2| dq / 2 (0.3 m lever).
-    for (const double dq : {1e-7, setup.scenario.controller.dq_rad}) {
+    // Forward differences are first-order: error about |d2n/dq2| dq / 2 (0.3 m lever); central
+    // ones second-order: |d3n/dq3| dq^2 / 6.
+    for (const double dq : {1e-7, setup.scenario.controller.dq_rad, 0.1}) {
       CAPTURE(dq);
-      const fem::ObjectiveJacobian J = fem::finite_difference_jacobian(T_of, q, T_of(q), dq);
-      CHECK((J.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
+      const fem::ObjectiveJacobian forward =
+          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, config::FiniteDifferences::forward);
+      CHECK((forward.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
+      const fem::ObjectiveJacobian central =
+          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, config::FiniteDifferences::central);
+      CHECK((central.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.1 * dq * dq + 1e-7);
     }
   }
 }
@@ -174,6 +179,16 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   // It is the damped step of some damping mu: dq_i = -J_ii T_i / (J_ii^2 + mu) on a diagonal J.
   const double mu = -J(1, 1) * T[1] / dq[1] - J(1, 1) * J(1, 1);
   CHECK_THAT(dq[0], WithinAbs(-T[0] / (1.0 + mu), 1e-12));
+
+  // Strong directions only (the robot in free space): the damping stops at (0.1 sigma_max)^2 and
+  // the rest is scaled, so the tip still moves along -T; the damping alone would bend its motion
+  // towards the gradient (here by about 30 degrees).
+  J(1, 1) = 0.5;
+  const Eigen::Vector4d far(0.01, 0.01, 0.0, 0.0);
+  dq = fem::joint_step(J, far, robot::JointVector::Zero(), limits, step);
+  CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
+  CHECK(fem::angle_between((J * dq).head<3>(), -far.head<3>()) < 0.03);
+  J(1, 1) = 0.01;
 
   step.max_step_rad = 1.0;  // the speed limit binds the same way: 0.08 rad/s over 25 ms
   limits.speed_max_rad_s.setConstant(0.08);

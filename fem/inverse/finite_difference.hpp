@@ -1,7 +1,11 @@
 #pragma once
-// The numerical Jacobian of the objective (paper eq. 14): for each joint i, the objective with
-// the robot moved by dq along joint i, minus the objective at q, over dq (forward differences,
-// as the paper: 6 extra evaluations, each one constraint solve that reuses H and W).
+// The numerical Jacobian of the objective (paper eq. 14): for each joint i, the objective with the
+// robot moved by dq along joint i. Forward differences, as the paper: (T(q + dq e_i) - T(q)) / dq,
+// 6 extra evaluations, each one constraint solve that reuses H and W. Central differences:
+// (T(q + dq e_i) - T(q - dq e_i)) / 2 dq, 12 evaluations, exact to second order: the robot's
+// kinematics and the objective's angles curve over a step of dq (0.1 rad moves the tip 30 mm),
+// and forward differences made the tracking depend on dq (docs/controller.md).
+#include "config/scenario.hpp"
 #include "fem/inverse/joint_step.hpp"
 
 namespace needlesteer::fem {
@@ -9,12 +13,19 @@ namespace needlesteer::fem {
 /// T_of(q) evaluates the objective's 4 rows at joints q. Real-time safe when T_of is.
 template <class ObjectiveOf>
 ObjectiveJacobian finite_difference_jacobian(const ObjectiveOf& T_of, const robot::JointVector& q,
-                                             const Eigen::Vector4d& T_at_q, double dq_rad) {
+                                             const Eigen::Vector4d& T_at_q, double dq_rad,
+                                             config::FiniteDifferences differences) {
   ObjectiveJacobian J;
   for (int i = 0; i < 6; ++i) {
-    robot::JointVector q_i = q;
-    q_i[i] += dq_rad;
-    J.col(i) = (T_of(q_i) - T_at_q) / dq_rad;
+    robot::JointVector q_plus = q;
+    q_plus[i] += dq_rad;
+    if (differences == config::FiniteDifferences::forward) {
+      J.col(i) = (T_of(q_plus) - T_at_q) / dq_rad;
+    } else {
+      robot::JointVector q_minus = q;
+      q_minus[i] -= dq_rad;
+      J.col(i) = (T_of(q_plus) - T_of(q_minus)) / (2.0 * dq_rad);
+    }
   }
   return J;
 }

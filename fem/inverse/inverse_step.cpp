@@ -7,6 +7,7 @@ namespace needlesteer::fem {
 InverseOptions inverse_options(const config::Scenario& scenario) {
   InverseOptions options;
   options.dq_rad = scenario.controller.dq_rad;
+  options.differences = scenario.controller.differences;
   options.tolerance_m = scenario.controller.tolerance_m;
   options.weights.blend_depth_m = scenario.controller.blend_depth_m;
   options.weights.angle_weight_m = scenario.controller.angle_weight_m;
@@ -93,7 +94,8 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
       ++report.constraint_solves;
       return corrected_objective(model, data, path, c, lambda, options).T;
     };
-    report.J = finite_difference_jacobian(T_of, q, report.before.T, options.dq_rad);
+    report.J =
+        finite_difference_jacobian(T_of, q, report.before.T, options.dq_rad, options.differences);
     dq = joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits);
   }
   // Steps 4 and 5: move the robot, solve once more, commit.
@@ -131,7 +133,8 @@ robot::JointVector rigid_inverse_step(const InsertionModel& model, const Embedde
   const auto T_of = [&](const robot::JointVector& q_i) {
     return rigid_objective(model, path, c, q_i, options).T;
   };
-  const ObjectiveJacobian J = finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad);
+  const ObjectiveJacobian J =
+      finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad, options.differences);
   return q + joint_step(J, at_q.T, q, model.chain.limits(), options.limits);
 }
 

@@ -21,6 +21,7 @@ namespace needlesteer::fem {
 
 struct InverseOptions {
   double dq_rad = 0.01;
+  config::FiniteDifferences differences = config::FiniteDifferences::central;
   double tolerance_m = 0.0;  ///< tip errors below it are not corrected
   ObjectiveWeights weights;
   JointStepLimits limits;

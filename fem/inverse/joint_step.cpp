@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
+#include <Eigen/SVD>
 
 namespace needlesteer::fem {
 
@@ -37,18 +38,24 @@ robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d&
     return robot::JointVector::Zero();
   }
   if (overshoot(dq, limits, step) > 1.0) {
-    // Levenberg-Marquardt: raise the damping until the step fits. Unlike scaling the whole step,
-    // this sheds the weak directions of J first (the ones that ask for large joint motions for
-    // little tip motion) and keeps the well-conditioned ones.
+    // Levenberg-Marquardt: raise the damping until the step fits, which sheds the weak directions
+    // of J first (those that ask for large joint motions for little tip motion). Only up to
+    // (kWeakDirections sigma_max)^2: more would also bend the strong directions towards the
+    // gradient, whose tip motion is not along T (the robot's Jacobian is anisotropic), so what
+    // still does not fit is scaled as a whole, which keeps its direction.
+    const double sigma_max = Eigen::JacobiSVD<ObjectiveJacobian>(J).singularValues()[0];
+    const double ceiling = std::max(step.damping, std::pow(kWeakDirections * sigma_max, 2));
     double low = std::max(step.damping, 1e-12);
     double high = low;
-    while (overshoot(damped_step(J, T, high), limits, step) > 1.0 && high < 1e12) {
+    while (high < ceiling && overshoot(damped_step(J, T, high), limits, step) > 1.0) {
       low = high;
-      high *= 10.0;
+      high = std::min(10.0 * high, ceiling);
     }
-    for (int k = 0; k < 40; ++k) {
-      const double mid = std::sqrt(low * high);
-      (overshoot(damped_step(J, T, mid), limits, step) > 1.0 ? low : high) = mid;
+    if (overshoot(damped_step(J, T, high), limits, step) <= 1.0) {
+      for (int k = 0; k < 40; ++k) {
+        const double mid = std::sqrt(low * high);
+        (overshoot(damped_step(J, T, mid), limits, step) > 1.0 ? low : high) = mid;
+      }
     }
     dq = damped_step(J, T, high);
     dq /= std::max(1.0, overshoot(dq, limits, step));

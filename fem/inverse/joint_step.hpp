@@ -3,9 +3,10 @@
 // least-squares sense (a damped pseudo-inverse: the minimum-norm solution when J has full row
 // rank, bounded near singularities). When it would move a joint more than max_step_rad (or its
 // speed limit over one period), the damping is raised until it does not (Levenberg-Marquardt, by
-// bisection on the damping): the weak directions of J, which ask for large joint motions for
-// little tip motion, are shed first and the well-conditioned ones keep their progress, where
-// scaling the whole step would slow them all. Last, the position limits clamp each joint.
+// bisection on the damping, up to (kWeakDirections sigma_max(J))^2): the weak directions of J,
+// which ask for large joint motions for little tip motion, are shed first and the
+// well-conditioned ones keep their progress, where scaling the whole step would slow them all.
+// What still does not fit is scaled as a whole. Last, the position limits clamp each joint.
 #include <Eigen/Core>
 
 #include "robot/joint_limits.hpp"
@@ -14,6 +15,11 @@
 namespace needlesteer::fem {
 
 using ObjectiveJacobian = Eigen::Matrix<double, 4, 6>;
+
+/// Directions of J weaker than this fraction of its strongest are the ones the damping sheds.
+/// Measured on the default scenario (600-node gel, mean error): 0.01 0.079 mm, 0.1 0.067 mm, 0.3
+/// 0.084 mm; without a ceiling the approach drifts sideways (docs/controller.md).
+inline constexpr double kWeakDirections = 0.1;
 
 struct JointStepLimits {
   double damping = 0.0;       ///< lambda^2 added to J J^T
