@@ -39,6 +39,7 @@ struct NeedleConfig {
   double inner_radius_m = 0.0;  ///< 0: solid section
   double young_modulus_Pa = 0.0;
   double poisson_ratio = 0.0;
+  double yield_stress_Pa = 0.0;  ///< a bending stress beyond it bends the needle for good: FAULT
   int elements = 0;
 };
 

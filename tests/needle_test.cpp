@@ -118,6 +118,7 @@ struct Cantilever {
   double u_over_L;
   double tip_rotation;
   int iterations;
+  BendingStress stress;
 };
 
 // The needle clamped at its base (along z of a rotated, shifted base frame), dead tip load P
@@ -140,7 +141,7 @@ Cantilever cantilever(double alpha, int elements, int load_steps) {
   const Eigen::Vector3d tip_B = X_WB.inverse() * result.state.tip();
   const Eigen::Vector3d axis_B = X_WB.linear().transpose() * tip_direction(model, result.state);
   return {tip_B.x() / kLength, (kLength - tip_B.z()) / kLength, std::atan2(axis_B.x(), axis_B.z()),
-          result.iterations};
+          result.iterations, needle_max_bending_stress(model, result.state)};
 }
 
 }  // namespace
@@ -188,6 +189,12 @@ TEST_CASE("Small-deflection cantilever: w = P L^3 / (3 E I), rotation P L^2 / (2
   const Cantilever c = cantilever(alpha, 12, 1);
   CHECK(c.w_over_L == Approx(alpha / 3.0).epsilon(1e-6));
   CHECK(c.tip_rotation == Approx(alpha / 2.0).epsilon(1e-6));
+  // The moment P (L - s) is linear, which the cubic elements hold exactly: the largest bending
+  // stress is at the clamp, P L r / I.
+  const double P = alpha * kSection.bending_stiffness_Nm2() / (kLength * kLength);
+  CHECK(c.stress.element == 0);
+  CHECK(c.stress.stress_Pa ==
+        Approx(P * kLength * kSection.outer_radius_m / kSection.second_moment_m4).epsilon(1e-5));
 }
 
 TEST_CASE("Large-deflection cantilever matches the elastica within 0.5 % (Mattiasson 1981)",

@@ -153,3 +153,19 @@ TEST_CASE("needlesteer sweep runs once per value and tabulates the results", "[c
                                          "summary.json"));
   CHECK_THAT(result.out, Contains("| interaction.puncture_force_N | completed |"));
 }
+
+TEST_CASE("needlesteer run stops with a FAULT before the needle would yield", "[cli][run]") {
+  const TemporaryFolder out;
+  // The straight push bends the needle to about 10 MPa at puncture: a 5 MPa yield stress is
+  // reached on the way, and the step that would exceed it is not committed.
+  const auto result = run_program(kTool + " run " + kStraight + kFast +
+                                  " --set needle.yield_stress_Pa=5e6 --controller replay --out " +
+                                  out.path().string());
+  CHECK(result.status == 1);
+  CHECK_THAT(result.err, Contains("the needle would yield") &&
+                             Contains("exceeds needle.yield_stress_Pa = 5 MPa"));
+  std::ifstream in(out.path() / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  CHECK(summary["needle_max_stress_MPa"].get<double>() <= 5.0);
+  CHECK(summary["needle_max_stress_MPa"].get<double>() > 1.0);
+}

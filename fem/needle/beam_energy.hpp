@@ -83,10 +83,18 @@ struct BeamElementRest {
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();  ///< rest frame, column 0 along the beam
 };
 
-/// Energy for node positions x1, x2 and rotations R1, R2 (J).
+/// The element's deformation in its corotated frame Rr: stretch and the nodes' local rotations.
 template <class T>
-T beam_energy(const BeamSection& section, const BeamElementRest& rest, const Vec3<T>& x1,
-              const Mat3<T>& R1, const Vec3<T>& x2, const Mat3<T>& R2) {
+struct BeamLocalDeformation {
+  T stretch;
+  Vec3<T> theta1;  ///< (twist, bending about e2, bending about e3) at node 1
+  Vec3<T> theta2;  ///< the same at node 2
+};
+
+template <class T>
+BeamLocalDeformation<T> beam_local_deformation(const BeamElementRest& rest, const Vec3<T>& x1,
+                                               const Mat3<T>& R1, const Vec3<T>& x2,
+                                               const Mat3<T>& R2) {
   using std::sqrt;
   const Vec3<T> chord = x2 - x1;
   const T length = sqrt(chord.squaredNorm());
@@ -99,14 +107,22 @@ T beam_energy(const BeamSection& section, const BeamElementRest& rest, const Vec
   const Vec3<T> e2 = e3.cross(e1);
   Mat3<T> Rr;
   Rr << e1, e2, e3;
-  const Vec3<T> theta1 = log_rotation<T>(Rr.transpose() * triad1);
-  const Vec3<T> theta2 = log_rotation<T>(Rr.transpose() * triad2);
+  return {length - rest.length_m, log_rotation<T>(Rr.transpose() * triad1),
+          log_rotation<T>(Rr.transpose() * triad2)};
+}
 
+/// Energy for node positions x1, x2 and rotations R1, R2 (J).
+template <class T>
+T beam_energy(const BeamSection& section, const BeamElementRest& rest, const Vec3<T>& x1,
+              const Mat3<T>& R1, const Vec3<T>& x2, const Mat3<T>& R2) {
+  const BeamLocalDeformation<T> local = beam_local_deformation(rest, x1, R1, x2, R2);
+  const Vec3<T>& theta1 = local.theta1;
+  const Vec3<T>& theta2 = local.theta2;
   const double L0 = rest.length_m;
   const double EA = section.young_modulus_Pa * section.area_m2;
   const double GJ = section.shear_modulus_Pa * section.polar_moment_m4;
   const double EI = section.young_modulus_Pa * section.second_moment_m4;
-  const T stretch = length - L0;
+  const T& stretch = local.stretch;
   const T twist = theta2(0) - theta1(0);
   T energy = 0.5 * EA / L0 * stretch * stretch + 0.5 * GJ / L0 * twist * twist;
   for (int axis = 1; axis <= 2; ++axis) {

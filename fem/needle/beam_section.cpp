@@ -15,6 +15,7 @@ BeamSection BeamSection::circular_tube(double outer_radius_m, double inner_radiu
   s.area_m2 = std::numbers::pi * (ro * ro - ri * ri);
   s.second_moment_m4 = std::numbers::pi / 4.0 * (std::pow(ro, 4) - std::pow(ri, 4));
   s.polar_moment_m4 = 2.0 * s.second_moment_m4;
+  s.outer_radius_m = ro;
   return s;
 }
 

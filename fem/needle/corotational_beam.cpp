@@ -1,5 +1,7 @@
 #include "fem/needle/corotational_beam.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -49,6 +51,14 @@ const Eigen::Matrix<double, kReduced, 12> kP = reduction();
 double beam_element_energy(const BeamSection& section, const BeamElementRest& rest,
                            const BeamNodeState& n1, const BeamNodeState& n2) {
   return energy_of<double>(section, rest, n1, n2, Gradient::Zero());
+}
+
+double beam_element_max_curvature(const BeamElementRest& rest, const BeamNodeState& n1,
+                                  const BeamNodeState& n2) {
+  const BeamLocalDeformation<double> local = beam_local_deformation(rest, n1.x, n1.R, n2.x, n2.R);
+  const Eigen::Vector2d a = local.theta1.tail<2>();
+  const Eigen::Vector2d b = local.theta2.tail<2>();
+  return std::max((4.0 * a + 2.0 * b).norm(), (2.0 * a + 4.0 * b).norm()) / rest.length_m;
 }
 
 BeamVector beam_element_force(const BeamSection& section, const BeamElementRest& rest,

@@ -34,6 +34,12 @@ void beam_element_tangent(const BeamSection& section, const BeamElementRest& res
                           const BeamNodeState& n1, const BeamNodeState& n2, BeamVector& g,
                           BeamMatrix& K);
 
+/// The largest bending curvature (1/m) along the element: the cubic deflection between its end
+/// rotations has its largest curvature at an end, (4 theta_a + 2 theta_b) / L0 and (2 theta_a + 4
+/// theta_b) / L0 per bending axis.
+double beam_element_max_curvature(const BeamElementRest& rest, const BeamNodeState& n1,
+                                  const BeamNodeState& n2);
+
 /// R exp-map update: exp([spin]x) R (Rodrigues).
 Eigen::Matrix3d rotate_by_spin(const Eigen::Vector3d& spin, const Eigen::Matrix3d& R);
 

@@ -29,6 +29,19 @@ NeedleState rigidly_placed(const NeedleModel& model, const Eigen::Isometry3d& X_
   return state;
 }
 
+BendingStress needle_max_bending_stress(const NeedleModel& model, const NeedleState& state) {
+  BendingStress largest;
+  for (std::size_t e = 0; e < model.elements.size(); ++e) {
+    const double stress =
+        model.section.young_modulus_Pa * model.section.outer_radius_m *
+        beam_element_max_curvature(model.elements[e], state.nodes[e], state.nodes[e + 1]);
+    if (stress > largest.stress_Pa) {
+      largest = {stress, static_cast<int>(e)};
+    }
+  }
+  return largest;
+}
+
 Eigen::Vector3d tip_direction(const NeedleModel& model, const NeedleState& state) {
   return state.nodes.back().R * model.elements.back().R0.col(0);
 }

@@ -34,6 +34,14 @@ NeedleState rest_state(const NeedleModel& model);
 /// The needle moved rigidly so that its base is at X_WB (rotations relative to the rest pose).
 NeedleState rigidly_placed(const NeedleModel& model, const Eigen::Isometry3d& X_WB);
 
+/// The largest bending stress (Pa) along the needle, E kappa r at the outer fibre, and the
+/// element where it is.
+struct BendingStress {
+  double stress_Pa = 0.0;
+  int element = 0;
+};
+BendingStress needle_max_bending_stress(const NeedleModel& model, const NeedleState& state);
+
 /// Tip direction (unit) of a state: the tip node's triad applied to the rest axis.
 Eigen::Vector3d tip_direction(const NeedleModel& model, const NeedleState& state);
 

@@ -41,6 +41,7 @@ InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh me
   model.X_EB = scenario.robot.X_EB;
   model.needle = make_needle_model(scenario.needle, model.needle_base(scenario.start.ik.q_rad));
   model.interaction = scenario.interaction;
+  model.needle_yield_stress_Pa = scenario.needle.yield_stress_Pa;
   model.p_WEntry = scenario.start.p_WEntry;
   model.u_WPath = scenario.start.u_WPath;
   model.base_stiffness = first_beam_base_block(model.needle);
@@ -50,6 +51,7 @@ InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh me
 
 InsertionData::InsertionData(const InsertionModel& model)
     : needle(rest_state(model.needle)),
+      needle_next(needle),
       x_gel(model.gel_rest_W),
       gel_assembly(model.gel),
       K_gel(gel_assembly.pattern()),

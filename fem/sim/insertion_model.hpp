@@ -39,6 +39,7 @@ struct InsertionModel {
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_EB = Eigen::Isometry3d::Identity();
   config::InteractionConfig interaction;
+  double needle_yield_stress_Pa = 0.0;
   Eigen::Vector3d p_WEntry = Eigen::Vector3d::Zero();  ///< entry point at rest
   Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< path's first tangent
   /// Stiffness added to the base node's block of the needle tangent: a free needle's tangent is
@@ -69,7 +70,8 @@ using ConstraintForces = std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>
 struct InsertionData {
   // State.
   NeedleState needle;
-  Eigen::Matrix3Xd x_gel;  ///< gel node positions in W
+  NeedleState needle_next;  ///< the needle a step would leave, checked before it is committed
+  Eigen::Matrix3Xd x_gel;   ///< gel node positions in W
   ContactPhase phase = ContactPhase::approach;
   std::vector<Anchor> anchors;     ///< in creation order: the entry anchor first
   int next_anchor_id = 2;          ///< 0 is chi, 1 is phi

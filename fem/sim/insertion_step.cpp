@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
 
 #include "fem/constraint/base_constraint.hpp"
 #include "fem/needle/needle_statics.hpp"
@@ -158,10 +161,25 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, std::string&
   }
   for (std::size_t i = 0; i < data.needle.nodes.size(); ++i) {
     const Eigen::Index at = 6 * static_cast<Eigen::Index>(i);
-    data.needle.nodes[i].x += data.dx_needle.segment<3>(at);
-    data.needle.nodes[i].R =
+    data.needle_next.nodes[i].x = data.needle.nodes[i].x + data.dx_needle.segment<3>(at);
+    data.needle_next.nodes[i].R =
         rotate_by_spin(data.dx_needle.segment<3>(at + 3), data.needle.nodes[i].R);
   }
+  // Beyond its yield stress the steel would stay bent: the model (elastic) no longer holds, and a
+  // controller asking for it is asking too much of the needle.
+  const BendingStress bending = needle_max_bending_stress(model.needle, data.needle_next);
+  if (bending.stress_Pa > model.needle_yield_stress_Pa) {
+    const auto mpa = [](double pa) {
+      return std::to_string(static_cast<long>(std::lround(pa * 1e-6)));
+    };
+    fault =
+        "the needle would yield: bending stress " + mpa(bending.stress_Pa) + " MPa in element " +
+        std::to_string(bending.element) +
+        " (0 at the base) exceeds needle.yield_stress_Pa = " + mpa(model.needle_yield_stress_Pa) +
+        " MPa";
+    return false;
+  }
+  std::swap(data.needle.nodes, data.needle_next.nodes);
   scatter_free(model.gel, data.dx_gel, data.dx_gel_all);
   data.x_gel.reshaped() += data.dx_gel_all;
   data.rows.world_forces(data.lambda, data.forces);
@@ -223,6 +241,7 @@ void describe_state(const InsertionModel& model, const InsertionData& data, Step
   report.inserted_length_m = model.needle.length_m - shallowest_m;
   report.gel_max_displacement_m = (data.x_gel - model.gel_rest_W).colwise().norm().maxCoeff();
   report.needle_max_deflection_m = needle_deflection(model.needle, data.needle);
+  report.needle_max_stress_Pa = needle_max_bending_stress(model.needle, data.needle).stress_Pa;
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ struct StepReport {
   double inserted_length_m = 0.0;  ///< shaft length beyond the shallowest anchor
   double gel_max_displacement_m = 0.0;
   double needle_max_deflection_m = 0.0;  ///< largest node distance from the base's axis
+  double needle_max_stress_Pa = 0.0;     ///< largest bending stress (needle_max_bending_stress)
 };
 
 /// The forward step: linearize, solve_for_robot (warm-started by constraint id), commit.

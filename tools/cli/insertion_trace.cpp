@@ -32,7 +32,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
           "gel_max_displacement_mm,needle_max_deflection_mm,c,target_x_m,target_y_m,target_z_m,"
           "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
-          "cc_ms,sc_ms,step_ms\n";
+          "cc_ms,sc_ms,step_ms,needle_max_stress_MPa\n";
 }
 
 void TraceWriter::write(const StepRecord& record) {
@@ -51,9 +51,10 @@ void TraceWriter::write(const StepRecord& record) {
                       k.p_WTarget.x(), k.p_WTarget.y(), k.p_WTarget.z(), k.target_error_m * 1e3,
                       k.path_error_m * 1e3, k.theta1_rad, k.theta2_rad, k.w2,
                       k.obstacle_clearance_m * 1e3);
-  out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", r.constraint_rows,
-                      k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m, r.times.fm_ms,
-                      r.times.cd_ms, r.times.cc_ms, r.times.sc_ms, r.times.total_ms());
+  out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
+                      r.constraint_rows, k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m,
+                      r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
+                      r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
 }
 
 ConstraintTraceWriter::ConstraintTraceWriter(const std::filesystem::path& file) : out_(file) {
@@ -87,6 +88,7 @@ void RunStatistics::add(const StepRecord& record) {
   anchors_max_ = std::max(anchors_max_, report.anchors);
   gel_max_displacement_m_ = std::max(gel_max_displacement_m_, report.gel_max_displacement_m);
   needle_max_deflection_m_ = std::max(needle_max_deflection_m_, report.needle_max_deflection_m);
+  needle_max_stress_Pa_ = std::max(needle_max_stress_Pa_, report.needle_max_stress_Pa);
   path_max_displacement_m_ =
       std::max(path_max_displacement_m_, record.tracking.path_max_displacement_m);
   nlcp_iterations_max_ = std::max(nlcp_iterations_max_, report.nlcp.iterations);
@@ -169,6 +171,7 @@ nlohmann::json RunStatistics::to_json() const {
           {"obstacle_hits", std::popcount(obstacles_hit_mask_)},
           {"gel_max_displacement_mm", gel_max_displacement_m_ * 1e3},
           {"needle_max_deflection_mm", needle_max_deflection_m_ * 1e3},
+          {"needle_max_stress_MPa", needle_max_stress_Pa_ * 1e-6},
           {"path_max_displacement_mm", path_max_displacement_m_ * 1e3},
           {"steps", steps_},
           {"nlcp_iterations_max", nlcp_iterations_max_},

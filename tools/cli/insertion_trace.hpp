@@ -76,6 +76,7 @@ class RunStatistics {
   double max_contact_force_N_ = 0.0;
   double gel_max_displacement_m_ = 0.0;
   double needle_max_deflection_m_ = 0.0;
+  double needle_max_stress_Pa_ = 0.0;
   double path_max_displacement_m_ = 0.0;
   double nlcp_violation_max_m_ = 0.0;
   double obstacle_min_clearance_m_ = 1e9;
