@@ -1,5 +1,7 @@
 #include "fem/inverse/inverse_step.hpp"
 
+#include <chrono>
+
 #include "fem/inverse/finite_difference.hpp"
 
 namespace needlesteer::fem {
@@ -77,7 +79,9 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   if (!linearize(model, data, q, report.step)) {
     return report;
   }
-  // Steps 2 and 3: T at q and at q + dq e_i, each from one constraint solve on the same H, W.
+  // SC: the constraint solves of steps 2 to 5 and what they feed (objectives, the joint step).
+  const auto solves_start = std::chrono::steady_clock::now();
+  // Steps 2 and 3: T at q and at q +- dq e_i, each from one constraint solve on the same H, W.
   const Eigen::VectorXd lambda_q = [&] {
     Eigen::VectorXd lambda = data.lambda;
     solve_for_robot(model, data, q, lambda);
@@ -104,7 +108,10 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   report.step.nlcp = solve_for_robot(model, data, report.q_command, data.lambda);
   ++report.constraint_solves;
   report.after = corrected_objective(model, data, path, c, data.lambda, options);
-  commit(model, data, report.step);
+  report.step.times.sc_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solves_start)
+          .count();
+  commit(model, data, report.step);  // adds its own time to sc_ms
   return report;
 }
 
