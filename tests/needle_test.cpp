@@ -114,10 +114,10 @@ namespace {
 constexpr double kLength = 0.12;
 
 struct Cantilever {
-  double w_over_L;
-  double u_over_L;
-  double tip_rotation;
-  int iterations;
+  double w_over_L = 0.0;
+  double u_over_L = 0.0;
+  double tip_rotation = 0.0;
+  int iterations = 0;
   BendingStress stress;
 };
 

@@ -32,7 +32,9 @@ def load(run_dir):
 
 
 def plot_errors(rows, out, title):
-    inside = [r for r in rows if r["phase"] == "punctured"]
+    # As summary.json: from the first step solved with the tip in the gel (the step that punctures
+    # still has the surface indented, its target carried millimetres deep).
+    inside = [r for r in rows if r["phase"] == "punctured"][1:]
     depth = [float(r["inserted_length_mm"]) for r in inside]
     fig, ax = plt.subplots(figsize=(7.0, 3.8), dpi=120)
     ax.plot(depth, [float(r["target_error_mm"]) for r in inside], label="target error |t - n|")
