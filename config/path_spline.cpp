@@ -28,8 +28,9 @@ std::vector<Eigen::Vector3d> sample_path_spline(const std::vector<Eigen::Vector3
     spline = Eigen::SplineFitting<Spline>::Interpolate(points, 1, parameters);
   } else {
     // Clamped ends: the spline leaves the first waypoint along the first segment and reaches the
-    // last along the last one. Left free, a cubic through an S starts off the other way (by 4
-    // degrees on complex.toml), and the first tangent is the direction the needle enters along.
+    // last along the last one. Left free, a cubic through an S starts 12 degrees off the first
+    // segment on complex.toml (the wrong side of the vertical), and the first tangent is the
+    // direction the needle enters along.
     // With u close to the arc-length fraction, dp/du is the unit tangent times the length.
     Eigen::Matrix3Xd derivatives(3, 2);
     derivatives.col(0) = (points.col(1) - points.col(0)).normalized() * chord_m;
