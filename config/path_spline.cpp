@@ -52,8 +52,4 @@ std::vector<Eigen::Vector3d> sample_path_spline(const std::vector<Eigen::Vector3
   return samples;
 }
 
-std::vector<Eigen::Vector3d> path_samples_G(const TrajectoryConfig& trajectory) {
-  return sample_path_spline(trajectory.points_G_m, kPathSampleSpacing_m);
-}
-
 }  // namespace needlesteer::config

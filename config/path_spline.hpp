@@ -9,8 +9,6 @@
 
 #include <Eigen/Core>
 
-#include "config/scenario.hpp"
-
 namespace needlesteer::config {
 
 /// The samples start and end at the first and last waypoint; the spline passes through every
@@ -19,11 +17,8 @@ namespace needlesteer::config {
 std::vector<Eigen::Vector3d> sample_path_spline(const std::vector<Eigen::Vector3d>& waypoints,
                                                 double spacing_m);
 
-/// The spacing of the samples the programs use (m): the polyline through them is within 0.1 um
-/// of the spline on the shipped paths (h^2 kappa / 8).
+/// The spacing of the samples the programs use (m): the polyline through them is within 1 um of
+/// the spline on the shipped paths (h^2 kappa / 8, kappa up to 5 /m).
 inline constexpr double kPathSampleSpacing_m = 1e-3;
-
-/// The scenario's path as the programs follow it, in G: sample_path_spline of its waypoints.
-std::vector<Eigen::Vector3d> path_samples_G(const TrajectoryConfig& trajectory);
 
 }  // namespace needlesteer::config

@@ -76,7 +76,10 @@ struct ControllerConfig {
 };
 
 struct TrajectoryConfig {
-  std::vector<Eigen::Vector3d> points_G_m;  ///< in the gel rest frame
+  std::vector<Eigen::Vector3d> points_G_m;  ///< the waypoints, in the gel rest frame
+  /// The path the programs follow: the spline through the waypoints sampled every
+  /// kPathSampleSpacing_m (config/path_spline.hpp), in G. Made once, when the scenario is read.
+  std::vector<Eigen::Vector3d> path_G_m;
 };
 
 /// A rigid spherical obstacle (an inclusion to avoid), carried by the gel.

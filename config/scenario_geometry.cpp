@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "config/path_spline.hpp"
-
 namespace needlesteer::config {
 
 bool box_contains(const Eigen::Vector3d& size_G_m, const Eigen::Vector3d& p_G_m) {
@@ -22,8 +20,7 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
 }
 
 Eigen::Vector3d first_tangent_G(const TrajectoryConfig& trajectory) {
-  const std::vector<Eigen::Vector3d> samples = path_samples_G(trajectory);
-  return (samples[1] - samples[0]).normalized();
+  return (trajectory.path_G_m[1] - trajectory.path_G_m[0]).normalized();
 }
 
 Eigen::Vector3d entry_point_G(const GelConfig& gel, const TrajectoryConfig& trajectory) {

@@ -181,7 +181,8 @@ TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
   }
   // The programs follow the spline through the points (config/path_spline.hpp): it must stay
   // inside the gel too, which a sharp turn near a face can break.
-  for (const Eigen::Vector3d& sample : path_samples_G(trajectory)) {
+  trajectory.path_G_m = sample_path_spline(points, kPathSampleSpacing_m);
+  for (const Eigen::Vector3d& sample : trajectory.path_G_m) {
     if (gel.is_box() && !box_contains(gel.size_m, sample)) {
       table.fail("points_m", "the smooth path through these points leaves the gel near " +
                                  format_vector(sample) + ": move the points off the faces");
@@ -193,7 +194,7 @@ TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
 
 double path_clearance(const Eigen::Vector3d& p, const TrajectoryConfig& trajectory) {
   double clearance = std::numeric_limits<double>::infinity();
-  const std::vector<Eigen::Vector3d> points = path_samples_G(trajectory);
+  const std::vector<Eigen::Vector3d>& points = trajectory.path_G_m;
   for (std::size_t i = 1; i < points.size(); ++i) {
     clearance = std::min(clearance, distance_to_segment(p, points[i - 1], points[i]));
   }

@@ -242,7 +242,7 @@ TEST_CASE("The path is the spline through its waypoints: smooth, through them, n
           "[config]") {
   const config::Scenario scenario = config::load_scenario(std::nullopt, {});
   const std::vector<Eigen::Vector3d>& waypoints = scenario.trajectory.points_G_m;
-  const std::vector<Eigen::Vector3d> samples = config::path_samples_G(scenario.trajectory);
+  const std::vector<Eigen::Vector3d>& samples = scenario.trajectory.path_G_m;
   REQUIRE(samples.size() > 50);
   CHECK((samples.front() - waypoints.front()).norm() == 0.0);
   CHECK((samples.back() - waypoints.back()).norm() == 0.0);

@@ -63,6 +63,15 @@ TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
 
 namespace {
 
+// Joints within +-1 rad, fast enough (10 rad/s) that only max_step_rad limits a step.
+robot::JointLimits unit_limits() {
+  robot::JointLimits limits;
+  limits.lower_rad.setConstant(-1.0);
+  limits.upper_rad.setConstant(1.0);
+  limits.speed_max_rad_s.setConstant(10.0);
+  return limits;
+}
+
 struct RigidSetup {
   RigidSetup()
       : scenario(config::load_scenario(std::nullopt, {"gel.target_nodes=600"})),
@@ -71,7 +80,7 @@ struct RigidSetup {
 
   static std::vector<Eigen::Vector3d> points_W(const config::Scenario& scenario) {
     std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& p : scenario.trajectory.points_G_m) {
+    for (const Eigen::Vector3d& p : scenario.trajectory.path_G_m) {
       points.push_back(scenario.gel.X_WG * p);
     }
     return points;
@@ -127,10 +136,7 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
 TEST_CASE(
     "Joint step: damped least squares, within the step and speed limits, clamped to the range",
     "[inverse]") {
-  robot::JointLimits limits;
-  limits.lower_rad.setConstant(-1.0);
-  limits.upper_rad.setConstant(1.0);
-  limits.speed_max_rad_s.setConstant(10.0);
+  robot::JointLimits limits = unit_limits();
   fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
   J(0, 0) = 1.0;  // T0 = q0, T1 = q1 + q2, T2 = 2 q3, T3 = q5
   J(1, 1) = 1.0;
@@ -146,7 +152,7 @@ TEST_CASE(
   CHECK((dq - expected).cwiseAbs().maxCoeff() < 1e-15);
   CHECK((J * dq + T).norm() < 1e-15);
 
-  limits.speed_max_rad_s.setConstant(10.0);  // at the upper limit of joint 5: it stays there
+  // At the upper limit of joint 5: it stays there.
   robot::JointVector q = robot::JointVector::Zero();
   q[5] = 1.0;
   dq = fem::joint_step(J, T, q, limits, step);
@@ -159,10 +165,7 @@ TEST_CASE(
 
 TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak directions first",
           "[inverse]") {
-  robot::JointLimits limits;
-  limits.lower_rad.setConstant(-1.0);
-  limits.upper_rad.setConstant(1.0);
-  limits.speed_max_rad_s.setConstant(10.0);
+  robot::JointLimits limits = unit_limits();
   fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
   J(0, 0) = 1.0;   // a strong direction: 1 m/rad
   J(1, 1) = 0.01;  // a weak one: 10 mm/rad, which asks for 0.1 rad per mm

@@ -149,14 +149,23 @@ void compute_free_violation(const InsertionModel& model, InsertionData& data) {
   data.delta_free += data.rows.H_gel() * data.dx_gel_all;
 }
 
-// The corrective motion of data.lambda applied to the state: p = x_free + K^-1 H^T lambda.
-bool apply_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
+std::string yield_fault(const InsertionModel& model, const BendingStress& bending) {
+  const auto mpa = [](double pa) { return std::to_string(std::lround(pa * 1e-6)); };
+  return "the needle would yield: bending stress " + mpa(bending.stress_Pa) + " MPa in element " +
+         std::to_string(bending.element) +
+         " (0 at the base) exceeds needle.yield_stress_Pa = " + mpa(model.needle_yield_stress_Pa) +
+         " MPa";
+}
+
+// The corrective motion of data.lambda applied to the state: p = x_free + K^-1 H^T lambda. The
+// report gets the fault, or the needle's largest bending stress.
+bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& report) {
   data.dx_needle = data.dx_needle_free;
   data.dx_needle.noalias() += data.needle_workspace.solution * data.lambda;
   data.dx_gel = data.dx_gel_free;
   data.dx_gel.noalias() += data.gel_workspace.solution * data.lambda;
   if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() || !data.lambda.allFinite()) {
-    fault = "the constraint solve produced a non-finite motion";
+    report.fault = "the constraint solve produced a non-finite motion";
     return false;
   }
   for (std::size_t i = 0; i < data.needle.nodes.size(); ++i) {
@@ -169,16 +178,10 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, std::string&
   // controller asking for it is asking too much of the needle.
   const BendingStress bending = needle_max_bending_stress(model.needle, data.needle_next);
   if (bending.stress_Pa > model.needle_yield_stress_Pa) {
-    const auto mpa = [](double pa) {
-      return std::to_string(static_cast<long>(std::lround(pa * 1e-6)));
-    };
-    fault =
-        "the needle would yield: bending stress " + mpa(bending.stress_Pa) + " MPa in element " +
-        std::to_string(bending.element) +
-        " (0 at the base) exceeds needle.yield_stress_Pa = " + mpa(model.needle_yield_stress_Pa) +
-        " MPa";
+    report.fault = yield_fault(model, bending);
     return false;
   }
+  report.needle_max_stress_Pa = bending.stress_Pa;
   std::swap(data.needle.nodes, data.needle_next.nodes);
   scatter_free(model.gel, data.dx_gel, data.dx_gel_all);
   data.x_gel.reshaped() += data.dx_gel_all;
@@ -241,7 +244,6 @@ void describe_state(const InsertionModel& model, const InsertionData& data, Step
   report.inserted_length_m = model.needle.length_m - shallowest_m;
   report.gel_max_displacement_m = (data.x_gel - model.gel_rest_W).colwise().norm().maxCoeff();
   report.needle_max_deflection_m = needle_deflection(model.needle, data.needle);
-  report.needle_max_stress_Pa = needle_max_bending_stress(model.needle, data.needle).stress_Pa;
 }
 
 }  // namespace
@@ -314,7 +316,7 @@ Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData
 
 bool commit(const InsertionModel& model, InsertionData& data, StepReport& report) {
   Clock::time_point lap = Clock::now();
-  report.ok = apply_motion(model, data, report.fault);
+  report.ok = apply_motion(model, data, report);
   if (report.ok) {
     update_contact_phase(model, data, report);
     ++data.steps;

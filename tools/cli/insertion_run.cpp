@@ -9,7 +9,6 @@
 
 #include "config/knots.hpp"
 #include "config/layers.hpp"
-#include "config/path_spline.hpp"
 #include "config/scenario_geometry.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/sim/replay_trajectory.hpp"
@@ -66,7 +65,7 @@ struct Scene {
 
 Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
   std::vector<Eigen::Vector3d> points_W;
-  for (const Eigen::Vector3d& p_G : config::path_samples_G(scenario.trajectory)) {
+  for (const Eigen::Vector3d& p_G : scenario.trajectory.path_G_m) {
     points_W.push_back(scenario.gel.X_WG * p_G);
   }
   Scene scene{fem::EmbeddedPath(model.gel.mesh, model.gel_rest_W, points_W), points_W, {}};
