@@ -73,6 +73,8 @@ struct ControllerConfig {
   double lookahead_m = 0.0;     ///< L: the tip rows of T are read a distance L ahead of the tip
   double damping = 0.0;         ///< damping of the pseudo-inverse (m^2 on the normal matrix)
   double max_joint_step_rad = 0.0;
+  /// The steps keep the needle's bending stress below this fraction of needle.yield_stress_Pa.
+  double max_needle_stress_ratio = 0.0;
 };
 
 struct TrajectoryConfig {

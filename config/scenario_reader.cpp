@@ -163,6 +163,8 @@ ControllerConfig read_controller(TableReader table) {
   controller.lookahead_m = table.number("lookahead_m", Range::closed(0.0, 0.1));
   controller.damping = table.number("damping", Range::at_least(0.0));
   controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
+  controller.max_needle_stress_ratio =
+      table.number("max_needle_stress_ratio", Range::left_open(0.0, 1.0));
   table.finish();
   return controller;
 }

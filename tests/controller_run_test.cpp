@@ -4,11 +4,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 
+#include "csv_table.hpp"
 #include "run_program.hpp"
 #include "scenario_file.hpp"
 
+using needlesteer::testing::CsvTable;
+using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
 
@@ -26,6 +30,22 @@ nlohmann::json run_controller(const TemporaryFolder& out, const std::string& con
   REQUIRE(result.status == 0);
   std::ifstream in(out.path() / "summary.json");
   return nlohmann::json::parse(in);
+}
+
+// The largest needle_max_stress_MPa of trace.csv from `skip` steps after the puncture on.
+double largest_stress_after_puncture_MPa(const TemporaryFolder& out, int skip) {
+  const CsvTable trace = read_csv(out.path() / "trace.csv");
+  const std::size_t phase = trace.column("phase");
+  const std::size_t stress = trace.column("needle_max_stress_MPa");
+  double largest = 0.0;
+  int punctured = 0;
+  for (const auto& row : trace.rows) {
+    if (row.at(phase) == "punctured" && ++punctured > skip) {
+      largest = std::max(largest, std::stod(row.at(stress)));
+    }
+  }
+  CHECK(punctured > 100);
+  return largest;
 }
 
 }  // namespace
@@ -58,4 +78,25 @@ TEST_CASE("The inverse controller follows the path, and far better than the rigi
   CHECK(rigid["target_error_mean_mm"].get<double>() >
         2.5 * inverse["target_error_mean_mm"].get<double>());
   CHECK(rigid["final_target_error_mm"].get<double>() > 0.5);
+}
+
+TEST_CASE("The inverse controller keeps the needle's bending stress under its bound",
+          "[cli][controller]") {
+  // Unbounded, the short insertion bends the needle to 86 MPa; bounded at 6 % of its 965 MPa
+  // yield stress (57.9 MPa) it follows the path as closely (the bound is met along J's null
+  // space). The bound is linearised: after the puncture the committed stress stays within 4 %
+  // of it (measured 60.4 MPa), and the puncture step itself reached 62.9 MPa.
+  const TemporaryFolder out;
+  const auto result =
+      run_program(kTool + " run" + kShort + " --set controller.max_needle_stress_ratio=0.06" +
+                  " --controller inverse --out " + out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::ifstream in(out.path() / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  CHECK(summary["completed"] == true);
+  CHECK(summary["target_error_mean_mm"].get<double>() < 0.25);
+  const double bound_MPa = 0.06 * 965.0;
+  CHECK(summary["needle_max_stress_MPa"].get<double>() < 1.1 * bound_MPa);
+  CHECK(largest_stress_after_puncture_MPa(out, 3) < 1.06 * bound_MPa);
 }

@@ -12,6 +12,7 @@
 
 using namespace needlesteer;
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
   const double a = 0.3;
@@ -198,4 +199,36 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
   CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
   CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
+}
+
+TEST_CASE("Joint step: a stress bound moves along J's null space first, then gives up on T",
+          "[inverse]") {
+  const robot::JointLimits limits = unit_limits();
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;  // T0 = q0, T1 = q1, T2 = q2, T3 = q3: q4 and q5 change nothing in T
+  J(1, 1) = 1.0;
+  J(2, 2) = 1.0;
+  J(3, 3) = 1.0;
+  const Eigen::Vector4d T(-0.001, 0.0, 0.0, 0.0);  // asks for dq0 = +0.001
+  const fem::JointStepLimits step{.damping = 1e-6, .max_step_rad = 1.0, .period_s = 0.025};
+  const robot::JointVector free = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+
+  // The stress rises with q0 and with q4 (1 GPa/rad each): the step of T alone would add 1 MPa,
+  // 0.6 MPa over the bound. Backing q4 off by 0.6 mrad meets it without touching T.
+  fem::StressBound stress{.stress_Pa = 800e6, .limit_Pa = 800.4e6};
+  stress.gradient_Pa_per_rad << 1e9, 0.0, 0.0, 0.0, 1e9, 0.0;
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress);
+  CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
+  CHECK_THAT(dq[4], WithinAbs(-0.6e-3, 1e-8));  // the damping shortens the free step by 1e-6
+  CHECK((J * (dq - free)).norm() < 1e-9);
+
+  // Only q0 raises the stress: the bound costs T, q0 stops where the stress reaches it.
+  stress.gradient_Pa_per_rad[4] = 0.0;
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress);
+  CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
+  CHECK_THAT(dq[0], WithinAbs(0.4e-3, 1e-9));
+
+  // Below the bound the step is the free one.
+  stress.limit_Pa = 802e6;
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress) == free);
 }

@@ -10,12 +10,12 @@
 
 namespace needlesteer::fem {
 
-/// T_of(q) evaluates the objective's 4 rows at joints q. Real-time safe when T_of is.
-template <class ObjectiveOf>
-ObjectiveJacobian finite_difference_jacobian(const ObjectiveOf& T_of, const robot::JointVector& q,
-                                             const Eigen::Vector4d& T_at_q, double dq_rad,
-                                             config::FiniteDifferences differences) {
-  ObjectiveJacobian J;
+/// T_of(q) evaluates the rows (a fixed-size vector) at joints q. Real-time safe when T_of is.
+template <class ObjectiveOf, class Rows>
+Eigen::Matrix<double, Rows::RowsAtCompileTime, 6> finite_difference_jacobian(
+    const ObjectiveOf& T_of, const robot::JointVector& q, const Rows& T_at_q, double dq_rad,
+    config::FiniteDifferences differences) {
+  Eigen::Matrix<double, Rows::RowsAtCompileTime, 6> J;
   for (int i = 0; i < 6; ++i) {
     robot::JointVector q_plus = q;
     q_plus[i] += dq_rad;

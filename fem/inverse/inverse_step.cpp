@@ -17,6 +17,8 @@ InverseOptions inverse_options(const config::Scenario& scenario) {
   options.limits.damping = scenario.controller.damping;
   options.limits.max_step_rad = scenario.controller.max_joint_step_rad;
   options.limits.period_s = 1.0 / scenario.run.rate_Hz;
+  options.max_needle_stress_Pa =
+      scenario.controller.max_needle_stress_ratio * scenario.needle.yield_stress_Pa;
   return options;
 }
 
@@ -91,16 +93,27 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   report.constraint_solves = 1;
   robot::JointVector dq = robot::JointVector::Zero();
   if (report.before.e.norm() > options.tolerance_m) {
-    Eigen::VectorXd lambda;
-    const auto T_of = [&](const robot::JointVector& q_i) {
+    // T and the needle's largest bending stress (the scratch needle is data.needle_next, which
+    // only commit writes).
+    Eigen::VectorXd lambda = lambda_q;
+    const auto rows_of = [&](const Eigen::VectorXd& lambda_i) {
+      Eigen::Matrix<double, 5, 1> rows;
+      rows << corrected_objective(model, data, path, c, lambda_i, options).T,
+          corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;
+      return rows;
+    };
+    const Eigen::Matrix<double, 5, 1> at_q = rows_of(lambda_q);
+    const auto rows_at = [&](const robot::JointVector& q_i) {
       lambda = lambda_q;
       solve_for_robot(model, data, q_i, lambda);
       ++report.constraint_solves;
-      return corrected_objective(model, data, path, c, lambda, options).T;
+      return rows_of(lambda);
     };
-    report.J =
-        finite_difference_jacobian(T_of, q, report.before.T, options.dq_rad, options.differences);
-    dq = joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits);
+    const Eigen::Matrix<double, 5, 6> J =
+        finite_difference_jacobian(rows_at, q, at_q, options.dq_rad, options.differences);
+    report.J = J.topRows<4>();
+    const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
+    dq = joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
   }
   // Steps 4 and 5: move the robot, solve once more, commit.
   report.q_command = q + dq;

@@ -11,6 +11,8 @@
 //
 // The rigid ("naive") baseline runs the same loop on pure kinematics: a rigid needle on the robot
 // and a rigid gel (the path at rest).
+#include <limits>
+
 #include "config/scenario.hpp"
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/joint_step.hpp"
@@ -25,6 +27,7 @@ struct InverseOptions {
   double tolerance_m = 0.0;  ///< tip errors below it are not corrected
   ObjectiveWeights weights;
   JointStepLimits limits;
+  double max_needle_stress_Pa = std::numeric_limits<double>::infinity();
 };
 
 /// From the scenario's [controller] and run.rate_Hz.

@@ -28,12 +28,29 @@ double overshoot(const robot::JointVector& dq, const robot::JointLimits& limits,
   return worst;
 }
 
+// The step that, of those meeting the stress bound as an equality, is closest to dq in the metric
+// of the damped normal equations (J^T J + damping I): it moves first along the directions that
+// change T least (J's null space), and gives up on T only as far as the bound needs.
+robot::JointVector bounded_step(const ObjectiveJacobian& J, const robot::JointVector& dq,
+                                double damping, const StressBound& stress) {
+  const double excess = stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq) - stress.limit_Pa;
+  if (excess <= 0.0) {
+    return dq;
+  }
+  Eigen::Matrix<double, 6, 6> metric = J.transpose() * J;
+  metric.diagonal().array() += std::max(damping, 1e-12);
+  const robot::JointVector towards = metric.ldlt().solve(stress.gradient_Pa_per_rad.transpose());
+  const double along = stress.gradient_Pa_per_rad.dot(towards);
+  return along > 0.0 ? robot::JointVector(dq - towards * (excess / along)) : dq;
+}
+
 }  // namespace
 
 robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
                               const robot::JointVector& q, const robot::JointLimits& limits,
-                              const JointStepLimits& step) {
-  robot::JointVector dq = damped_step(J, T, step.damping);
+                              const JointStepLimits& step, const StressBound& stress) {
+  double damping = step.damping;
+  robot::JointVector dq = damped_step(J, T, damping);
   if (!dq.allFinite()) {
     return robot::JointVector::Zero();
   }
@@ -57,9 +74,11 @@ robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d&
         (overshoot(damped_step(J, T, mid), limits, step) > 1.0 ? low : high) = mid;
       }
     }
-    dq = damped_step(J, T, high);
-    dq /= std::max(1.0, overshoot(dq, limits, step));
+    damping = high;
+    dq = damped_step(J, T, damping);
   }
+  dq = bounded_step(J, dq, damping, stress);
+  dq /= std::max(1.0, overshoot(dq, limits, step));
   // Position limits: a joint at its limit stops there, the others keep their step.
   return limits.clamp(q + dq) - q;
 }

@@ -7,6 +7,8 @@
 // which ask for large joint motions for little tip motion, are shed first and the
 // well-conditioned ones keep their progress, where scaling the whole step would slow them all.
 // What still does not fit is scaled as a whole. Last, the position limits clamp each joint.
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "robot/joint_limits.hpp"
@@ -27,9 +29,16 @@ struct JointStepLimits {
   double period_s = 0.0;      ///< control period, for the speed limits
 };
 
+/// A bound on the needle's bending stress, linearised at q: stress_Pa + gradient dq <= limit_Pa.
+struct StressBound {
+  double stress_Pa = 0.0;
+  Eigen::Matrix<double, 1, 6> gradient_Pa_per_rad = Eigen::Matrix<double, 1, 6>::Zero();
+  double limit_Pa = std::numeric_limits<double>::infinity();
+};
+
 /// Real-time safe.
 robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
                               const robot::JointVector& q, const robot::JointLimits& limits,
-                              const JointStepLimits& step);
+                              const JointStepLimits& step, const StressBound& stress = {});
 
 }  // namespace needlesteer::fem

@@ -295,6 +295,14 @@ BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& l
   return {now.x + dx.head<3>(), rotate_by_spin(dx.tail<3>(), now.R)};
 }
 
+BendingStress corrected_bending_stress(const InsertionModel& model, const InsertionData& data,
+                                       const Eigen::VectorXd& lambda, NeedleState& needle) {
+  for (int i = 0; i < model.needle.node_count(); ++i) {
+    needle.nodes[static_cast<std::size_t>(i)] = corrected_node(data, lambda, i);
+  }
+  return needle_max_bending_stress(model.needle, needle);
+}
+
 Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
                                 const Eigen::VectorXd& lambda, const Anchor& point) {
   const Tet& tet = model.gel.mesh.tets[point.tet];

@@ -65,6 +65,10 @@ NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
 BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& lambda, int node);
 Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
                                 const Eigen::VectorXd& lambda, const Anchor& point);
+/// The needle as the corrective motion of lambda would leave it (into `needle`, sized like
+/// data.needle: no allocation), and its largest bending stress.
+BendingStress corrected_bending_stress(const InsertionModel& model, const InsertionData& data,
+                                       const Eigen::VectorXd& lambda, NeedleState& needle);
 
 /// Applies the corrective motion of data.lambda (the multipliers of the last solve_for_robot into
 /// it), keeps them for the next warm start, then the puncture switch; fills the report.
