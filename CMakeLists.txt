@@ -27,11 +27,14 @@ find_package(spdlog REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)
 
 add_subdirectory(robot)
 
 add_subdirectory(config)
 add_subdirectory(fem)
+add_subdirectory(idl)
+add_subdirectory(ipc)
 add_subdirectory(tools)
 
 include(CTest)

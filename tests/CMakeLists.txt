@@ -55,3 +55,8 @@ target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PRO
 needlesteer_test(inverse_tests
   SOURCES inverse_test.cpp
   LIBS needlesteer_inverse)
+
+needlesteer_test(ipc_tests
+  SOURCES ipc_test.cpp
+  LIBS needlesteer_ipc)
+target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,9 @@
+# DDS participant, endpoints, QoS, real-time-safe publication (ARCHITECTURE.md section 4). The
+# only library that compiles the generated types (needlesteer_idl is an INTERFACE target whose .c
+# would be compiled again in every target linking it).
+needlesteer_library(needlesteer_ipc
+  SOURCES dds_error.cpp participant.cpp topics.cpp
+  PUBLIC CycloneDDS::ddsc
+  PRIVATE needlesteer_idl)
+# The generated header is part of ipc's interface (ipc/topics.hpp includes it).
+target_include_directories(needlesteer_ipc PUBLIC ${PROJECT_BINARY_DIR}/idl)

@@ -1,0 +1,33 @@
+#pragma once
+// The DDS domain participant of a needlesteer program (ARCHITECTURE.md section 4). Created by the
+// main thread before any real-time thread starts, so that Cyclone's own threads are ordinary ones.
+#include <cstdint>
+#include <string>
+
+#include "ipc/entity.hpp"
+
+namespace needlesteer::ipc {
+
+struct DdsSettings {
+  std::uint32_t domain_id = 0;
+  /// Cyclone DDS configuration: XML text, or a file URI ("file:///etc/needlesteer/loopback.xml";
+  /// a comma-separated list, as in CYCLONEDDS_URI). Empty: Cyclone's own default, which reads
+  /// CYCLONEDDS_URI.
+  std::string config;
+};
+
+/// The configuration in a file, as a URI for DdsSettings::config ("file://" and the absolute path).
+std::string config_file_uri(const std::string& path);
+
+class Participant {
+ public:
+  /// Throws DdsError when the domain or the participant cannot be created (a bad configuration).
+  explicit Participant(const DdsSettings& settings);
+  [[nodiscard]] dds_entity_t get() const { return participant_.get(); }
+
+ private:
+  Entity domain_;  ///< the domain created with the configuration (none: Cyclone's default)
+  Entity participant_;
+};
+
+}  // namespace needlesteer::ipc

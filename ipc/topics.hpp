@@ -1,0 +1,96 @@
+#pragma once
+// The topics of needlesteer (ARCHITECTURE.md section 4): names and types in ROS 2's conventions
+// (topic "rt/<name>", type "needlesteer::msg::dds_::<Type>_"), and each topic's QoS.
+#include <dds/dds.h>
+#include <needlesteer_msgs.h>
+
+#include <cstdint>
+
+namespace needlesteer::ipc {
+
+using Trajectory = needlesteer_msg_dds__Trajectory_;
+using Setpoint = needlesteer_msg_dds__Setpoint_;
+using Command = needlesteer_msg_dds__Command_;
+using JointState = needlesteer_msg_dds__JointState_;
+using JointCommand = needlesteer_msg_dds__JointCommand_;
+using TipError = needlesteer_msg_dds__TipError_;
+using Status = needlesteer_msg_dds__Status_;
+
+/// The most waypoints a Trajectory sample carries.
+inline constexpr int kMaxTrajectoryPoints = 64;
+static_assert(sizeof(Trajectory::points_g_m) / sizeof(double) == 3 * kMaxTrajectoryPoints);
+
+/// Command::action.
+enum class Action : std::uint8_t { start = 1, pause = 2, resume = 3, abort = 4, reset = 5 };
+
+/// How a topic's samples are kept and delivered.
+struct TopicQos {
+  bool reliable = true;
+  bool transient_local = false;  ///< a late subscriber gets the last samples
+  int depth = 1;                 ///< keep-last history
+};
+
+/// Name, type and QoS of a topic, by its sample type.
+template <class Sample>
+struct Topic;
+
+template <>
+struct Topic<Trajectory> {
+  static constexpr const char* name = "rt/needlesteer/trajectory";
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msg_dds__Trajectory__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
+};
+
+template <>
+struct Topic<Setpoint> {
+  static constexpr const char* name = "rt/needlesteer/setpoint";
+  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Setpoint__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
+};
+
+template <>
+struct Topic<Command> {  // every command counts: a deeper history
+  static constexpr const char* name = "rt/needlesteer/command";
+  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Command__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 16};
+};
+
+template <>
+struct Topic<JointState> {  // a sensor stream: the newest sample is what matters
+  static constexpr const char* name = "rt/needlesteer/joint_state";
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msg_dds__JointState__desc;
+  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+};
+
+template <>
+struct Topic<JointCommand> {
+  static constexpr const char* name = "rt/needlesteer/joint_command";
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msg_dds__JointCommand__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
+};
+
+template <>
+struct Topic<TipError> {
+  static constexpr const char* name = "rt/needlesteer/tip_error";
+  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__TipError__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
+};
+
+template <>
+struct Topic<Status> {  // a late client sees the daemon's state at once
+  static constexpr const char* name = "rt/needlesteer/status";
+  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Status__desc;
+  static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
+};
+
+/// The topic entity in the participant (the same entity for every call with the same name).
+dds_entity_t create_topic(dds_entity_t participant, const dds_topic_descriptor_t* descriptor,
+                          const char* name, const TopicQos& qos);
+
+/// A QoS object for readers and writers of a topic (the caller deletes it with dds_delete_qos).
+dds_qos_t* make_qos(const TopicQos& qos);
+
+}  // namespace needlesteer::ipc
