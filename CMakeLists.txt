@@ -35,6 +35,7 @@ add_subdirectory(config)
 add_subdirectory(fem)
 add_subdirectory(idl)
 add_subdirectory(ipc)
+add_subdirectory(daemon)
 add_subdirectory(tools)
 
 include(CTest)

@@ -60,3 +60,7 @@ needlesteer_test(ipc_tests
   SOURCES ipc_test.cpp
   LIBS needlesteer_ipc)
 target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(daemon_tests
+  SOURCES daemon_test.cpp
+  LIBS needlesteer_daemon)

@@ -8,6 +8,7 @@
 
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
+#include "ipc/latest_value.hpp"
 #include "ipc/spsc_queue.hpp"
 
 using namespace needlesteer;
@@ -165,4 +166,47 @@ TEST_CASE("SpscQueue: two threads, every value once and in order", "[ipc]") {
   producer.join();
   CHECK(in_order);
   CHECK(queue.size() == 0);
+}
+
+TEST_CASE("LatestValue: the consumer reads the newest value, once", "[ipc]") {
+  ipc::LatestValue<int> latest;
+  int value = -1;
+  CHECK_FALSE(latest.read_new(value));
+  CHECK(value == -1);
+  latest.publish(1);
+  latest.publish(2);
+  CHECK(latest.read_new(value));
+  CHECK(value == 2);
+  CHECK_FALSE(latest.read_new(value));
+  latest.publish(3);
+  CHECK(latest.read_new(value));
+  CHECK(value == 3);
+}
+
+TEST_CASE("LatestValue: two threads, whole values only and never older ones", "[ipc]") {
+  struct Pair {
+    long a = 0;
+    long b = 0;  // always -a when whole
+  };
+  ipc::LatestValue<Pair> latest;
+  constexpr long kCount = 200000;
+  std::thread producer([&] {
+    for (long i = 1; i <= kCount; ++i) {
+      latest.publish({i, -i});
+    }
+  });
+  Pair value;
+  long last = 0;
+  bool whole = true;
+  bool increasing = true;
+  while (last < kCount) {
+    if (latest.read_new(value)) {
+      whole = whole && value.b == -value.a;
+      increasing = increasing && value.a > last;
+      last = value.a;
+    }
+  }
+  producer.join();
+  CHECK(whole);
+  CHECK(increasing);
 }

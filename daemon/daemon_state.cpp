@@ -1,0 +1,107 @@
+#include "daemon/daemon_state.hpp"
+
+#include <array>
+
+namespace needlesteer::daemon {
+
+std::string_view to_string(State state) {
+  static constexpr std::array<std::string_view, 7> kNames = {
+      "IDLE", "READY", "APPROACH", "INSERTING", "HOLD", "DONE", "FAULT"};
+  return kNames.at(static_cast<std::size_t>(state));
+}
+
+std::string_view to_string(Event event) {
+  static constexpr std::array<std::string_view, 11> kNames = {
+      "trajectory",     "start",          "pause",       "resume",      "abort", "reset",
+      "setpoint_stale", "setpoint_fresh", "entered_gel", "reached_end", "fault"};
+  return kNames.at(static_cast<std::size_t>(event));
+}
+
+bool StateMachine::handle(Event event) {
+  if (event == Event::abort || event == Event::fault) {
+    if (state_ == State::idle || state_ == State::fault) {
+      return false;
+    }
+    state_ = State::fault;
+    return true;
+  }
+  switch (state_) {
+    case State::idle:
+    case State::ready:
+      if (event == Event::trajectory) {
+        state_ = State::ready;
+        return true;
+      }
+      if (event == Event::start && state_ == State::ready) {
+        state_ = State::approach;
+        in_gel_ = paused_ = stale_ = false;
+        return true;
+      }
+      return false;
+    case State::approach:
+    case State::inserting:
+    case State::hold:
+      return handle_hold_reason(event);
+    case State::done:
+    case State::fault:
+      if (event == Event::reset) {
+        state_ = State::ready;
+        return true;
+      }
+      return false;
+  }
+  return false;
+}
+
+// The running states: puncture, the end, and the two reasons to hold.
+bool StateMachine::handle_hold_reason(Event event) {
+  switch (event) {
+    case Event::entered_gel:
+      if (in_gel_) {
+        return false;
+      }
+      in_gel_ = true;
+      break;
+    case Event::reached_end:
+      state_ = State::done;
+      return true;
+    case Event::pause:
+      if (paused_) {
+        return false;
+      }
+      paused_ = true;
+      break;
+    case Event::resume:
+      if (!paused_) {
+        return false;
+      }
+      paused_ = false;
+      break;
+    case Event::setpoint_stale:
+      if (stale_) {
+        return false;
+      }
+      stale_ = true;
+      break;
+    case Event::setpoint_fresh:
+      if (!stale_) {
+        return false;
+      }
+      stale_ = false;
+      break;
+    default:
+      return false;
+  }
+  leave_hold_if_clear();
+  return true;
+}
+
+void StateMachine::leave_hold_if_clear() {
+  if (paused_ || stale_) {
+    state_ = State::hold;
+  } else {
+    state_ = in_gel_ ? State::inserting : State::approach;
+  }
+}
+
+}  // namespace needlesteer::daemon

@@ -1,0 +1,66 @@
+#pragma once
+// The daemon's state machine (ARCHITECTURE.md section 3):
+//   IDLE (no trajectory) -> READY (trajectory loaded) -> APPROACH (start: the tip outside the
+//   gel) -> INSERTING (the tip in the gel) -> DONE (the end of the path reached);
+//   HOLD: paused by the operator, or the setpoint older than its allowed age; the robot holds
+//   its last command, and the state returns to APPROACH or INSERTING on resume or a fresh
+//   setpoint (both needed when both caused it);
+//   FAULT: a numerical failure, a limit, a stale linearisation, or abort: the robot holds its
+//   last safe command and the reason is published; only reset leaves it.
+// Reset returns to READY (IDLE without a trajectory): the controller restarts from the start pose.
+// Pure: the daemon feeds it events and acts on the state; real-time safe.
+#include <cstdint>
+#include <string_view>
+
+namespace needlesteer::daemon {
+
+/// The values are those of the DDS Status and JointCommand samples (idl/needlesteer_msgs.idl).
+enum class State : std::uint8_t {
+  idle = 0,
+  ready = 1,
+  approach = 2,
+  inserting = 3,
+  hold = 4,
+  done = 5,
+  fault = 6
+};
+
+enum class Event : std::uint8_t {
+  trajectory,      ///< a valid trajectory was received
+  start,           ///< operator: start the insertion
+  pause,           ///< operator
+  resume,          ///< operator
+  abort,           ///< operator: stop here, FAULT until reset
+  reset,           ///< operator: back to READY from DONE or FAULT
+  setpoint_stale,  ///< the newest setpoint is older than its allowed age
+  setpoint_fresh,  ///< a setpoint within its allowed age again
+  entered_gel,     ///< the controller's step punctured the surface
+  reached_end,     ///< c = 1 and the step's target reached
+  fault            ///< the controller's step failed (the reason travels separately)
+};
+
+std::string_view to_string(State state);
+std::string_view to_string(Event event);
+
+class StateMachine {
+ public:
+  [[nodiscard]] State state() const { return state_; }
+  /// Whether the controller steps in this state (APPROACH, INSERTING); otherwise the command holds.
+  [[nodiscard]] bool stepping() const {
+    return state_ == State::approach || state_ == State::inserting;
+  }
+  /// Applies the event; true when it was accepted (changed the state or its hold reasons),
+  /// false when it has no meaning in this state (a start without trajectory, a resume unpaused).
+  bool handle(Event event);
+
+ private:
+  bool handle_hold_reason(Event event);
+  void leave_hold_if_clear();
+
+  State state_ = State::idle;
+  bool in_gel_ = false;  ///< where HOLD returns to
+  bool paused_ = false;
+  bool stale_ = false;
+};
+
+}  // namespace needlesteer::daemon

@@ -1,0 +1,97 @@
+// The daemon's pure parts: the state machine of ARCHITECTURE.md section 3 and the control
+// cycle's schedule on absolute deadlines (overruns counted, missed deadlines skipped).
+#include <catch2/catch.hpp>
+
+#include "daemon/cycle_clock.hpp"
+#include "daemon/daemon_state.hpp"
+
+using needlesteer::daemon::CycleClock;
+using needlesteer::daemon::Event;
+using needlesteer::daemon::State;
+using needlesteer::daemon::StateMachine;
+
+TEST_CASE("State machine: an insertion from IDLE to DONE", "[daemon]") {
+  StateMachine machine;
+  CHECK(machine.state() == State::idle);
+  CHECK_FALSE(machine.handle(Event::start));  // nothing to insert along yet
+  CHECK(machine.handle(Event::trajectory));
+  CHECK(machine.state() == State::ready);
+  CHECK(machine.handle(Event::trajectory));  // replaced before the start
+  CHECK_FALSE(machine.stepping());
+  CHECK(machine.handle(Event::start));
+  CHECK(machine.state() == State::approach);
+  CHECK(machine.stepping());
+  CHECK_FALSE(machine.handle(Event::trajectory));  // not while inserting
+  CHECK(machine.handle(Event::entered_gel));
+  CHECK(machine.state() == State::inserting);
+  CHECK(machine.handle(Event::reached_end));
+  CHECK(machine.state() == State::done);
+  CHECK_FALSE(machine.stepping());
+  CHECK(machine.handle(Event::reset));
+  CHECK(machine.state() == State::ready);
+}
+
+TEST_CASE("State machine: HOLD until every reason to hold is gone", "[daemon]") {
+  StateMachine machine;
+  machine.handle(Event::trajectory);
+  machine.handle(Event::start);
+  CHECK(machine.handle(Event::pause));
+  CHECK(machine.state() == State::hold);
+  CHECK_FALSE(machine.stepping());
+  CHECK_FALSE(machine.handle(Event::pause));
+  CHECK(machine.handle(Event::setpoint_stale));
+  CHECK(machine.handle(Event::resume));
+  CHECK(machine.state() == State::hold);  // the setpoint is still stale
+  CHECK(machine.handle(Event::setpoint_fresh));
+  CHECK(machine.state() == State::approach);  // back where it held: outside the gel
+
+  machine.handle(Event::entered_gel);
+  CHECK(machine.handle(Event::setpoint_stale));
+  CHECK(machine.state() == State::hold);
+  CHECK_FALSE(machine.handle(Event::resume));  // not paused
+  CHECK(machine.handle(Event::setpoint_fresh));
+  CHECK(machine.state() == State::inserting);
+}
+
+TEST_CASE("State machine: FAULT and abort hold until reset", "[daemon]") {
+  StateMachine machine;
+  CHECK_FALSE(machine.handle(Event::abort));  // nothing to abort in IDLE
+  machine.handle(Event::trajectory);
+  machine.handle(Event::start);
+  machine.handle(Event::entered_gel);
+  CHECK(machine.handle(Event::fault));
+  CHECK(machine.state() == State::fault);
+  CHECK_FALSE(machine.handle(Event::resume));
+  CHECK_FALSE(machine.handle(Event::start));
+  CHECK_FALSE(machine.handle(Event::setpoint_fresh));
+  CHECK(machine.handle(Event::reset));
+  CHECK(machine.state() == State::ready);
+  machine.handle(Event::start);
+  CHECK(machine.state() == State::approach);  // a fresh start: outside the gel, not paused
+  machine.handle(Event::pause);
+  CHECK(machine.handle(Event::abort));  // from HOLD as well
+  CHECK(machine.state() == State::fault);
+  CHECK(to_string(machine.state()) == "FAULT");
+}
+
+TEST_CASE("Cycle clock: absolute deadlines, overruns counted, missed cycles skipped", "[daemon]") {
+  constexpr std::int64_t kMs = 1'000'000;
+  CycleClock clock(1000 * kMs, 25 * kMs);  // 40 Hz from t = 1 s
+  CHECK(clock.deadline_ns() == 1000 * kMs);
+  // Work of 5 ms: the next deadline is 25 ms after the last one, not after the work.
+  CHECK(clock.finish_cycle(1005 * kMs) == 1025 * kMs);
+  CHECK(clock.finish_cycle(1049 * kMs) == 1050 * kMs);
+  // Ending exactly on the next deadline is still in time.
+  CHECK(clock.finish_cycle(1075 * kMs) == 1075 * kMs);
+  CHECK(clock.counts().overruns == 0);
+  // A cycle of 90 ms (1075 to 1165): the deadlines 1100, 1125 and 1150 are skipped, the next
+  // cycle starts at 1175, on the grid.
+  CHECK(clock.finish_cycle(1165 * kMs) == 1175 * kMs);
+  CHECK(clock.counts().overruns == 1);
+  CHECK(clock.counts().skipped == 3);
+  // A cycle of 30 ms: one overrun, one deadline (1200) skipped.
+  CHECK(clock.finish_cycle(1205 * kMs) == 1225 * kMs);
+  CHECK(clock.counts().overruns == 2);
+  CHECK(clock.counts().skipped == 4);
+  CHECK(clock.counts().cycles == 5);
+}
