@@ -40,7 +40,7 @@ needlesteer_test(gel_tests
   LIBS needlesteer_gel)
 
 needlesteer_test(needle_tests
-  SOURCES needle_test.cpp
+  SOURCES needle_test.cpp allocation_counter.cpp
   LIBS needlesteer_needle)
 
 needlesteer_test(constraint_tests

@@ -28,50 +28,50 @@ const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_mallo
 }  // namespace
 
 #else
-// Replacements of every global allocation function ([new.delete]), so that no form escapes the
-// count (aligned forms matter: Eigen's fixed-size vectorisable types use them).
+// Replacements of the C allocation functions, forwarding to glibc's own (__libc_*): every heap
+// allocation passes through them, operator new and std::string as well as Eigen's dynamic
+// matrices (which call std::malloc, not operator new) and the libraries' C code. An executable's
+// definitions interpose on the shared libraries' calls too. The __libc_ names are glibc's.
+// NOLINTBEGIN(bugprone-reserved-identifier)
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* memory, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+}
+// NOLINTEND(bugprone-reserved-identifier)
+
 namespace {
-void* counted(std::size_t size, std::size_t alignment) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t bytes = size == 0 ? 1 : size;
-  return alignment <= alignof(std::max_align_t)
-             ? std::malloc(bytes)
-             : std::aligned_alloc(alignment, (bytes + alignment - 1) / alignment * alignment);
-}
-void* counted_or_throw(std::size_t size, std::size_t alignment) {
-  if (void* memory = counted(size, alignment)) {
-    return memory;
-  }
-  throw std::bad_alloc();
-}
-constexpr std::size_t kDefault = alignof(std::max_align_t);
-auto align(std::align_val_t a) { return static_cast<std::size_t>(a); }
+void count() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace
 
-// NOLINTBEGIN(misc-new-delete-overloads,cppcoreguidelines-no-malloc)
-void* operator new(std::size_t n) { return counted_or_throw(n, kDefault); }
-void* operator new[](std::size_t n) { return counted_or_throw(n, kDefault); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n, kDefault); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n, kDefault); }
-void* operator new(std::size_t n, std::align_val_t a) { return counted_or_throw(n, align(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return counted_or_throw(n, align(a)); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, align(a));
+// NOLINTBEGIN(cppcoreguidelines-no-malloc,readability-inconsistent-declaration-parameter-name)
+extern "C" {
+void* malloc(std::size_t size) {
+  count();
+  return __libc_malloc(size);
 }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, align(a));
+void* calloc(std::size_t count_, std::size_t size) {
+  count();
+  return __libc_calloc(count_, size);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-// NOLINTEND(misc-new-delete-overloads,cppcoreguidelines-no-malloc)
+void* realloc(void* memory, std::size_t size) {
+  count();
+  return __libc_realloc(memory, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  count();
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  count();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** memory, std::size_t alignment, std::size_t size) {
+  count();
+  *memory = __libc_memalign(alignment, size);
+  return *memory == nullptr ? 12 /* ENOMEM */ : 0;
+}
+}
+// NOLINTEND(cppcoreguidelines-no-malloc,readability-inconsistent-declaration-parameter-name)
 #endif

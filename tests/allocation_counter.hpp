@@ -1,12 +1,13 @@
 #pragma once
-// Counts heap allocations made through the global operator new, to prove that real-time code
-// allocates nothing (the LimitMalloc idea of ARCHITECTURE.md section 7). Linking
-// allocation_counter.cpp into a test replaces the global operator new/delete.
+// Counts heap allocations (every call of the malloc family, which operator new, std::string and
+// Eigen's dynamic matrices all use), to prove that real-time code allocates nothing (the
+// LimitMalloc idea of ARCHITECTURE.md section 7). Linking allocation_counter.cpp into a test
+// replaces malloc and its siblings (under AddressSanitizer: hooks into its allocator).
 #include <cstddef>
 
 namespace needlesteer::testing {
 
-/// Number of operator new calls so far in this process (all threads).
+/// Number of allocations so far in this process (all threads).
 std::size_t allocation_count();
 
 /// Counts the allocations made between its construction and a call to allocations().

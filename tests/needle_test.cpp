@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "allocation_counter.hpp"
 #include "fem/needle/corotational_beam.hpp"
 
 using namespace needlesteer::fem;
@@ -213,4 +214,30 @@ TEST_CASE("Large-deflection cantilever matches the elastica within 0.5 % (Mattia
       CHECK(c.tip_rotation == Approx(0.46135).epsilon(0.005));
     }
   }
+}
+
+TEST_CASE("The needle tangent assembly and its solve allocate nothing", "[needle][realtime]") {
+  const NeedleModel model = make_needle_model(kLength, kSection, 24, Eigen::Isometry3d::Identity());
+  NeedleState state = rest_state(model);
+  for (std::size_t i = 1; i < state.nodes.size(); ++i) {  // a bent, twisted needle
+    const double s = static_cast<double>(i) / 24.0;
+    state.nodes[i].x += Eigen::Vector3d(0.01 * s * s, -0.004 * s, 0.0);
+    state.nodes[i].R =
+        rotate_by_spin(Eigen::Vector3d(0.1 * s, 0.2 * s, 0.05 * s), state.nodes[i].R);
+  }
+  BlockTridiagonal K(model.node_count() - 1);
+  Eigen::VectorXd g(6 * model.node_count());
+  Eigen::VectorXd x(6 * (model.node_count() - 1));
+  assemble_needle_tangent(model, state, K, g);  // warm-up
+  double sink = 0.0;
+  const needlesteer::testing::AllocationScope scope;
+  for (int k = 0; k < 10; ++k) {
+    assemble_needle_tangent(model, state, K, g);
+    REQUIRE(K.factorize());
+    x = g.tail(x.size());
+    K.solve(x);
+    sink += x.norm() + needle_max_bending_stress(model, state).stress_Pa;
+  }
+  CHECK(scope.allocations() == 0);
+  CHECK(sink > 0.0);
 }

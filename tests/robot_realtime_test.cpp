@@ -33,4 +33,9 @@ TEST_CASE("Forward kinematics, Jacobian and limits allocate nothing", "[robot][r
   int* volatile allocated = new int(3);  // volatile: the compiler may not elide the pair
   delete allocated;
   CHECK(control.allocations() == 1);
+  // Eigen's dynamic matrices allocate with std::malloc, not operator new: counted too.
+  const AllocationScope eigen;
+  const Eigen::VectorXd dynamic = Eigen::VectorXd::Constant(100, q[0]);
+  CHECK(eigen.allocations() == 1);
+  CHECK(dynamic.sum() > 0.0);
 }

@@ -28,7 +28,8 @@ using Mat3 = Eigen::Matrix<T, 3, 3>;
 /// series for small angles, so derivatives stay exact at the rest state.
 template <class T>
 Vec3<T> log_rotation(const Mat3<T>& R) {
-  using std::atan2;
+  using std::acos;
+  using std::asin;
   using std::sqrt;
   // Shepperd's method: build the quaternion from the largest of its four squared components.
   const T trace = R(0, 0) + R(1, 1) + R(2, 2);
@@ -64,8 +65,11 @@ Vec3<T> log_rotation(const Mat3<T>& R) {
   if (s2 < 1e-10) {
     factor = (T(1.0) - s2 / (3.0 * w * w)) / w;
   } else {
+    // atan2(s, w), the half angle in [0, pi/2], by whichever of asin and acos is well conditioned
+    // there: Eigen's atan2 of AutoDiffScalars returns a dynamic-size derivative, which allocates.
     const T s = sqrt(s2);
-    factor = atan2(s, w) / s;
+    const T r = sqrt(s2 + w * w);
+    factor = (w >= s ? asin(s / r) : acos(w / r)) / s;
   }
   return v * T(2.0 * factor);
 }
