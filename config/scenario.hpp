@@ -162,6 +162,18 @@ struct StartPose {
   Eigen::Isometry3d X_RTip = Eigen::Isometry3d::Identity();  ///< needle tip (straight needle)
 };
 
+/// needlesteerd, the real-time daemon (docs/DAEMON.md). Its rate is run.rate_Hz.
+struct DaemonConfig {
+  double setpoint_max_age_s = 0.0;  ///< HOLD while the newest setpoint is older than this
+  double status_rate_Hz = 0.0;      ///< rate of the status topic
+  int realtime_priority = 0;        ///< SCHED_FIFO priority of the control thread; 0: ordinary
+  int cpu = -1;                     ///< CPU the control thread is pinned to; -1: any
+  bool lock_memory = false;         ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
+  int dds_domain = 0;
+  /// Cyclone DDS configuration file; empty: the built-in loopback one (config/dds/loopback.xml).
+  std::filesystem::path dds_config_file;
+};
+
 struct Scenario {
   std::string source;  ///< the file it came from, or the built-in default
   GelConfig gel;
@@ -176,6 +188,7 @@ struct Scenario {
   ReplayConfig replay;
   LoadConfig load;
   EquilibriumConfig equilibrium;
+  DaemonConfig daemon;
   StartPose start;  ///< solved and checked reachable by the loader
 };
 

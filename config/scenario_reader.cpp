@@ -318,6 +318,22 @@ EquilibriumConfig read_equilibrium(TableReader table) {
   return equilibrium;
 }
 
+DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
+  DaemonConfig daemon;
+  daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
+  daemon.status_rate_Hz = table.number("status_rate_Hz", Range::left_open(0.0, 100.0));
+  daemon.realtime_priority = table.integer("realtime_priority", Range::closed(0, 99));
+  daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
+  daemon.lock_memory = table.boolean("lock_memory");
+  daemon.dds_domain = table.integer("dds_domain", Range::closed(0, 232));
+  const std::string dds_config = table.text("dds_config");
+  if (!dds_config.empty()) {
+    daemon.dds_config_file = base_dir / dds_config;
+  }
+  table.finish();
+  return daemon;
+}
+
 }  // namespace
 
 Scenario read_scenario(const toml::table& document, const std::filesystem::path& base_dir) {
@@ -335,6 +351,7 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.replay = read_replay(root.table("replay"), base_dir);
   scenario.load = read_load(root.table("load"));
   scenario.equilibrium = read_equilibrium(root.table("equilibrium"));
+  scenario.daemon = read_daemon(root.table("daemon"), base_dir);
   root.finish();
   return scenario;
 }

@@ -1,4 +1,20 @@
-# needlesteerd: the control loop, the compliance worker, the state machine, systemd integration.
-# The only place that owns threads (ARCHITECTURE.md section 6).
-needlesteer_library(needlesteer_daemon
+# needlesteerd: the control loop, the state machine, the DDS threads, systemd integration. The
+# only place that owns threads (ARCHITECTURE.md section 6).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+
+# The state machine and the cycle schedule: pure, and shared with needlectl (state names).
+needlesteer_library(needlesteer_daemon_state
   SOURCES cycle_clock.cpp daemon_state.cpp)
+
+needlesteer_library(needlesteer_daemon
+  SOURCES insertion_session.cpp control_loop.cpp dds_bridge.cpp realtime.cpp service_notify.cpp
+          daemon.cpp
+  PUBLIC needlesteer_daemon_state needlesteer_inverse needlesteer_config needlesteer_ipc
+         spdlog::spdlog
+  PRIVATE PkgConfig::SYSTEMD)
+
+add_executable(needlesteerd needlesteerd.cpp)
+target_link_libraries(needlesteerd PRIVATE needlesteer_daemon needlesteer_cli)
+needlesteer_target_defaults(needlesteerd)
+install(TARGETS needlesteerd RUNTIME DESTINATION bin)

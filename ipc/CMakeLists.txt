@@ -1,8 +1,13 @@
 # DDS participant, endpoints, QoS, real-time-safe publication (ARCHITECTURE.md section 4). The
 # only library that compiles the generated types (needlesteer_idl is an INTERFACE target whose .c
 # would be compiled again in every target linking it).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml)
+file(READ ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml NEEDLESTEER_LOOPBACK_DDS)
+configure_file(loopback_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp @ONLY)
+
 needlesteer_library(needlesteer_ipc
-  SOURCES dds_error.cpp participant.cpp topics.cpp
+  SOURCES dds_error.cpp participant.cpp topics.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
   PUBLIC CycloneDDS::ddsc
   PRIVATE needlesteer_idl)
 # The generated header is part of ipc's interface (ipc/topics.hpp includes it).

@@ -64,12 +64,18 @@ class Reader {
 
   /// Takes every sample waiting; `newest` gets the last valid one. The number of valid samples.
   int take_newest(Sample& newest) {
+    return take_each([&](const Sample& sample) { newest = sample; });
+  }
+
+  /// Takes every sample waiting, calling each(sample) on each valid one in order. Their number.
+  template <class Each>
+  int take_each(Each&& each) {
     int valid = 0;
     for (;;) {
       const int n = dds_take(reader_.get(), pointers_.data(), infos_.data(), kBatch, kBatch);
       for (int i = 0; i < n; ++i) {
         if (infos_[static_cast<std::size_t>(i)].valid_data) {
-          newest = buffer_[static_cast<std::size_t>(i)];
+          each(buffer_[static_cast<std::size_t>(i)]);
           ++valid;
         }
       }

@@ -16,6 +16,9 @@ struct DdsSettings {
   std::string config;
 };
 
+/// The built-in configuration: config/dds/loopback.xml, compiled in (the programs' default).
+const char* loopback_config();
+
 /// The configuration in a file, as a URI for DdsSettings::config ("file://" and the absolute path).
 std::string config_file_uri(const std::string& path);
 

@@ -63,4 +63,4 @@ target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon_state)

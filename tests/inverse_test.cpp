@@ -8,6 +8,7 @@
 #include "config/scenario_loader.hpp"
 #include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/inverse_step.hpp"
+#include "fem/inverse/scenario_path.hpp"
 #include "fem/sim/scenario_models.hpp"
 
 using namespace needlesteer;
@@ -77,15 +78,7 @@ struct RigidSetup {
   RigidSetup()
       : scenario(config::load_scenario(std::nullopt, {"gel.target_nodes=600"})),
         model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
-        path(model.gel.mesh, model.gel_rest_W, points_W(scenario)) {}
-
-  static std::vector<Eigen::Vector3d> points_W(const config::Scenario& scenario) {
-    std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& p : scenario.trajectory.path_G_m) {
-      points.push_back(scenario.gel.X_WG * p);
-    }
-    return points;
-  }
+        path(fem::scenario_path(scenario, model)) {}
 
   config::Scenario scenario;
   fem::InsertionModel model;

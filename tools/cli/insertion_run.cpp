@@ -11,6 +11,7 @@
 #include "config/layers.hpp"
 #include "config/scenario_geometry.hpp"
 #include "fem/inverse/inverse_step.hpp"
+#include "fem/inverse/scenario_path.hpp"
 #include "fem/sim/replay_trajectory.hpp"
 #include "fem/sim/scenario_models.hpp"
 #include "tools/cli/insertion_trace.hpp"
@@ -64,11 +65,7 @@ struct Scene {
 };
 
 Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
-  std::vector<Eigen::Vector3d> points_W;
-  for (const Eigen::Vector3d& p_G : scenario.trajectory.path_G_m) {
-    points_W.push_back(scenario.gel.X_WG * p_G);
-  }
-  Scene scene{fem::EmbeddedPath(model.gel.mesh, model.gel_rest_W, points_W), points_W, {}};
+  Scene scene{fem::scenario_path(scenario, model), fem::scenario_path_W(scenario), {}};
   for (const config::Obstacle& obstacle : scenario.obstacles) {
     scene.obstacles.push_back({fem::embed_point(model.gel.mesh, model.gel_rest_W,
                                                 scenario.gel.X_WG * obstacle.center_G_m),

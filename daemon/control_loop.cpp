@@ -1,0 +1,197 @@
+#include "daemon/control_loop.hpp"
+
+#include <ctime>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace needlesteer::daemon {
+
+namespace {
+
+constexpr std::int64_t kSecond_ns = 1'000'000'000;
+
+std::int64_t period_ns(double rate_Hz) {
+  return static_cast<std::int64_t>(static_cast<double>(kSecond_ns) / rate_Hz);
+}
+
+// Samples carry wall-clock stamps, as ROS 2 messages do.
+builtin_interfaces_msg_dds__Time_ wall_stamp() {
+  timespec now{};
+  clock_gettime(CLOCK_REALTIME, &now);
+  return {static_cast<std::int32_t>(now.tv_sec), static_cast<std::uint32_t>(now.tv_nsec)};
+}
+
+void sleep_until(std::int64_t deadline_ns) {
+  const timespec deadline{static_cast<time_t>(deadline_ns / kSecond_ns),
+                          static_cast<long>(deadline_ns % kSecond_ns)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
+  }
+}
+
+template <std::size_t N>
+void copy3(const Eigen::Vector3d& v, double (&out)[N]) {  // NOLINT(modernize-avoid-c-arrays)
+  static_assert(N == 3);
+  for (int i = 0; i < 3; ++i) {
+    out[i] = v[i];
+  }
+}
+
+}  // namespace
+
+std::int64_t monotonic_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * kSecond_ns + now.tv_nsec;
+}
+
+ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
+                         ControlInputs& inputs, ControlOutputs& outputs)
+    : session_(session),
+      settings_(settings),
+      inputs_(inputs),
+      outputs_(outputs),
+      clock_(monotonic_ns(), period_ns(settings.rate_Hz)) {
+  machine_.handle(Event::trajectory);  // the scenario's path is loaded
+}
+
+void ControlLoop::run(const std::atomic<bool>& stop) {
+  clock_ = CycleClock(monotonic_ns(), period_ns(settings_.rate_Hz));
+  while (!stop.load(std::memory_order_relaxed)) {
+    sleep_until(clock_.deadline_ns());
+    cycle(monotonic_ns());
+  }
+}
+
+void ControlLoop::cycle(std::int64_t now_ns) {
+  apply_actions();
+  check_setpoint(now_ns);
+  const std::int64_t start_ns = monotonic_ns();
+  const CycleResult result = advance();
+  const std::int64_t end_ns = monotonic_ns();
+  const double step_s = static_cast<double>(end_ns - start_ns) * 1e-9;
+  publish(result, step_s);
+  outputs_.state.store(machine_.state(), std::memory_order_relaxed);
+  outputs_.heartbeat_ns.store(end_ns, std::memory_order_release);
+  clock_.finish_cycle(end_ns);
+}
+
+void ControlLoop::apply_actions() {
+  ipc::Action action{};
+  while (inputs_.actions.pop(action)) {
+    switch (action) {
+      case ipc::Action::start:
+        machine_.handle(Event::start);
+        break;
+      case ipc::Action::pause:
+        machine_.handle(Event::pause);
+        break;
+      case ipc::Action::resume:
+        machine_.handle(Event::resume);
+        break;
+      case ipc::Action::abort:
+        if (machine_.handle(Event::abort)) {
+          fault_ = "aborted by the operator";
+        }
+        break;
+      case ipc::Action::reset:
+        if (machine_.handle(Event::reset)) {
+          session_.reset();
+          fault_ = "";
+        }
+        break;
+    }
+  }
+}
+
+// HOLD while there is no setpoint or the newest is older than its allowed age.
+void ControlLoop::check_setpoint(std::int64_t now_ns) {
+  if (inputs_.setpoint.read_new(setpoint_)) {
+    have_setpoint_ = true;
+  }
+  const double age_s = static_cast<double>(now_ns - setpoint_.received_ns) * 1e-9;
+  const bool stale = !have_setpoint_ || age_s > settings_.setpoint_max_age_s;
+  machine_.handle(stale ? Event::setpoint_stale : Event::setpoint_fresh);
+}
+
+CycleResult ControlLoop::advance() {
+  const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
+  if (!machine_.stepping()) {
+    return session_.hold(c);
+  }
+  CycleResult result = session_.step(c);
+  if (!result.ok) {
+    machine_.handle(Event::fault);
+    fault_ = result.fault;
+    return result;
+  }
+  if (result.in_gel) {
+    machine_.handle(Event::entered_gel);
+  }
+  if (result.reached_end) {
+    machine_.handle(Event::reached_end);
+  }
+  return result;
+}
+
+void ControlLoop::publish(const CycleResult& result, double step_s) {
+  CycleSamples samples;
+  samples.command.stamp = wall_stamp();
+  samples.command.sequence_number = sequence_;
+  samples.command.state = static_cast<std::uint8_t>(machine_.state());
+  for (int i = 0; i < 6; ++i) {
+    samples.command.position_rad[i] = result.q_rad[i];
+    samples.command.velocity_rad_s[i] = result.qdot_rad_s[i];
+  }
+  ipc::TipError& tip = samples.tip;
+  tip.stamp = samples.command.stamp;
+  tip.sequence_number = sequence_;
+  copy3(result.objective.e, tip.error_w_m);
+  tip.error_norm_m = result.objective.e.norm();
+  tip.theta1_rad = result.objective.theta1_rad;
+  tip.theta2_rad = result.objective.theta2_rad;
+  tip.blend_weight = result.objective.w2;
+  tip.insertion_depth_m = result.inserted_length_m;
+  tip.progress = setpoint_.progress;
+  copy3(result.p_WTip, tip.tip_w_m);
+  copy3(result.p_WTarget, tip.target_w_m);
+  ++sequence_;
+  if (!outputs_.cycles.push(samples)) {
+    outputs_.dropped.fetch_add(1, std::memory_order_relaxed);
+  }
+  if (machine_.stepping()) {
+    step_times_s_[step_count_++ % kTimes] = step_s;
+  }
+  update_status(result);
+}
+
+void ControlLoop::update_status(const CycleResult& result) {
+  ipc::Status status{};
+  status.stamp = wall_stamp();
+  status.state = static_cast<std::uint8_t>(machine_.state());
+  std::strncpy(status.fault_reason, fault_, sizeof status.fault_reason - 1);
+  const std::size_t n = std::min(step_count_, kTimes);
+  if (n > 0) {
+    std::array<double, kTimes> sorted = step_times_s_;
+    const auto at = [&](double fraction) {
+      const auto k = static_cast<std::ptrdiff_t>(fraction * static_cast<double>(n - 1));
+      std::nth_element(sorted.begin(), sorted.begin() + k,
+                       sorted.begin() + static_cast<std::ptrdiff_t>(n));
+      return sorted[static_cast<std::size_t>(k)];
+    };
+    status.step_time_p50_s = at(0.5);
+    status.step_time_p99_s = at(0.99);
+    status.step_time_max_s =
+        *std::max_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  status.cycles = static_cast<std::uint32_t>(clock_.counts().cycles);
+  status.overruns = static_cast<std::uint32_t>(clock_.counts().overruns);
+  status.skipped_cycles = static_cast<std::uint32_t>(clock_.counts().skipped);
+  status.linearization_age_s = 0.0;  // sync mode: linearised in this very step
+  status.constraint_count = static_cast<std::uint32_t>(result.constraint_rows);
+  status.path_length_m = session_.path_length_m();
+  outputs_.status.publish(status);
+}
+
+}  // namespace needlesteer::daemon

@@ -1,0 +1,90 @@
+#pragma once
+// The control thread (ARCHITECTURE.md section 3): one cycle per period on absolute deadlines of
+// CLOCK_MONOTONIC. Each cycle reads the newest setpoint and the operator's actions from lock-free
+// mailboxes, advances the state machine, runs the inverse step while inserting (or holds the last
+// command), and hands the cycle's samples to the publisher thread through a lock-free queue. No
+// DDS call, no lock, no logging and no allocation in the cycle (reset aside, docs/DAEMON.md).
+#include <array>
+#include <atomic>
+#include <cstdint>
+
+#include "daemon/cycle_clock.hpp"
+#include "daemon/daemon_state.hpp"
+#include "daemon/insertion_session.hpp"
+#include "ipc/latest_value.hpp"
+#include "ipc/spsc_queue.hpp"
+#include "ipc/topics.hpp"
+
+namespace needlesteer::daemon {
+
+/// A setpoint as the control thread sees it: c and when it arrived (CLOCK_MONOTONIC).
+struct TimedSetpoint {
+  double progress = 0.0;
+  std::int64_t received_ns = 0;
+};
+
+/// What the DDS input thread hands to the control thread.
+struct ControlInputs {
+  ipc::LatestValue<TimedSetpoint> setpoint;
+  ipc::SpscQueue<ipc::Action, 16> actions;
+};
+
+/// One cycle's samples for the publisher thread.
+struct CycleSamples {
+  ipc::JointCommand command{};
+  ipc::TipError tip{};
+};
+
+struct ControlOutputs {
+  ipc::SpscQueue<CycleSamples, 64> cycles;
+  ipc::LatestValue<ipc::Status> status;       ///< the newest status, published at its own rate
+  std::atomic<std::int64_t> heartbeat_ns{0};  ///< end of the last cycle: the watchdog's evidence
+  std::atomic<State> state{State::idle};      ///< after the last cycle
+  std::atomic<std::uint64_t> dropped{0};      ///< cycles the publisher fell behind on
+};
+
+struct LoopSettings {
+  double rate_Hz = 40.0;
+  double setpoint_max_age_s = 1.0;
+};
+
+/// CLOCK_MONOTONIC now, in nanoseconds. Real-time safe.
+std::int64_t monotonic_ns();
+
+class ControlLoop {
+ public:
+  ControlLoop(InsertionSession& session, const LoopSettings& settings, ControlInputs& inputs,
+              ControlOutputs& outputs);
+
+  /// The thread's body: cycles until `stop` is set.
+  void run(const std::atomic<bool>& stop);
+
+  /// One cycle at time now_ns (what run calls each period; public for tests).
+  void cycle(std::int64_t now_ns);
+
+  [[nodiscard]] const StateMachine& machine() const { return machine_; }
+  [[nodiscard]] const CycleCounts& counts() const { return clock_.counts(); }
+
+ private:
+  void apply_actions();
+  void check_setpoint(std::int64_t now_ns);
+  CycleResult advance();
+  void publish(const CycleResult& result, double step_s);
+  void update_status(const CycleResult& result);
+
+  InsertionSession& session_;
+  LoopSettings settings_;
+  ControlInputs& inputs_;
+  ControlOutputs& outputs_;
+  StateMachine machine_;
+  CycleClock clock_;
+  TimedSetpoint setpoint_;
+  bool have_setpoint_ = false;
+  const char* fault_ = "";
+  std::uint32_t sequence_ = 0;
+  static constexpr std::size_t kTimes = 512;
+  std::array<double, kTimes> step_times_s_{};  ///< ring of the last step times
+  std::size_t step_count_ = 0;
+};
+
+}  // namespace needlesteer::daemon

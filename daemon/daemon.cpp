@@ -1,0 +1,117 @@
+#include "daemon/daemon.hpp"
+
+#include <csignal>
+#include <ctime>
+#include <thread>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "daemon/realtime.hpp"
+#include "daemon/service_notify.hpp"
+
+namespace needlesteer::daemon {
+
+ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
+  ipc::DdsSettings settings;
+  settings.domain_id = static_cast<std::uint32_t>(daemon.dds_domain);
+  settings.config = daemon.dds_config_file.empty()
+                        ? ipc::loopback_config()
+                        : ipc::config_file_uri(daemon.dds_config_file.string());
+  return settings;
+}
+
+void block_stop_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+}
+
+namespace {
+
+LoopSettings loop_settings(const config::Scenario& scenario) {
+  return {.rate_Hz = scenario.run.rate_Hz,
+          .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s};
+}
+
+// Waits up to `timeout` for SIGTERM or SIGINT (blocked, so they queue): true when one came.
+bool stop_signal_within(std::chrono::milliseconds timeout) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGINT);
+  const timespec wait{static_cast<time_t>(timeout.count() / 1000),
+                      static_cast<long>(timeout.count() % 1000) * 1'000'000};
+  return sigtimedwait(&set, nullptr, &wait) > 0;
+}
+
+}  // namespace
+
+Daemon::Daemon(const config::Scenario& scenario)
+    : scenario_(scenario),
+      session_(scenario),
+      participant_(dds_settings(scenario.daemon)),
+      dds_inputs_(participant_, inputs_),
+      publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz),
+      loop_(session_, loop_settings(scenario), inputs_, outputs_) {}
+
+// Alive: a cycle ended within the last four periods, or half a second when a period is shorter
+// (a sync step at the paper's mesh sizes takes longer than the 25 ms period: it overruns, which
+// the status counts, but the loop still cycles).
+bool Daemon::healthy() const {
+  const double allowed_s = std::max(4.0 / scenario_.run.rate_Hz, 0.5);
+  const std::int64_t age_ns =
+      monotonic_ns() - outputs_.heartbeat_ns.load(std::memory_order_acquire);
+  return static_cast<double>(age_ns) * 1e-9 <= allowed_s && outputs_.state.load() != State::fault;
+}
+
+void Daemon::supervise() {
+  const auto interval = watchdog_interval();
+  const auto tick = interval ? std::chrono::duration_cast<std::chrono::milliseconds>(*interval / 4)
+                             : std::chrono::milliseconds(250);
+  int ticks = 0;
+  while (!stop_signal_within(std::max(tick, std::chrono::milliseconds(10)))) {
+    if (healthy()) {
+      notify_watchdog();
+    }
+    if (++ticks % 4 == 0) {
+      notify_status(fmt::format("{}, {} cycles, {} overruns", to_string(outputs_.state.load()),
+                                loop_.counts().cycles, loop_.counts().overruns));
+    }
+  }
+}
+
+int Daemon::run() {
+  if (scenario_.daemon.lock_memory) {
+    if (const std::string refused = lock_memory(); !refused.empty()) {
+      spdlog::warn("{}", refused);
+    }
+  }
+  outputs_.heartbeat_ns.store(monotonic_ns());
+  const RealtimeRequest request{scenario_.daemon.realtime_priority, scenario_.daemon.cpu};
+  std::thread control([&] {
+    for (const std::string& refused : make_thread_realtime(request)) {
+      spdlog::warn("control thread: {}", refused);  // before the loop: logging is allowed
+    }
+    loop_.run(stop_);
+  });
+  std::thread inputs([&] { dds_inputs_.run(stop_); });
+  std::thread publisher([&] { publisher_.run(stop_); });
+  spdlog::info("needlesteerd ready: {} Hz, {} nodes, domain {}", scenario_.run.rate_Hz,
+               session_.model().gel.mesh.node_count(), scenario_.daemon.dds_domain);
+  notify_ready("READY, waiting for a start command");
+  supervise();
+  notify_stopping();
+  spdlog::info("stopping");
+  stop_ = true;
+  control.join();
+  inputs.join();
+  publisher.join();
+  spdlog::info("stopped after {} cycles, {} overruns, {} skipped", loop_.counts().cycles,
+               loop_.counts().overruns, loop_.counts().skipped);
+  return 0;
+}
+
+}  // namespace needlesteer::daemon

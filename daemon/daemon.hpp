@@ -1,0 +1,47 @@
+#pragma once
+// needlesteerd's threads and their life (ARCHITECTURE.md section 3). The main thread builds the
+// model and the DDS entities (so Cyclone's threads are ordinary ones), starts the control, input
+// and publisher threads, tells systemd it is ready, then waits for SIGTERM or SIGINT, sending
+// WATCHDOG while the control loop is healthy; on the signal it stops the threads and returns.
+#include <atomic>
+
+#include "config/scenario.hpp"
+#include "daemon/control_loop.hpp"
+#include "daemon/dds_bridge.hpp"
+#include "daemon/insertion_session.hpp"
+#include "ipc/participant.hpp"
+
+namespace needlesteer::daemon {
+
+/// The DDS settings of [daemon]: its domain and configuration (the built-in loopback one when
+/// none is named).
+ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon);
+
+class Daemon {
+ public:
+  /// Builds everything the threads use; throws on a bad configuration or DDS set-up.
+  explicit Daemon(const config::Scenario& scenario);
+  /// Runs until SIGTERM or SIGINT (block them in every thread first: block_stop_signals).
+  /// The exit status: 0 after a clean stop.
+  int run();
+
+ private:
+  [[nodiscard]] bool healthy() const;
+  void supervise();
+
+  const config::Scenario& scenario_;
+  InsertionSession session_;
+  ControlInputs inputs_;
+  ControlOutputs outputs_;
+  ipc::Participant participant_;
+  DdsInputs dds_inputs_;
+  DdsPublisher publisher_;
+  ControlLoop loop_;
+  std::atomic<bool> stop_{false};
+};
+
+/// Blocks SIGTERM and SIGINT in the calling thread and the threads it starts later, so that the
+/// main thread alone takes them (sigtimedwait).
+void block_stop_signals();
+
+}  // namespace needlesteer::daemon

@@ -1,0 +1,69 @@
+#include "daemon/dds_bridge.hpp"
+
+#include <chrono>
+#include <thread>
+
+namespace needlesteer::daemon {
+
+DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs)
+    : inputs_(inputs),
+      setpoint_(participant),
+      command_(participant),
+      waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
+  ipc::checked(dds_waitset_attach(waitset_.get(), setpoint_.get(), 0), "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), command_.get(), 1), "DDS waitset attach");
+}
+
+void DdsInputs::run(const std::atomic<bool>& stop) {
+  while (!stop.load(std::memory_order_relaxed)) {
+    dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
+    ipc::Setpoint setpoint{};
+    if (setpoint_.take_newest(setpoint) > 0) {
+      inputs_.setpoint.publish({setpoint.progress, monotonic_ns()});
+    }
+    command_.take_each([&](const ipc::Command& command) {
+      if (command.action >= 1 && command.action <= 5) {
+        inputs_.actions.push(static_cast<ipc::Action>(command.action));
+      }
+    });
+  }
+}
+
+DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
+                           double status_rate_Hz)
+    : outputs_(outputs),
+      status_period_s_(1.0 / status_rate_Hz),
+      command_(participant),
+      tip_(participant),
+      status_(participant) {}
+
+void DdsPublisher::drain() {
+  CycleSamples samples;
+  while (outputs_.cycles.pop(samples)) {
+    command_.write(samples.command);
+    tip_.write(samples.tip);
+  }
+}
+
+void DdsPublisher::run(const std::atomic<bool>& stop) {
+  using Clock = std::chrono::steady_clock;
+  const auto status_period = std::chrono::duration<double>(status_period_s_);
+  auto next_status = Clock::now();
+  ipc::Status status{};
+  while (!stop.load(std::memory_order_relaxed)) {
+    drain();
+    outputs_.status.read_new(status);
+    if (Clock::now() >= next_status) {
+      status_.write(status);
+      next_status += std::chrono::duration_cast<Clock::duration>(status_period);
+    }
+    // Polled: a cycle's samples leave within a millisecond of the control thread's push.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  drain();
+  if (outputs_.status.read_new(status)) {
+    status_.write(status);
+  }
+}
+
+}  // namespace needlesteer::daemon

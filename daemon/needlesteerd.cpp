@@ -1,0 +1,27 @@
+// needlesteerd: the real-time daemon (ARCHITECTURE.md sections 3 to 5, docs/DAEMON.md). With no
+// arguments it runs on the built-in default scenario and the loopback DDS configuration.
+#include <string>
+
+#include "daemon/daemon.hpp"
+#include "tools/cli/logging.hpp"
+#include "tools/cli/run_cli.hpp"
+#include "tools/cli/scenario_options.hpp"
+
+int main(int argc, char** argv) {
+  using namespace needlesteer;
+  daemon::block_stop_signals();  // before any thread: only the main thread takes them
+  CLI::App app{"needlesteerd: the real-time needle-insertion controller, over DDS", "needlesteerd"};
+  cli::ScenarioOptions scenario_options;
+  scenario_options.add_to(app);
+  std::string log_level = "info";
+  cli::add_log_level_option(app, log_level);
+  int status = cli::kExitOk;
+  const cli::Command serve{&app, [&] {
+                             const config::Scenario scenario = scenario_options.load();
+                             daemon::Daemon daemon(scenario);
+                             status = daemon.run();
+                           }};
+  const int cli_status =
+      cli::run_cli(app, {serve}, argc, argv, [&] { cli::setup_logging(log_level); });
+  return cli_status != cli::kExitOk ? cli_status : status;
+}

@@ -1,0 +1,72 @@
+#include "tools/needlectl/client.hpp"
+
+#include <thread>
+
+#include "daemon/daemon_state.hpp"
+
+namespace needlesteer::needlectl {
+
+namespace {
+
+builtin_interfaces_msg_dds__Time_ now_stamp() {
+  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
+  return {static_cast<std::int32_t>(seconds.count()),
+          static_cast<std::uint32_t>(
+              std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - seconds).count())};
+}
+
+}  // namespace
+
+std::string state_name(std::uint8_t state) {
+  return state <= 6 ? std::string(daemon::to_string(static_cast<daemon::State>(state)))
+                    : "state " + std::to_string(state);
+}
+
+Client::Client(const ipc::DdsSettings& settings)
+    : participant_(settings),
+      setpoint_(participant_),
+      command_(participant_),
+      status_(participant_),
+      tip_(participant_) {}
+
+std::optional<ipc::Status> Client::status(std::chrono::milliseconds timeout) {
+  ipc::Status status{};
+  if (status_.wait_newest(status, timeout) > 0) {
+    last_status_ = status;
+  }
+  return last_status_;
+}
+
+bool Client::wait_for_daemon(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (setpoint_.matched_readers() < 1 || command_.matched_readers() < 1) {
+    if (std::chrono::steady_clock::now() > until) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+void Client::send(ipc::Action action) {
+  ipc::Command command{};
+  command.stamp = now_stamp();
+  command.sequence_number = commands_sent_++;
+  command.action = static_cast<std::uint8_t>(action);
+  command_.write(command);
+}
+
+void Client::send_setpoint(double progress) {
+  ipc::Setpoint setpoint{};
+  setpoint.stamp = now_stamp();
+  setpoint.sequence_number = setpoints_sent_++;
+  setpoint.progress = progress;
+  setpoint_.write(setpoint);
+}
+
+int Client::poll_tips(const std::function<void(const ipc::TipError&)>& each) {
+  return tip_.take_each(each);
+}
+
+}  // namespace needlesteer::needlectl

@@ -1,0 +1,40 @@
+#pragma once
+// needlectl's side of the DDS interface: one participant with the daemon's inputs as writers and
+// its outputs as readers (docs/DAEMON.md).
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "ipc/endpoint.hpp"
+
+namespace needlesteer::needlectl {
+
+class Client {
+ public:
+  explicit Client(const ipc::DdsSettings& settings);
+
+  /// Waits up to `timeout` for the daemon's status (transient-local: its last one at once).
+  std::optional<ipc::Status> status(std::chrono::milliseconds timeout);
+  void send(ipc::Action action);
+  void send_setpoint(double progress);
+  /// Every tip error received since the last call, in order; their number.
+  int poll_tips(const std::function<void(const ipc::TipError&)>& each);
+  /// Waits until the daemon's input readers have matched ours (so a first sample is not lost).
+  bool wait_for_daemon(std::chrono::milliseconds timeout);
+
+ private:
+  ipc::Participant participant_;
+  ipc::Writer<ipc::Setpoint> setpoint_;
+  ipc::Writer<ipc::Command> command_;
+  ipc::Reader<ipc::Status> status_;
+  ipc::Reader<ipc::TipError> tip_;
+  std::uint32_t setpoints_sent_ = 0;
+  std::uint32_t commands_sent_ = 0;
+  std::optional<ipc::Status> last_status_;
+};
+
+/// The state's name (Status::state, JointCommand::state).
+std::string state_name(std::uint8_t state);
+
+}  // namespace needlesteer::needlectl

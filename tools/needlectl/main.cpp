@@ -1,0 +1,160 @@
+// needlectl: the DDS client of needlesteerd (ARCHITECTURE.md section 5, docs/DAEMON.md). Exit
+// status 0 on success; 1 with a message when the daemon does not answer or the insertion ends in
+// FAULT; 2 on a bad command line.
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+#include <thread>
+
+#include <spdlog/fmt/fmt.h>
+#include <CLI/CLI.hpp>
+
+#include "tools/needlectl/insert.hpp"
+
+namespace {
+
+using namespace needlesteer;
+using namespace std::chrono_literals;
+
+struct Options {
+  int domain = 0;
+  std::string dds_config;
+  double timeout_s = 2.0;
+};
+
+ipc::DdsSettings settings_of(const Options& options) {
+  ipc::DdsSettings settings;
+  settings.domain_id = static_cast<std::uint32_t>(options.domain);
+  settings.config = options.dds_config.empty() ? ipc::loopback_config()
+                                               : ipc::config_file_uri(options.dds_config);
+  return settings;
+}
+
+// The daemon's status, or an error naming where no daemon answered.
+ipc::Status daemon_status(needlectl::Client& client, const Options& options) {
+  const auto status =
+      client.status(std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_s * 1e3)));
+  if (!status) {
+    throw std::runtime_error(fmt::format("no needlesteerd answered on DDS domain {} within {} s",
+                                         options.domain, options.timeout_s));
+  }
+  return *status;
+}
+
+void print_status(const ipc::Status& s) {
+  std::cout << fmt::format(
+      "state {}{}\ncycles {}, overruns {}, skipped {}\nstep time p50 {:.1f} ms, p99 {:.1f} ms, "
+      "max {:.1f} ms\nconstraints {}, path length {:.1f} mm\n",
+      needlectl::state_name(s.state),
+      s.fault_reason[0] != '\0' ? std::string(": ") + s.fault_reason : std::string(), s.cycles,
+      s.overruns, s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3,
+      s.step_time_max_s * 1e3, s.constraint_count, s.path_length_m * 1e3);
+}
+
+void watch(needlectl::Client& client, int count) {
+  int printed = 0;
+  while (count <= 0 || printed < count) {
+    client.poll_tips([&](const ipc::TipError& tip) {
+      if (count <= 0 || printed < count) {
+        std::cout << fmt::format("{:6d}  c {:.3f}  depth {:5.1f} mm  error {:.3f} mm\n",
+                                 tip.sequence_number, tip.progress, tip.insertion_depth_m * 1e3,
+                                 tip.error_norm_m * 1e3)
+                  << std::flush;
+        ++printed;
+      }
+    });
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+void add_action(CLI::App& app, const char* name, const char* description, ipc::Action action,
+                const Options& options) {
+  app.add_subcommand(name, description)->callback([&options, action] {
+    needlectl::Client client(settings_of(options));
+    daemon_status(client, options);
+    client.wait_for_daemon(2s);
+    client.send(action);
+    std::this_thread::sleep_for(100ms);  // let reliable delivery finish before leaving
+  });
+}
+
+// The values the subcommands' options fill (they outlive parsing, which runs the callbacks).
+struct Arguments {
+  Options options;
+  double progress = 0.0;
+  double speed_mm_s = 4.0;
+  int count = 0;
+};
+
+void add_setpoint_and_actions(CLI::App& app, Arguments& a) {
+  app.add_subcommand("setpoint", "Send one setpoint c")
+      ->callback([&a] {
+        needlectl::Client client(settings_of(a.options));
+        daemon_status(client, a.options);
+        client.wait_for_daemon(2s);
+        client.send_setpoint(a.progress);
+        std::this_thread::sleep_for(100ms);
+      })
+      ->add_option("c", a.progress, "progress along the path")
+      ->required()
+      ->check(CLI::Range(0.0, 1.0));
+  add_action(app, "start", "Start the insertion (READY -> APPROACH)", ipc::Action::start,
+             a.options);
+  add_action(app, "pause", "Hold the robot where it is", ipc::Action::pause, a.options);
+  add_action(app, "resume", "Continue after pause", ipc::Action::resume, a.options);
+  add_action(app, "abort", "Stop: FAULT until reset", ipc::Action::abort, a.options);
+  add_action(app, "reset", "Back to READY at the start pose", ipc::Action::reset, a.options);
+}
+
+void add_insert_and_watch(CLI::App& app, Arguments& a) {
+  app.add_subcommand("insert", "Start and ramp c to 1, showing the tip error; print a summary")
+      ->callback([&a] {
+        needlectl::Client client(settings_of(a.options));
+        const ipc::Status status = daemon_status(client, a.options);
+        const needlectl::InsertSummary summary =
+            needlectl::insert(client, status, a.speed_mm_s, isatty(STDERR_FILENO) != 0);
+        std::cout << needlectl::describe(summary);
+        if (!summary.done) {
+          throw std::runtime_error(summary.reason);
+        }
+      })
+      ->add_option("--speed", a.speed_mm_s, "Insertion speed along the path (mm/s)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+  app.add_subcommand("watch", "Print the tip error of every cycle")
+      ->callback([&a] {
+        needlectl::Client client(settings_of(a.options));
+        daemon_status(client, a.options);
+        watch(client, a.count);
+      })
+      ->add_option("--count", a.count, "Stop after this many lines (0: until interrupted)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"needlectl: drive needlesteerd over DDS", "needlectl"};
+  app.require_subcommand(1);
+  Arguments a;
+  app.add_option("--domain", a.options.domain, "DDS domain of the daemon")->capture_default_str();
+  app.add_option("--dds-config", a.options.dds_config,
+                 "Cyclone DDS configuration file (default: the built-in loopback one)");
+  app.add_option("--timeout", a.options.timeout_s, "Seconds to wait for the daemon")
+      ->capture_default_str();
+  app.add_subcommand("status", "Print the daemon's state and timing")->callback([&a] {
+    needlectl::Client client(settings_of(a.options));
+    print_status(daemon_status(client, a.options));
+  });
+  add_setpoint_and_actions(app, a);
+  add_insert_and_watch(app, a);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;
+  } catch (const std::exception& error) {
+    std::cerr << "needlectl: error: " << error.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
