@@ -322,6 +322,9 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
   daemon.status_rate_Hz = table.number("status_rate_Hz", Range::left_open(0.0, 100.0));
+  daemon.max_consecutive_overruns =
+      table.integer("max_consecutive_overruns", Range::closed(0, 1000000));
+  daemon.test_step_delay_s = table.number("test_step_delay_s", Range::closed(0.0, 60.0));
   daemon.realtime_priority = table.integer("realtime_priority", Range::closed(0, 99));
   daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
   daemon.lock_memory = table.boolean("lock_memory");

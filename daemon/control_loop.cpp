@@ -67,6 +67,7 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 void ControlLoop::cycle(std::int64_t now_ns) {
   apply_actions();
   check_setpoint(now_ns);
+  check_overruns();
   const std::int64_t start_ns = monotonic_ns();
   const CycleResult result = advance();
   const std::int64_t end_ns = monotonic_ns();
@@ -115,10 +116,25 @@ void ControlLoop::check_setpoint(std::int64_t now_ns) {
   machine_.handle(stale ? Event::setpoint_stale : Event::setpoint_fresh);
 }
 
+// The last cycle overran (its work ended after the next deadline): so many in a row is a FAULT.
+void ControlLoop::check_overruns() {
+  const std::uint64_t overruns = clock_.counts().overruns;
+  consecutive_overruns_ = overruns > overruns_seen_ ? consecutive_overruns_ + 1 : 0;
+  overruns_seen_ = overruns;
+  if (settings_.max_consecutive_overruns > 0 &&
+      consecutive_overruns_ >= settings_.max_consecutive_overruns &&
+      machine_.handle(Event::fault)) {
+    fault_ = "the control step overran its period max_consecutive_overruns times in a row";
+  }
+}
+
 CycleResult ControlLoop::advance() {
   const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
   if (!machine_.stepping()) {
     return session_.hold(c);
+  }
+  if (settings_.test_step_delay_s > 0.0) {  // a slow step, injected by the deadline tests
+    sleep_until(monotonic_ns() + static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
   CycleResult result = session_.step(c);
   if (!result.ok) {

@@ -46,6 +46,8 @@ struct ControlOutputs {
 struct LoopSettings {
   double rate_Hz = 40.0;
   double setpoint_max_age_s = 1.0;
+  int max_consecutive_overruns = 0;  ///< FAULT after so many overruns in a row; 0: never
+  double test_step_delay_s = 0.0;    ///< tests only: added to every step
 };
 
 /// CLOCK_MONOTONIC now, in nanoseconds. Real-time safe.
@@ -68,6 +70,7 @@ class ControlLoop {
  private:
   void apply_actions();
   void check_setpoint(std::int64_t now_ns);
+  void check_overruns();
   CycleResult advance();
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
@@ -81,6 +84,8 @@ class ControlLoop {
   TimedSetpoint setpoint_;
   bool have_setpoint_ = false;
   const char* fault_ = "";
+  int consecutive_overruns_ = 0;
+  std::uint64_t overruns_seen_ = 0;
   std::uint32_t sequence_ = 0;
   static constexpr std::size_t kTimes = 512;
   std::array<double, kTimes> step_times_s_{};  ///< ring of the last step times

@@ -33,7 +33,9 @@ namespace {
 
 LoopSettings loop_settings(const config::Scenario& scenario) {
   return {.rate_Hz = scenario.run.rate_Hz,
-          .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s};
+          .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s,
+          .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
+          .test_step_delay_s = scenario.daemon.test_step_delay_s};
 }
 
 // Waits up to `timeout` for SIGTERM or SIGINT (blocked, so they queue): true when one came.

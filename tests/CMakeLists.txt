@@ -1,12 +1,17 @@
 include(Catch)
 
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
+# SERIAL: its cases run alone (timing-sensitive: a control loop against the wall clock).
 function(needlesteer_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} test_main.cpp ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
   needlesteer_target_defaults(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  if(ARG_SERIAL)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES RUN_SERIAL TRUE)
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
 endfunction()
 
 needlesteer_test(robot_tests
@@ -64,3 +69,13 @@ target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
   LIBS needlesteer_daemon_state)
+
+needlesteer_test(daemon_e2e_tests SERIAL
+  SOURCES daemon_e2e_test.cpp
+  LIBS needlesteer_ipc nlohmann_json::nlohmann_json)
+target_compile_definitions(daemon_e2e_tests PRIVATE
+  NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
+  NEEDLECTL="$<TARGET_FILE:needlectl>"
+  NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
+add_dependencies(daemon_e2e_tests needlesteerd needlectl needlesteer)

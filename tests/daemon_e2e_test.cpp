@@ -1,0 +1,211 @@
+// needlesteerd end to end, as a child process on loopback DDS in a domain of the test's own:
+// an insertion driven by needlectl matches the offline run; joint commands arrive at 40 Hz;
+// systemd's notifications (READY, WATCHDOG at the asked rate, STOPPING); a slow step counted as
+// overruns and skipped cycles, then FAULT with the last command held; no WATCHDOG while the
+// control loop is stalled; a clean stop on SIGTERM.
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <future>
+#include <regex>
+#include <thread>
+
+#include "daemon_process.hpp"
+#include "dds_test_domain.hpp"
+#include "ipc/endpoint.hpp"
+#include "run_program.hpp"
+#include "scenario_file.hpp"
+
+using namespace needlesteer;
+using namespace std::chrono_literals;
+using needlesteer::testing::ChildProcess;
+using needlesteer::testing::NotifySocket;
+using needlesteer::testing::run_program;
+using needlesteer::testing::TemporaryFolder;
+
+namespace {
+
+const std::string kDaemon = NEEDLESTEERD;
+const std::string kCtl = NEEDLECTL;
+const std::string kTool = NEEDLESTEER_TOOL;
+// A coarse gel: its sync step (13 ms median) leaves the 25 ms period a margin on a loaded machine,
+// so that skipped cycles do not change the tracking (at 600 nodes the step takes 20 ms).
+const std::string kNodes = "gel.target_nodes=300";
+
+struct RunningDaemon {
+  RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
+                const std::string& watchdog_usec = "400000")
+      : domain(testing::test_dds_settings().domain_id),
+        notify(folder.path() / "notify.sock"),
+        process(arguments(sets, domain),
+                {{"NOTIFY_SOCKET", notify.path().string()},
+                 {"WATCHDOG_USEC", watchdog_usec},
+                 {"WATCHDOG_PID", "self"}},
+                folder.path() / "needlesteerd.log") {}
+
+  static std::vector<std::string> arguments(const std::vector<std::string>& sets,
+                                            std::uint32_t domain) {
+    std::vector<std::string> argv{kDaemon, "--set", kNodes, "--set",
+                                  "daemon.dds_domain=" + std::to_string(domain)};
+    for (const std::string& set : sets) {
+      argv.insert(argv.end(), {"--set", set});
+    }
+    return argv;
+  }
+
+  // A message starting with `prefix` sent from now on, within timeout.
+  bool wait_for(const std::string& prefix, std::chrono::milliseconds timeout,
+                NotifySocket::Clock::time_point since = NotifySocket::Clock::time_point::min()) {
+    return notify.wait_for(prefix, since, timeout);
+  }
+
+  // The number of WATCHDOG=1 messages sent over `window` from now.
+  int watchdogs_within(std::chrono::milliseconds window) {
+    const auto from = NotifySocket::Clock::now();
+    std::this_thread::sleep_for(window);
+    return notify.count("WATCHDOG=1", from, from + window);
+  }
+
+  [[nodiscard]] std::string ctl(const std::string& arguments) const {
+    return kCtl + " --domain " + std::to_string(domain) + " " + arguments;
+  }
+
+  std::uint32_t domain;
+  NotifySocket notify;
+  ChildProcess process;
+};
+
+double number_after(const std::string& text, const std::string& label) {
+  std::smatch match;
+  const std::regex pattern(label + " ([0-9.]+)");
+  REQUIRE(std::regex_search(text, match, pattern));
+  return std::stod(match[1]);
+}
+
+ipc::DdsSettings client_settings(std::uint32_t domain) {
+  ipc::DdsSettings settings = testing::test_dds_settings();
+  settings.domain_id = domain;
+  return settings;
+}
+
+}  // namespace
+
+TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, at 40 Hz",
+          "[daemon][dds]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  CHECK(daemon.watchdogs_within(1000ms) >= 5);  // every 100 ms asked (a quarter of 400 ms)
+
+  // The joint commands' rate, counted while needlectl inserts along the whole path at 3.84
+  // mm/s (c from 0 to 1 in 20 s over the 76.8 mm path, the scenario's own speed).
+  const ipc::Participant participant(client_settings(daemon.domain));
+  ipc::Reader<ipc::JointCommand> commands(participant);
+  auto insertion = std::async(std::launch::async,
+                              [&] { return run_program(daemon.ctl("insert --speed 3.84")); });
+  std::this_thread::sleep_for(3s);
+  commands.take_each([](const ipc::JointCommand&) {});  // what came before the window
+  int received = 0;
+  const auto window_start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - window_start < 2s) {
+    received += commands.take_each([](const ipc::JointCommand&) {});
+    std::this_thread::sleep_for(10ms);
+  }
+  CHECK(received >= 70);  // 80 in 2 s at 40 Hz; a cycle overrun now and then skips one
+  CHECK(received <= 82);
+  const auto result = insertion.get();
+  INFO(result.out << result.err);
+  REQUIRE(result.status == 0);
+  CHECK_THAT(result.out, Catch::Matchers::StartsWith("DONE"));
+
+  // The offline run of the same scenario at the same speed.
+  const TemporaryFolder offline;
+  const auto reference =
+      run_program(kTool + " run --set " + kNodes + " --out " + offline.path().string());
+  REQUIRE(reference.status == 0);
+  std::ifstream summary_file(offline.path() / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  const double offline_mean = summary["target_error_mean_mm"].get<double>();
+  const double offline_max = summary["target_error_max_mm"].get<double>();
+  const double mean = number_after(result.out, "tip error mean");
+  const double max = number_after(result.out, "max");
+  INFO("daemon " << mean << " / " << max << " mm, offline " << offline_mean << " / " << offline_max
+                 << " mm");
+  // The daemon's c comes from setpoints on the wall clock and a cycle may be skipped: the same
+  // errors within 30 % and 0.03 mm on the mean, 30 % and 0.1 mm on the max (offline: 0.196 /
+  // 0.524 mm; at 600 nodes by hand, 0.069 / 0.459 against 0.067 / 0.464 mm).
+  CHECK(std::abs(mean - offline_mean) < 0.3 * offline_mean + 0.03);
+  CHECK(std::abs(max - offline_max) < 0.3 * offline_max + 0.1);
+
+  CHECK(daemon.process.terminate() == 0);
+  CHECK(daemon.wait_for("STOPPING=1", 1s));
+}
+
+TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT holds the command",
+          "[daemon][deadline]") {
+  const TemporaryFolder folder;
+  // Each step takes 60 ms more than it would (about 80 ms in all against the 25 ms period).
+  RunningDaemon daemon(folder,
+                       {"daemon.test_step_delay_s=0.06", "daemon.max_consecutive_overruns=5"});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const ipc::Participant participant(client_settings(daemon.domain));
+  ipc::Writer<ipc::Setpoint> setpoint(participant);
+  ipc::Writer<ipc::Command> command(participant);
+  ipc::Reader<ipc::JointCommand> commands(participant);
+  ipc::Reader<ipc::Status> status(participant);
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (setpoint.matched_readers() == 0 || command.matched_readers() == 0) {
+    REQUIRE(std::chrono::steady_clock::now() < until);
+    std::this_thread::sleep_for(5ms);
+  }
+  ipc::Setpoint c{};
+  c.progress = 0.02;
+  setpoint.write(c);
+  ipc::Command start{};
+  start.action = static_cast<std::uint8_t>(ipc::Action::start);
+  command.write(start);
+
+  // Collect the joint commands until the FAULT has lasted a while.
+  std::vector<ipc::JointCommand> received;
+  const auto stop = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < stop) {
+    commands.take_each([&](const ipc::JointCommand& sample) { received.push_back(sample); });
+    std::this_thread::sleep_for(10ms);
+  }
+  ipc::Status last{};
+  REQUIRE(status.wait_newest(last, 2s) == 1);
+  CHECK(last.state == 6);  // FAULT
+  CHECK(std::string(last.fault_reason).find("max_consecutive_overruns") != std::string::npos);
+  CHECK(last.overruns >= 5);
+  CHECK(last.skipped_cycles >= 10);  // every 80 ms step skips two or three 25 ms deadlines
+  // Once in FAULT, every command is the last safe one: the same joints, at rest.
+  const auto first_fault = std::find_if(received.begin(), received.end(),
+                                        [](const ipc::JointCommand& s) { return s.state == 6; });
+  REQUIRE(first_fault != received.end());
+  REQUIRE(first_fault != received.begin());
+  const ipc::JointCommand& safe = *(first_fault - 1);
+  int held = 0;
+  for (auto it = first_fault; it != received.end(); ++it, ++held) {
+    for (int i = 0; i < 6; ++i) {
+      CHECK(it->position_rad[i] == safe.position_rad[i]);
+      CHECK(it->velocity_rad_s[i] == 0.0);
+    }
+  }
+  CHECK(held > 20);
+  CHECK(daemon.process.terminate() == 0);
+}
+
+TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled", "[daemon][watchdog]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {"daemon.test_step_delay_s=3", "daemon.setpoint_max_age_s=60"});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  CHECK(daemon.watchdogs_within(1000ms) >= 5);
+  REQUIRE(run_program(daemon.ctl("setpoint 0.01")).status == 0);
+  REQUIRE(run_program(daemon.ctl("start")).status == 0);
+  // The first step now takes 3 s: the loop is alive again only after it.
+  std::this_thread::sleep_for(700ms);
+  CHECK(daemon.watchdogs_within(1500ms) == 0);
+  CHECK(daemon.process.terminate() == 0);
+}
