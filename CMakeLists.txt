@@ -37,6 +37,7 @@ add_subdirectory(idl)
 add_subdirectory(ipc)
 add_subdirectory(tools)
 add_subdirectory(daemon)
+add_subdirectory(systemd)
 
 include(CTest)
 if(BUILD_TESTING)

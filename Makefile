@@ -22,12 +22,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job offline (until the daemon carries it): the inverse controller inserts the needle
-# along the built-in default scenario's path (simple.toml), its summary printed, its files and
-# plots (errors.png, scene.png) in results/demo.
+# The main job: needlesteerd on its built-in default (the simple scenario), driven over DDS by
+# `needlectl insert`; its summary printed, the daemon stopped cleanly, results and plots
+# (errors.png, trajectory.png) in results/demo (scripts/demo).
 demo: build
-	@$(BUILD_DIR)/tools/needlesteer run --controller inverse --out results/demo
-	@$(PYTHON) tools/plot/plot_run.py results/demo --title "needlesteer demo: simple.toml, inverse"
+	@PYTHON=$(PYTHON) bash scripts/demo $(BUILD_DIR)
 
 # Every number and figure of docs/EVALUATION.md (about 30 minutes).
 evaluation: build

@@ -101,8 +101,9 @@ int Daemon::run() {
   });
   std::thread inputs([&] { dds_inputs_.run(stop_); });
   std::thread publisher([&] { publisher_.run(stop_); });
-  spdlog::info("needlesteerd ready: {} Hz, {} nodes, domain {}", scenario_.run.rate_Hz,
-               session_.model().gel.mesh.node_count(), scenario_.daemon.dds_domain);
+  spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {}", scenario_.run.rate_Hz,
+               session_.model().gel.mesh.node_count(), scenario_.daemon.dds_domain,
+               publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)");
   notify_ready("READY, waiting for a start command");
   supervise();
   notify_stopping();

@@ -1,5 +1,7 @@
 #include "daemon/dds_bridge.hpp"
 
+#include <dds/ddsc/dds_loan_api.h>
+
 #include <chrono>
 #include <thread>
 
@@ -36,6 +38,8 @@ DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& 
       command_(participant),
       tip_(participant),
       status_(participant) {}
+
+bool DdsPublisher::shared_memory() const { return dds_is_shared_memory_available(command_.get()); }
 
 void DdsPublisher::drain() {
   CycleSamples samples;

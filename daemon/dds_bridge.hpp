@@ -26,6 +26,8 @@ class DdsInputs {
 class DdsPublisher {
  public:
   DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs, double status_rate_Hz);
+  /// Whether the per-cycle samples go out through shared memory (iceoryx).
+  [[nodiscard]] bool shared_memory() const;
   /// The thread's body: until `stop`, then drains what is left.
   void run(const std::atomic<bool>& stop);
 

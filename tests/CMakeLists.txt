@@ -77,5 +77,10 @@ target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
   NEEDLECTL="$<TARGET_FILE:needlectl>"
-  NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
+  NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>"
+  IOX_ROUDI="${IOX_ROUDI}")
 add_dependencies(daemon_e2e_tests needlesteerd needlectl needlesteer)
+
+# The installed systemd units verify without warnings (needs the programs built: ctest after make).
+add_test(NAME "systemd: the installed units pass systemd-analyze verify"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${PROJECT_BINARY_DIR})

@@ -30,6 +30,7 @@ namespace {
 const std::string kDaemon = NEEDLESTEERD;
 const std::string kCtl = NEEDLECTL;
 const std::string kTool = NEEDLESTEER_TOOL;
+const std::string kRoudi = IOX_ROUDI;
 // A coarse gel: its sync step (13 ms median) leaves the 25 ms period a margin on a loaded machine,
 // so that skipped cycles do not change the tracking (at 600 nodes the step takes 20 ms).
 const std::string kNodes = "gel.target_nodes=300";
@@ -84,8 +85,9 @@ double number_after(const std::string& text, const std::string& label) {
   return std::stod(match[1]);
 }
 
-ipc::DdsSettings client_settings(std::uint32_t domain) {
-  ipc::DdsSettings settings = testing::test_dds_settings();
+ipc::DdsSettings client_settings(std::uint32_t domain,
+                                 const char* config = "config/dds/loopback.xml") {
+  ipc::DdsSettings settings = testing::test_dds_settings(config);
   settings.domain_id = domain;
   return settings;
 }
@@ -208,4 +210,31 @@ TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled", "[daemo
   std::this_thread::sleep_for(700ms);
   CHECK(daemon.watchdogs_within(1500ms) == 0);
   CHECK(daemon.process.terminate() == 0);
+}
+
+TEST_CASE("needlesteerd: an insertion over shared memory (iceoryx)", "[daemon][dds][shm]") {
+  const TemporaryFolder folder;
+  const std::string source = NEEDLESTEER_SOURCE_DIR;
+  ChildProcess roudi({kRoudi, "-c", source + "/config/dds/roudi.toml"}, {},
+                     folder.path() / "roudi.log");
+  REQUIRE(testing::wait_for_text(folder.path() / "roudi.log", "RouDi is ready for clients", 10s));
+  const std::string shm_config = source + "/config/dds/shared_memory.xml";
+  RunningDaemon daemon(folder, {"daemon.dds_config=" + shm_config});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+
+  // The client is needlectl, which says whether its readers go through shared memory
+  // (dds_is_shared_memory_available); this process stays out of iceoryx, whose RouDi would send it
+  // SIGTERM on stopping.
+  const std::string ctl = "--dds-config " + shm_config;
+  const auto status = run_program(daemon.ctl(ctl + " status"));
+  INFO(status.out << status.err);
+  CHECK_THAT(status.out, Catch::Matchers::Contains("DDS transport: shared memory"));
+  const auto result = run_program(daemon.ctl(ctl + " insert --speed 7.68"));
+  INFO(result.out << result.err);
+  REQUIRE(result.status == 0);
+  CHECK_THAT(result.out, Catch::Matchers::StartsWith("DONE") &&
+                             Catch::Matchers::Contains("over shared memory"));
+  CHECK(daemon.process.terminate() == 0);
+  CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log", "shared memory", 1s));
+  CHECK(roudi.terminate() == 0);
 }

@@ -14,6 +14,8 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -82,6 +84,22 @@ class ChildProcess {
   pid_t pid_ = -1;
   bool exited_ = false;
 };
+
+/// Waits up to `timeout` until the file contains `text` (a child's log saying it is ready).
+inline bool wait_for_text(const std::filesystem::path& file, const std::string& text,
+                          std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    std::ifstream in(file);
+    const std::string content((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+    if (content.find(text) != std::string::npos) {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
 
 /// A datagram socket at a fresh path, for NOTIFY_SOCKET, read continuously by a thread of its own
 /// (as systemd does: a full socket queue would block the daemon's sd_notify).

@@ -19,7 +19,7 @@ needlesteer_target_defaults(needlesteer)
 # needlectl: the DDS client of needlesteerd.
 add_executable(needlectl needlectl/main.cpp needlectl/client.cpp needlectl/insert.cpp)
 target_link_libraries(needlectl PRIVATE needlesteer_ipc needlesteer_daemon_state CLI11::CLI11
-                                        spdlog::spdlog)
+                                        spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(needlectl PRIVATE ${PROJECT_SOURCE_DIR})
 needlesteer_target_defaults(needlectl)
 install(TARGETS needlectl RUNTIME DESTINATION bin)

@@ -1,5 +1,7 @@
 #include "tools/needlectl/client.hpp"
 
+#include <dds/ddsc/dds_loan_api.h>
+
 #include <thread>
 
 #include "daemon/daemon_state.hpp"
@@ -64,6 +66,8 @@ void Client::send_setpoint(double progress) {
   setpoint.progress = progress;
   setpoint_.write(setpoint);
 }
+
+bool Client::shared_memory() const { return dds_is_shared_memory_available(tip_.get()); }
 
 int Client::poll_tips(const std::function<void(const ipc::TipError&)>& each) {
   return tip_.take_each(each);

@@ -20,6 +20,8 @@ class Client {
   void send_setpoint(double progress);
   /// Every tip error received since the last call, in order; their number.
   int poll_tips(const std::function<void(const ipc::TipError&)>& each);
+  /// Whether this client's readers receive through shared memory (iceoryx).
+  [[nodiscard]] bool shared_memory() const;
   /// Waits until the daemon's input readers have matched ours (so a first sample is not lost).
   bool wait_for_daemon(std::chrono::milliseconds timeout);
 

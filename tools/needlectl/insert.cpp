@@ -1,10 +1,12 @@
 #include "tools/needlectl/insert.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
 #include <spdlog/fmt/fmt.h>
+#include <nlohmann/json.hpp>
 
 #include "daemon/daemon_state.hpp"
 
@@ -52,39 +54,36 @@ void draw(double c, const ErrorStatistics& errors, State state) {
             << std::flush;
 }
 
-}  // namespace
+State state_of(const ipc::Status& status) { return static_cast<State>(status.state); }
 
-InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm_s,
-                     bool progress_bar) {
-  InsertSummary summary;
-  const auto state_of = [](const ipc::Status& s) { return static_cast<State>(s.state); };
-  if (state_of(initial) != State::ready) {
-    summary.reason =
-        fmt::format("the daemon is {}{}: it inserts from READY (needlectl reset)",
-                    daemon::to_string(state_of(initial)),
-                    initial.fault_reason[0] != '\0' ? std::string(" (") + initial.fault_reason + ")"
+// Why the daemon cannot start an insertion now; empty when it can.
+std::string not_ready(const ipc::Status& status) {
+  if (state_of(status) == State::ready) {
+    return {};
+  }
+  return fmt::format("the daemon is {}{}: it inserts from READY (needlectl reset)",
+                     daemon::to_string(state_of(status)),
+                     status.fault_reason[0] != '\0' ? std::string(" (") + status.fault_reason + ")"
                                                     : std::string());
-    return summary;
-  }
-  if (!client.wait_for_daemon(5s)) {
-    summary.reason = "the daemon's setpoint and command readers did not match within 5 s";
-    return summary;
-  }
-  const double rate_per_s = speed_mm_s * 1e-3 / initial.path_length_m;
-  ErrorStatistics errors;
-  summary.status = initial;
-  client.send_setpoint(0.0);
-  client.send(ipc::Action::start);
+}
+
+// The ramp: c from 0 to 1 at rate_per_s, until the daemon reports DONE or FAULT.
+void ramp(Client& client, double rate_per_s, bool progress_bar, ErrorStatistics& errors,
+          InsertSummary& summary) {
+  const auto collect = [&](const ipc::TipError& tip) {
+    errors.add(tip);
+    summary.tips.push_back(tip);
+  };
   const auto start = Clock::now();
   auto end_of_ramp = Clock::time_point::max();
   for (;;) {
-    const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-    const double c = std::min(1.0, rate_per_s * elapsed_s);
+    const double c =
+        std::min(1.0, rate_per_s * std::chrono::duration<double>(Clock::now() - start).count());
     client.send_setpoint(c);  // every period: a setpoint older than its allowed age holds
     if (c >= 1.0 && end_of_ramp == Clock::time_point::max()) {
       end_of_ramp = Clock::now();
     }
-    client.poll_tips([&](const ipc::TipError& tip) { errors.add(tip); });
+    client.poll_tips(collect);
     if (const auto status = client.status(0ms)) {
       summary.status = *status;
     }
@@ -104,28 +103,84 @@ InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm
     // Faster than the daemon's cycle, so that every cycle sees c advance evenly.
     std::this_thread::sleep_for(5ms);
   }
+  std::this_thread::sleep_for(100ms);  // the last cycles' samples
+  client.poll_tips(collect);
+}
+
+}  // namespace
+
+InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm_s,
+                     bool progress_bar) {
+  InsertSummary summary;
+  summary.reason = not_ready(initial);
+  if (!summary.reason.empty()) {
+    return summary;
+  }
+  if (!client.wait_for_daemon(5s)) {
+    summary.reason = "the daemon's setpoint and command readers did not match within 5 s";
+    return summary;
+  }
+  ErrorStatistics errors;
+  summary.status = initial;
+  client.send_setpoint(0.0);
+  client.send(ipc::Action::start);
+  const auto start = Clock::now();
+  ramp(client, speed_mm_s * 1e-3 / initial.path_length_m, progress_bar, errors, summary);
   if (progress_bar) {
     std::cerr << '\n';
   }
-  std::this_thread::sleep_for(100ms);  // the last cycles' samples
-  client.poll_tips([&](const ipc::TipError& tip) { errors.add(tip); });
   summary.samples = errors.samples;
   summary.error_mean_m = errors.samples > 0 ? errors.sum_m / errors.samples : 0.0;
   summary.error_max_m = errors.max_m;
   summary.final_error_m = errors.last_m;
   summary.duration_s = std::chrono::duration<double>(Clock::now() - start).count();
+  summary.shared_memory = client.shared_memory();
   return summary;
 }
 
 std::string describe(const InsertSummary& summary) {
   const ipc::Status& s = summary.status;
   return fmt::format(
-      "{} in {:.1f} s: tip error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm ({} cycles in "
+      "{} in {:.1f} s{}: tip error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm ({} cycles in "
       "the gel)\ndaemon: {} cycles, {} overruns, {} skipped; step time p50 {:.1f} ms, p99 {:.1f} "
       "ms, max {:.1f} ms\n",
-      summary.done ? "DONE" : "stopped", summary.duration_s, summary.error_mean_m * 1e3,
+      summary.done ? "DONE" : "stopped", summary.duration_s,
+      summary.shared_memory ? " over shared memory" : "", summary.error_mean_m * 1e3,
       summary.error_max_m * 1e3, summary.final_error_m * 1e3, summary.samples, s.cycles, s.overruns,
       s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3);
+}
+
+void write_insert_results(const InsertSummary& summary, double speed_mm_s,
+                          const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::ofstream csv(dir / "tip_error.csv");
+  csv << "sequence,progress,insertion_depth_mm,error_mm,theta1_rad,theta2_rad,tip_x_m,tip_y_m,"
+         "tip_z_m,target_x_m,target_y_m,target_z_m\n";
+  for (const ipc::TipError& t : summary.tips) {
+    csv << fmt::format(
+        "{},{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f}\n",
+        t.sequence_number, t.progress, t.insertion_depth_m * 1e3, t.error_norm_m * 1e3,
+        t.theta1_rad, t.theta2_rad, t.tip_w_m[0], t.tip_w_m[1], t.tip_w_m[2], t.target_w_m[0],
+        t.target_w_m[1], t.target_w_m[2]);
+  }
+  const ipc::Status& s = summary.status;
+  const nlohmann::json json = {
+      {"done", summary.done},
+      {"reason", summary.reason},
+      {"speed_mm_s", speed_mm_s},
+      {"duration_s", summary.duration_s},
+      {"cycles_in_gel", summary.samples},
+      {"target_error_mean_mm", summary.error_mean_m * 1e3},
+      {"target_error_max_mm", summary.error_max_m * 1e3},
+      {"final_target_error_mm", summary.final_error_m * 1e3},
+      {"cycles", s.cycles},
+      {"overruns", s.overruns},
+      {"skipped_cycles", s.skipped_cycles},
+      {"step_time_ms_p50", s.step_time_p50_s * 1e3},
+      {"step_time_ms_p99", s.step_time_p99_s * 1e3},
+      {"step_time_ms_max", s.step_time_max_s * 1e3},
+  };
+  std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
 }
 
 }  // namespace needlesteer::needlectl

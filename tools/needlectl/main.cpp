@@ -85,6 +85,7 @@ struct Arguments {
   double progress = 0.0;
   double speed_mm_s = 4.0;
   int count = 0;
+  std::string out_dir;
 };
 
 void add_setpoint_and_actions(CLI::App& app, Arguments& a) {
@@ -115,6 +116,9 @@ void add_insert_and_watch(CLI::App& app, Arguments& a) {
         const needlectl::InsertSummary summary =
             needlectl::insert(client, status, a.speed_mm_s, isatty(STDERR_FILENO) != 0);
         std::cout << needlectl::describe(summary);
+        if (!a.out_dir.empty()) {
+          needlectl::write_insert_results(summary, a.speed_mm_s, a.out_dir);
+        }
         if (!summary.done) {
           throw std::runtime_error(summary.reason);
         }
@@ -122,6 +126,8 @@ void add_insert_and_watch(CLI::App& app, Arguments& a) {
       ->add_option("--speed", a.speed_mm_s, "Insertion speed along the path (mm/s)")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
+  app.get_subcommand("insert")->add_option(
+      "--out", a.out_dir, "Write DIR/tip_error.csv (every cycle) and DIR/summary.json");
   app.add_subcommand("watch", "Print the tip error of every cycle")
       ->callback([&a] {
         needlectl::Client client(settings_of(a.options));
@@ -145,6 +151,8 @@ int main(int argc, char** argv) {
   app.add_subcommand("status", "Print the daemon's state and timing")->callback([&a] {
     needlectl::Client client(settings_of(a.options));
     print_status(daemon_status(client, a.options));
+    std::cout << "DDS transport: "
+              << (client.shared_memory() ? "shared memory (iceoryx)" : "network (UDP)") << '\n';
   });
   add_setpoint_and_actions(app, a);
   add_insert_and_watch(app, a);
