@@ -10,3 +10,7 @@ needlesteer_target_defaults(mechanics_bench)
 add_executable(insertion_bench insertion_bench.cpp)
 target_link_libraries(insertion_bench PRIVATE needlesteer_sim)
 needlesteer_target_defaults(insertion_bench)
+
+add_executable(daemon_latency_bench daemon_latency_bench.cpp)
+target_link_libraries(daemon_latency_bench PRIVATE needlesteer_ipc CLI11::CLI11 spdlog::spdlog)
+needlesteer_target_defaults(daemon_latency_bench)

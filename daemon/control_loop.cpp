@@ -65,6 +65,8 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 }
 
 void ControlLoop::cycle(std::int64_t now_ns) {
+  wake_latencies_.add(
+      static_cast<double>(std::max<std::int64_t>(0, now_ns - clock_.deadline_ns())) * 1e-9);
   apply_actions();
   check_setpoint(now_ns);
   check_overruns();
@@ -156,6 +158,7 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
   samples.command.stamp = wall_stamp();
   samples.command.sequence_number = sequence_;
   samples.command.state = static_cast<std::uint8_t>(machine_.state());
+  samples.command.setpoint_sequence_number = setpoint_.sequence_number;
   for (int i = 0; i < 6; ++i) {
     samples.command.position_rad[i] = result.q_rad[i];
     samples.command.velocity_rad_s[i] = result.qdot_rad_s[i];
@@ -177,7 +180,7 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
     outputs_.dropped.fetch_add(1, std::memory_order_relaxed);
   }
   if (machine_.stepping()) {
-    step_times_s_[step_count_++ % kTimes] = step_s;
+    step_times_.add(step_s);
   }
   update_status(result);
 }
@@ -187,20 +190,14 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.stamp = wall_stamp();
   status.state = static_cast<std::uint8_t>(machine_.state());
   std::strncpy(status.fault_reason, fault_, sizeof status.fault_reason - 1);
-  const std::size_t n = std::min(step_count_, kTimes);
-  if (n > 0) {
-    std::array<double, kTimes> sorted = step_times_s_;
-    const auto at = [&](double fraction) {
-      const auto k = static_cast<std::ptrdiff_t>(fraction * static_cast<double>(n - 1));
-      std::nth_element(sorted.begin(), sorted.begin() + k,
-                       sorted.begin() + static_cast<std::ptrdiff_t>(n));
-      return sorted[static_cast<std::size_t>(k)];
-    };
-    status.step_time_p50_s = at(0.5);
-    status.step_time_p99_s = at(0.99);
-    status.step_time_max_s =
-        *std::max_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n));
-  }
+  const auto steps = step_times_.summary();
+  status.step_time_p50_s = steps.p50_s;
+  status.step_time_p99_s = steps.p99_s;
+  status.step_time_max_s = steps.max_s;
+  const auto wake = wake_latencies_.summary();
+  status.wakeup_latency_p50_s = wake.p50_s;
+  status.wakeup_latency_p99_s = wake.p99_s;
+  status.wakeup_latency_max_s = wake.max_s;
   status.cycles = static_cast<std::uint32_t>(clock_.counts().cycles);
   status.overruns = static_cast<std::uint32_t>(clock_.counts().overruns);
   status.skipped_cycles = static_cast<std::uint32_t>(clock_.counts().skipped);

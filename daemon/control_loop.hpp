@@ -11,6 +11,7 @@
 #include "daemon/cycle_clock.hpp"
 #include "daemon/daemon_state.hpp"
 #include "daemon/insertion_session.hpp"
+#include "daemon/recent_times.hpp"
 #include "ipc/latest_value.hpp"
 #include "ipc/spsc_queue.hpp"
 #include "ipc/topics.hpp"
@@ -20,6 +21,7 @@ namespace needlesteer::daemon {
 /// A setpoint as the control thread sees it: c and when it arrived (CLOCK_MONOTONIC).
 struct TimedSetpoint {
   double progress = 0.0;
+  std::uint32_t sequence_number = 0;  ///< the sample's, echoed in the joint commands it drives
   std::int64_t received_ns = 0;
 };
 
@@ -87,9 +89,8 @@ class ControlLoop {
   int consecutive_overruns_ = 0;
   std::uint64_t overruns_seen_ = 0;
   std::uint32_t sequence_ = 0;
-  static constexpr std::size_t kTimes = 512;
-  std::array<double, kTimes> step_times_s_{};  ///< ring of the last step times
-  std::size_t step_count_ = 0;
+  RecentTimes<512> step_times_;      ///< the inverse steps' durations
+  RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
 };
 
 }  // namespace needlesteer::daemon

@@ -21,7 +21,7 @@ void DdsInputs::run(const std::atomic<bool>& stop) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
     ipc::Setpoint setpoint{};
     if (setpoint_.take_newest(setpoint) > 0) {
-      inputs_.setpoint.publish({setpoint.progress, monotonic_ns()});
+      inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
     }
     command_.take_each([&](const ipc::Command& command) {
       if (command.action >= 1 && command.action <= 5) {

@@ -4,6 +4,7 @@
 
 #include "daemon/cycle_clock.hpp"
 #include "daemon/daemon_state.hpp"
+#include "daemon/recent_times.hpp"
 
 using needlesteer::daemon::CycleClock;
 using needlesteer::daemon::Event;
@@ -94,4 +95,22 @@ TEST_CASE("Cycle clock: absolute deadlines, overruns counted, missed cycles skip
   CHECK(clock.counts().overruns == 2);
   CHECK(clock.counts().skipped == 4);
   CHECK(clock.counts().cycles == 5);
+}
+
+TEST_CASE("RecentTimes: percentiles of the last N values", "[daemon]") {
+  needlesteer::daemon::RecentTimes<512> times;
+  CHECK(times.summary().max_s == 0.0);
+  for (int i = 1; i <= 100; ++i) {
+    times.add(i * 1e-3);
+  }
+  auto s = times.summary();
+  CHECK(s.p50_s == 50e-3);  // the value at rank floor(0.5 (n - 1)) of the sorted values
+  CHECK(s.p99_s == 99e-3);
+  CHECK(s.max_s == 100e-3);
+  for (int i = 0; i < 600; ++i) {  // the ring keeps the last 512: all 7 ms now
+    times.add(7e-3);
+  }
+  s = times.summary();
+  CHECK(s.p50_s == 7e-3);
+  CHECK(s.max_s == 7e-3);
 }
