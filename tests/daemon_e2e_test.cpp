@@ -115,7 +115,9 @@ TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, a
     received += commands.take_each([](const ipc::JointCommand&) {});
     std::this_thread::sleep_for(10ms);
   }
-  CHECK(received >= 70);  // 80 in 2 s at 40 Hz; a cycle overrun now and then skips one
+  // 80 in 2 s at 40 Hz; an overrun skips a deadline (CI's loaded run: 108 in 772 cycles, one in
+  // seven), never more than 40 Hz.
+  CHECK(received >= 60);
   CHECK(received <= 82);
   const auto result = insertion.get();
   INFO(result.out << result.err);
