@@ -26,13 +26,11 @@ struct ErrorStatistics {
   double sum_m = 0.0;
   double max_m = 0.0;
   double last_m = 0.0;
-  double last_c = 0.0;
   double last_depth_m = 0.0;
   int punctured = 0;
 
   void add(const ipc::TipError& tip) {
     last_m = tip.error_norm_m;
-    last_c = tip.progress;
     last_depth_m = tip.insertion_depth_m;
     // Counted from the first cycle after the puncture, as `needlesteer run` counts them: the
     // puncture cycle's state is still the indented one (docs/controller.md).
