@@ -25,8 +25,12 @@ std::string trajectory_location(const toml::table& document) {
 }  // namespace
 
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
-                       const std::vector<std::string>& overrides) {
+                       const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& program_defaults) {
   toml::table document = parse_layer(default_scenario_text(), kDefaultSourceName);
+  for (const auto& argument : program_defaults) {
+    merge_layer(document, parse_override(argument));
+  }
   std::filesystem::path base_dir = std::filesystem::current_path();
   if (file) {
     merge_layer(document, parse_layer(read_text_file(*file, "scenario file"), file->string()));

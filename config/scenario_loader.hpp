@@ -16,7 +16,10 @@ std::string_view default_scenario_text();
 
 /// Loads file (or only the default when file is empty), applies overrides ("section.key=value"),
 /// validates everything including that the robot reaches the start pose. Throws ConfigError.
+/// program_defaults ("section.key=value") are a program's own defaults, layered between the
+/// built-in default and the file (needlesteerd runs the async compliance mode unless told).
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
-                       const std::vector<std::string>& overrides = {});
+                       const std::vector<std::string>& overrides = {},
+                       const std::vector<std::string>& program_defaults = {});
 
 }  // namespace needlesteer::config

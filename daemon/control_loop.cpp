@@ -201,7 +201,7 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.cycles = static_cast<std::uint32_t>(clock_.counts().cycles);
   status.overruns = static_cast<std::uint32_t>(clock_.counts().overruns);
   status.skipped_cycles = static_cast<std::uint32_t>(clock_.counts().skipped);
-  status.linearization_age_s = 0.0;  // sync mode: linearised in this very step
+  status.linearization_age_s = result.linearization.age_s;  // 0 in sync: linearised in the step
   status.constraint_count = static_cast<std::uint32_t>(result.constraint_rows);
   status.path_length_m = session_.path_length_m();
   outputs_.status.publish(status);

@@ -1,5 +1,7 @@
 #include "daemon/insertion_session.hpp"
 
+#include <chrono>
+
 #include "config/layers.hpp"
 #include "fem/inverse/scenario_path.hpp"
 #include "fem/sim/scenario_models.hpp"
@@ -15,6 +17,10 @@ fem::TetMesh gel_mesh(const config::Scenario& scenario) {
                                 : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
 }
 
+double steady_now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 }  // namespace
 
 InsertionSession::InsertionSession(const config::Scenario& scenario)
@@ -22,29 +28,40 @@ InsertionSession::InsertionSession(const config::Scenario& scenario)
       mesh_(gel_mesh(scenario)),
       model_(fem::make_insertion_model(scenario, mesh_)),
       data_(model_),
+      compliance_(model_, scenario.compliance),
       path_(fem::scenario_path(scenario, model_)),
       options_(fem::inverse_options(scenario)),
       q_rad_(scenario.start.ik.q_rad) {
   fault_.reserve(512);
+  compliance_.start(data_, steady_now_s());
 }
 
 CycleResult InsertionSession::step(double c) {
   const robot::JointVector q_before = q_rad_;
+  if (!compliance_.prepare(data_, steady_now_s())) {
+    return failed(c, compliance_.fault());
+  }
   const fem::InverseReport report = fem::inverse_step(model_, data_, path_, c, q_rad_, options_);
   if (!report.step.ok) {
-    fault_ = report.step.fault;
-    CycleResult failed = hold(c);
-    failed.ok = false;
-    failed.fault = fault_.c_str();
-    return failed;
+    return failed(c, report.step.fault.c_str());
   }
+  compliance_.committed(data_, steady_now_s());
   q_rad_ = report.q_command;
   CycleResult result = measure(c, (q_rad_ - q_before) * scenario_.run.rate_Hz);
   result.constraint_rows = report.step.constraint_rows;
+
   cycles_at_end_ = c >= 1.0 ? cycles_at_end_ + 1 : 0;
   result.reached_end =
       c >= 1.0 && (result.objective.e.norm() <= options_.tolerance_m ||
                    cycles_at_end_ >= static_cast<int>(kSettle_s * scenario_.run.rate_Hz));
+  return result;
+}
+
+CycleResult InsertionSession::failed(double c, const char* reason) {
+  fault_ = reason;  // within the reserved capacity
+  CycleResult result = hold(c);
+  result.ok = false;
+  result.fault = fault_.c_str();
   return result;
 }
 
@@ -60,12 +77,14 @@ CycleResult InsertionSession::measure(double c, const robot::JointVector& qdot_r
   result.p_WTip = data_.needle.tip();
   result.p_WTarget = result.p_WTip + result.objective.e;
   result.in_gel = data_.phase == fem::ContactPhase::punctured;
+  result.linearization = compliance_.status(data_, steady_now_s());
   result.inserted_length_m = data_.inserted_length_m;
   return result;
 }
 
 void InsertionSession::reset() {
   data_ = fem::InsertionData(model_);
+  compliance_.start(data_, steady_now_s());
   q_rad_ = scenario_.start.ik.q_rad;
   cycles_at_end_ = 0;
 }

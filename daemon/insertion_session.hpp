@@ -2,13 +2,15 @@
 // One insertion as the daemon runs it: the model built once from the scenario at start-up (where
 // allocating is allowed), its state, and one inverse step (Algorithm 1) per control cycle toward
 // the desired point t(c) of the setpoint c. The same model, path and step as `needlesteer run`,
-// so the daemon's accuracy is the offline run's.
+// so the daemon's accuracy is the offline run's. In the async compliance mode (the daemon's
+// default) the gel's linearisation comes from the compliance worker thread (ComplianceSource).
 #include <Eigen/Core>
 
 #include "config/scenario.hpp"
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/mesh/tet_mesh.hpp"
+#include "fem/sim/compliance_source.hpp"
 #include "fem/sim/insertion_model.hpp"
 
 namespace needlesteer::daemon {
@@ -25,6 +27,7 @@ struct CycleResult {
   Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
   double inserted_length_m = 0.0;
   int constraint_rows = 0;
+  fem::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
 };
 
 class InsertionSession {
@@ -37,7 +40,8 @@ class InsertionSession {
   CycleResult step(double c);
   /// The command as it is (a held robot: zero joint speed), with the current errors.
   [[nodiscard]] CycleResult hold(double c) const;
-  /// Back to the start pose, the gel at rest, no anchors (allocates: outside a running insertion).
+  /// Back to the start pose, the gel at rest, no anchors; the compliance worker restarts from it
+  /// (allocates, and waits for the first linearisation: outside a running insertion).
   void reset();
 
   [[nodiscard]] const robot::JointVector& q_rad() const { return q_rad_; }
@@ -47,12 +51,14 @@ class InsertionSession {
   static constexpr double kSettle_s = 0.5;
 
  private:
+  [[nodiscard]] CycleResult failed(double c, const char* reason);
   [[nodiscard]] CycleResult measure(double c, const robot::JointVector& qdot_rad_s) const;
 
   const config::Scenario& scenario_;
   fem::TetMesh mesh_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
+  fem::ComplianceSource compliance_;
   fem::EmbeddedPath path_;
   fem::InverseOptions options_;
   robot::JointVector q_rad_;

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   daemon::block_stop_signals();  // before any thread: only the main thread takes them
   CLI::App app{"needlesteerd: the real-time needle-insertion controller, over DDS", "needlesteerd"};
   cli::ScenarioOptions scenario_options;
+  // The daemon's default is the async compliance mode with a free-running worker (ARCHITECTURE.md
+  // section 2); a scenario file or --set may still choose sync or lock-step.
+  scenario_options.program_defaults = {"compliance.mode=async", "compliance.refresh_every_steps=0"};
   scenario_options.add_to(app);
   std::string log_level = "info";
   cli::add_log_level_option(app, log_level);

@@ -12,9 +12,20 @@ namespace needlesteer::ipc {
 template <class T>
 class LatestValue {
  public:
+  LatestValue() = default;
+  /// Every slot made by make() (not copied, so reserved capacity is kept): sized values (matrices,
+  /// reserved vectors) are then assigned into without allocating.
+  template <class Make>
+  explicit LatestValue(const Make& make) : slots_{make(), make(), make()} {}
+
   /// Producer only. Real-time safe.
   void publish(const T& value) {
-    slots_[write_] = value;
+    write_slot() = value;
+    publish_written();
+  }
+  /// Producer only: the slot to fill in place, then hand over with publish_written (no copy).
+  T& write_slot() { return slots_[write_]; }
+  void publish_written() {
     // Hand the written slot over as the middle one, marked fresh; take the old middle to write.
     const std::uint8_t old =
         middle_.exchange(static_cast<std::uint8_t>(write_ | kFresh), std::memory_order_acq_rel);
@@ -24,14 +35,23 @@ class LatestValue {
   /// Consumer only. Real-time safe. True when a value newer than the last one read was published
   /// (then `value` gets it); false leaves `value` alone.
   bool read_new(T& value) {
+    if (!take_new()) {
+      return false;
+    }
+    value = current();
+    return true;
+  }
+  /// Consumer only: moves to the newest published value if there is a newer one (true), without
+  /// copying it; current() is then that value until the next take_new.
+  bool take_new() {
     if ((middle_.load(std::memory_order_relaxed) & kFresh) == 0) {
       return false;
     }
     const std::uint8_t old = middle_.exchange(read_, std::memory_order_acq_rel);
     read_ = old & kIndex;
-    value = slots_[read_];
     return true;
   }
+  [[nodiscard]] const T& current() const { return slots_[read_]; }
 
  private:
   static constexpr std::uint8_t kIndex = 0x3;

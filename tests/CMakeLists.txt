@@ -53,7 +53,7 @@ needlesteer_test(constraint_tests
   LIBS needlesteer_constraint needlesteer_gel)
 
 needlesteer_test(insertion_tests
-  SOURCES insertion_test.cpp
+  SOURCES insertion_test.cpp compliance_source_test.cpp
   LIBS needlesteer_sim)
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -50,6 +50,11 @@ void gel_compliance(const ConstraintJacobian& H, const std::vector<int>& free_in
   form_W(H, workspace.solution, &free_index, W);
 }
 
+void gel_compliance_from_solution(const ConstraintJacobian& H, const std::vector<int>& free_index,
+                                  const Eigen::MatrixXd& solution, Eigen::MatrixXd& W) {
+  form_W(H, solution, &free_index, W);
+}
+
 void needle_compliance(const ConstraintJacobian& H, const BlockTridiagonal& K,
                        ComplianceWorkspace& workspace, Eigen::MatrixXd& W) {
   scatter_rhs(H, nullptr, 6 * K.block_count(), workspace.rhs);

@@ -24,6 +24,11 @@ struct ComplianceWorkspace {
 void gel_compliance(const ConstraintJacobian& H, const std::vector<int>& free_index,
                     SparseCholesky& K, ComplianceWorkspace& workspace, Eigen::MatrixXd& W);
 
+/// W = H X for the gel from X = K^-1 H^T given over the free dofs (the async mode composes X from
+/// a linearisation's point columns instead of solving).
+void gel_compliance_from_solution(const ConstraintJacobian& H, const std::vector<int>& free_index,
+                                  const Eigen::MatrixXd& solution, Eigen::MatrixXd& W);
+
 /// W = H K^-1 H^T for the needle: H over the free nodes' dofs (6 per node), K factorised.
 void needle_compliance(const ConstraintJacobian& H, const BlockTridiagonal& K,
                        ComplianceWorkspace& workspace, Eigen::MatrixXd& W);

@@ -8,6 +8,7 @@ void ConstraintRows::clear() {
   blocks_.clear();
   records_.clear();
   delta0_.clear();
+  gel_points_.clear();
   needle_entries_.clear();
   gel_entries_.clear();
 }
@@ -52,6 +53,7 @@ void ConstraintRows::add_point_row(const Eigen::Vector3d& direction, const Point
     }
   }
   delta0_.push_back(delta0);
+  gel_points_.push_back({gel, direction});
   ++blocks_.back().rows;
   Eigen::Matrix<double, 6, 1> direction6 = Eigen::Matrix<double, 6, 1>::Zero();
   direction6.head<3>() = direction;
@@ -67,6 +69,7 @@ void ConstraintRows::add_node_row(int needle_node, const Eigen::Matrix<double, 6
     }
   }
   delta0_.push_back(delta0);
+  gel_points_.push_back({});
   ++blocks_.back().rows;
   append_row_direction(records_.back(), selector);
 }

@@ -35,6 +35,14 @@ struct PointWeights {
   int count = 0;
 };
 
+/// A row's gel side: the material point it acts on and the world direction of the row there
+/// (count 0: the row does not touch the gel). The async compliance mode builds the row's
+/// compliance from the point's columns (fem/sim/gel_linearization.hpp).
+struct RowGelPoint {
+  PointWeights point;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+};
+
 class ConstraintRows {
  public:
   void clear();
@@ -62,6 +70,8 @@ class ConstraintRows {
   }
   [[nodiscard]] const ConstraintJacobian& H_needle() const { return H_n_; }
   [[nodiscard]] const ConstraintJacobian& H_gel() const { return H_v_; }
+  /// Per row, its gel point (H_gel's row r is -direction . the point's interpolation).
+  [[nodiscard]] const std::vector<RowGelPoint>& gel_points() const { return gel_points_; }
 
   /// The multipliers of this step's rows from world forces of last step's constraints with the
   /// same id (previous: id -> 6-vector); rows of new constraints start at 0.
@@ -75,6 +85,7 @@ class ConstraintRows {
   std::vector<ConstraintBlock> blocks_;
   std::vector<ConstraintRecord> records_;
   std::vector<double> delta0_;
+  std::vector<RowGelPoint> gel_points_;
   std::vector<Eigen::Triplet<double>> needle_entries_;
   std::vector<Eigen::Triplet<double>> gel_entries_;
   ConstraintJacobian H_n_;

@@ -53,11 +53,8 @@ InsertionData::InsertionData(const InsertionModel& model)
     : needle(rest_state(model.needle)),
       needle_next(needle),
       x_gel(model.gel_rest_W),
-      gel_assembly(model.gel),
-      K_gel(gel_assembly.pattern()),
+      gel_tangent(model.gel),
       K_needle(model.needle.node_count()) {
-  gel_factor.analyze(K_gel);
-  f_gel.setZero(model.gel.dof_count());
   dx_gel_all.setZero(model.gel.dof_count());
 }
 

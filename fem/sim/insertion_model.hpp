@@ -15,9 +15,12 @@
 #include "fem/gel/gel_model.hpp"
 #include "fem/needle/block_tridiagonal.hpp"
 #include "fem/needle/needle_model.hpp"
+#include "fem/sim/gel_tangent.hpp"
 #include "robot/serial_chain.hpp"
 
 namespace needlesteer::fem {
+
+struct GelLinearization;
 
 struct InsertionOptions {
   /// The tip-surface contact phi is built when the signed gap is below this (m): larger than one
@@ -80,11 +83,10 @@ struct InsertionData {
   int steps = 0;
 
   // Linearisation (free motion).
-  GelAssembly gel_assembly;
-  SymmetricLower K_gel;
-  SparseCholesky gel_factor;
-  Eigen::VectorXd f_gel;        ///< internal forces, all gel dofs
-  Eigen::VectorXd b_gel;        ///< -f_gel over the free dofs
+  /// The async mode's gel linearisation the next step uses (the compliance worker's newest);
+  /// null: the step linearises the gel itself (sync).
+  const GelLinearization* gel_linearization = nullptr;
+  GelTangent gel_tangent;       ///< sync only
   Eigen::VectorXd dx_gel_free;  ///< free motion over the gel's free dofs
   Eigen::VectorXd dx_gel_all;   ///< the same over all gel dofs (fixed ones 0)
   BlockTridiagonal K_needle;

@@ -8,6 +8,7 @@
 
 #include "fem/constraint/base_constraint.hpp"
 #include "fem/needle/needle_statics.hpp"
+#include "fem/sim/gel_linearization.hpp"
 
 namespace needlesteer::fem {
 
@@ -42,28 +43,19 @@ bool needle_free_motion(const InsertionModel& model, InsertionData& data, std::s
   return true;
 }
 
-// FM, gel: x_free = K^-1 (-f_int) over the free dofs.
+// FM, gel: x_free = K^-1 (-f_int) over the free dofs, from the step's own tangent (sync) or the
+// worker's linearisation (async).
 bool gel_free_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
-  data.gel_assembly.assemble(model.gel, data.x_gel, model.options.gel_tangent, data.K_gel,
-                             data.f_gel);
-  FactorStatus status = data.gel_factor.factorize(data.K_gel);
-  if (!status.ok && model.options.gel_tangent == Tangent::consistent) {
-    data.gel_assembly.assemble(model.gel, data.x_gel, Tangent::corotated, data.K_gel, data.f_gel);
-    status = data.gel_factor.factorize(data.K_gel);
-  }
-  if (!status.ok) {
-    fault = "gel tangent is not positive definite: " + status.message;
-    return false;
-  }
-  data.b_gel.resize(model.gel.free_count);
-  for (std::size_t dof = 0; dof < model.gel.free_index.size(); ++dof) {
-    const int k = model.gel.free_index[dof];
-    if (k >= 0) {
-      data.b_gel[k] = -data.f_gel[static_cast<Eigen::Index>(dof)];
+  if (data.gel_linearization != nullptr) {
+    if (!data.gel_linearization->ok) {
+      fault = data.gel_linearization->fault.data();
+      return false;
     }
+    gel_free_motion_from(model, *data.gel_linearization, data.x_gel, data.dx_gel_free);
+    return true;
   }
-  data.gel_factor.solve(data.b_gel, data.dx_gel_free);
-  return true;
+  return data.gel_tangent.linearize(model.gel, data.x_gel, model.options.gel_tangent,
+                                    data.dx_gel_free, fault);
 }
 
 // Gel dofs (all of them, fixed ones 0) from a vector over the free dofs.
@@ -134,10 +126,15 @@ void detect_collisions(const InsertionModel& model, InsertionData& data,
 }
 
 // CC: W = H_n K_n^-1 H_n^T + H_v K_v^-1 H_v^T (eq. 10).
-void compute_compliance(const InsertionModel& model, InsertionData& data) {
+void compute_compliance(const InsertionModel& model, InsertionData& data, StepReport& report) {
   needle_compliance(data.rows.H_needle(), data.K_needle, data.needle_workspace, data.W);
-  gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_factor, data.gel_workspace,
-                 data.W_gel);
+  if (data.gel_linearization != nullptr) {
+    report.compliance_proxy_m = gel_compliance_from(model, *data.gel_linearization, data.rows,
+                                                    data.gel_workspace.solution, data.W_gel);
+  } else {
+    gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_tangent.factor,
+                   data.gel_workspace, data.W_gel);
+  }
   data.W += data.W_gel;
 }
 
@@ -270,7 +267,7 @@ bool linearize(const InsertionModel& model, InsertionData& data, const robot::Jo
   detect_collisions(model, data, model.needle_base(q_robot));
   report.constraint_rows = data.rows.rows();
   report.times.cd_ms = lap_ms(lap);
-  compute_compliance(model, data);
+  compute_compliance(model, data, report);
   compute_free_violation(model, data);
   data.rows.warm_start(data.forces, data.lambda);
   report.times.cc_ms = lap_ms(lap);

@@ -41,6 +41,9 @@ struct StepReport {
   double gel_max_displacement_m = 0.0;
   double needle_max_deflection_m = 0.0;  ///< largest node distance from the base's axis
   double needle_max_stress_Pa = 0.0;     ///< largest bending stress (needle_max_bending_stress)
+  /// Async: the largest distance (at rest) from a row's gel point to the linearisation's point
+  /// whose compliance it borrowed (0 when every row's point had its own columns).
+  double compliance_proxy_m = 0.0;
 };
 
 /// The forward step: linearize, solve_for_robot (warm-started by constraint id), commit.

@@ -1,5 +1,6 @@
 #include "tools/cli/insertion_run.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "config/scenario_geometry.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/scenario_path.hpp"
+#include "fem/sim/compliance_source.hpp"
 #include "fem/sim/replay_trajectory.hpp"
 #include "fem/sim/scenario_models.hpp"
 #include "tools/cli/insertion_trace.hpp"
@@ -202,6 +204,7 @@ struct Run {
   fem::InsertionData data;
   fem::NeedleState needle_rest;
   Scene scene;
+  fem::ComplianceSource compliance;
 
   explicit Run(const RunRequest& r)
       : request(r),
@@ -218,7 +221,15 @@ struct Run {
         model(fem::make_insertion_model(r.scenario, mesh)),
         data(model),
         needle_rest(data.needle),
-        scene(embed_scene(r.scenario, model)) {}
+        scene(embed_scene(r.scenario, model)),
+        compliance(model, r.scenario.compliance) {
+    compliance.start(data, now_s());
+  }
+
+  static double now_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, robot::JointVector& q, StepRecord& record, std::string& fault) {
@@ -226,12 +237,18 @@ struct Run {
     record.t_s = k / request.scenario.run.rate_Hz;
     const double c = config::setpoint_at(request.scenario.run, record.t_s);
     int solves = 1;
+    if (!compliance.prepare(data, now_s())) {
+      fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, compliance.fault());
+      return false;
+    }
+    record.linearization = compliance.status(data, now_s());
     record.report =
         control_step(request, options, model, data, scene, joints, record.t_s, c, q, solves);
     if (!record.report.ok) {
       fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
       return false;
     }
+    compliance.committed(data, now_s());
     record.q_rad = q;
     record.tracking = measure(options, model, data, scene, c);
     record.tracking.constraint_solves = solves;
@@ -245,7 +262,8 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
   s["reached_target"] = result.fault.empty() && s["final_target_error_mm"].get<double>() <= 1.0;
   s["scenario"] = request.scenario.source;
   s["controller"] = controller_name(request.controller);
-  s["mode"] = "sync";
+  s["mode"] = request.scenario.compliance.mode == config::ComplianceMode::sync ? "sync" : "async";
+  s["refresh_every_steps"] = request.scenario.compliance.refresh_every_steps;
   s["nodes"] = run.mesh.node_count();
   s["tets"] = run.mesh.tet_count();
   s["puncture_force_N"] = request.scenario.interaction.puncture_force_N;

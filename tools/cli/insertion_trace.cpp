@@ -32,7 +32,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
           "gel_max_displacement_mm,needle_max_deflection_mm,c,target_x_m,target_y_m,target_z_m,"
           "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
-          "cc_ms,sc_ms,step_ms,needle_max_stress_MPa\n";
+          "cc_ms,sc_ms,step_ms,needle_max_stress_MPa,linearization_version,linearization_age_steps,"
+          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm\n";
 }
 
 void TraceWriter::write(const StepRecord& record) {
@@ -51,10 +52,13 @@ void TraceWriter::write(const StepRecord& record) {
                       k.p_WTarget.x(), k.p_WTarget.y(), k.p_WTarget.z(), k.target_error_m * 1e3,
                       k.path_error_m * 1e3, k.theta1_rad, k.theta2_rad, k.w2,
                       k.obstacle_clearance_m * 1e3);
-  out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
+  out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}",
                       r.constraint_rows, k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m,
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
                       r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
+  const fem::LinearizationStatus& l = record.linearization;
+  out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f}\n", l.version, l.age_steps, l.age_s * 1e3,
+                      l.compute_s * 1e3, r.compliance_proxy_m * 1e3);
 }
 
 ConstraintTraceWriter::ConstraintTraceWriter(const std::filesystem::path& file) : out_(file) {

@@ -21,7 +21,7 @@ config::Scenario ScenarioOptions::load() const {
   if (!file.empty()) {
     path = file;
   }
-  config::Scenario scenario = config::load_scenario(path, overrides);
+  config::Scenario scenario = config::load_scenario(path, overrides, program_defaults);
   spdlog::info("scenario: {} ({} override(s))", scenario.source, overrides.size());
   return scenario;
 }

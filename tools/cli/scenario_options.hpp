@@ -14,6 +14,8 @@ namespace needlesteer::cli {
 struct ScenarioOptions {
   std::string file;  ///< "" = built-in default
   std::vector<std::string> overrides;
+  /// The program's own defaults over the built-in scenario ("section.key=value", below the file).
+  std::vector<std::string> program_defaults;
 
   /// Registers SCENARIO and --set on command.
   void add_to(CLI::App& command);

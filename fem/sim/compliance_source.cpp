@@ -1,0 +1,123 @@
+#include "fem/sim/compliance_source.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace needlesteer::fem {
+
+namespace {
+
+bool lockstep(const config::ComplianceConfig& config) {
+  return config.mode == config::ComplianceMode::async && config.refresh_every_steps > 0;
+}
+
+bool free_running(const config::ComplianceConfig& config) {
+  return config.mode == config::ComplianceMode::async && config.refresh_every_steps == 0;
+}
+
+}  // namespace
+
+ComplianceSource::ComplianceSource(const InsertionModel& model,
+                                   const config::ComplianceConfig& config)
+    : model_(model), config_(config), request_(model), linearizer_(model) {
+  if (free_running(config_)) {
+    requests_ = std::make_unique<ipc::LatestValue<LinearizationRequest>>(
+        [&model] { return LinearizationRequest(model); });
+    results_ = std::make_unique<ipc::LatestValue<GelLinearization>>();
+  }
+}
+
+ComplianceSource::~ComplianceSource() { stop_worker(); }
+
+void ComplianceSource::start(const InsertionData& data, double now_s) {
+  if (sync()) {
+    return;
+  }
+  stop_worker();
+  fill_request(model_, data, now_s, request_);
+  steps_since_refresh_ = 0;
+  if (lockstep(config_)) {
+    linearizer_.compute(model_, request_, lockstep_);
+    return;
+  }
+  linearizer_.compute(model_, request_, results_->write_slot());
+  results_->publish_written();
+  results_->take_new();
+  stop_.store(false);
+  worker_ = std::thread([this] { run_worker(); });
+}
+
+void ComplianceSource::stop_worker() {
+  if (worker_.joinable()) {
+    stop_.store(true);
+    worker_.join();
+  }
+}
+
+void ComplianceSource::run_worker() {
+  while (!stop_.load(std::memory_order_relaxed)) {
+    if (!requests_->take_new()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    linearizer_.compute(model_, requests_->current(), results_->write_slot());
+    results_->publish_written();
+  }
+}
+
+const GelLinearization& ComplianceSource::newest() const {
+  return lockstep(config_) ? lockstep_ : results_->current();
+}
+
+bool ComplianceSource::prepare(InsertionData& data, double now_s) {
+  data.gel_linearization = nullptr;
+  if (sync()) {
+    return true;
+  }
+  if (free_running(config_)) {
+    results_->take_new();
+    const double age_s = status(data, now_s).age_s;
+    if (age_s > config_.max_age_s) {
+      std::snprintf(fault_.data(), fault_.size(),
+                    "stale linearisation: %.3f s old, compliance.max_age_s = %.3f s", age_s,
+                    config_.max_age_s);
+      return false;
+    }
+  }
+  data.gel_linearization = &newest();
+  return true;
+}
+
+void ComplianceSource::committed(const InsertionData& data, double now_s) {
+  if (sync()) {
+    return;
+  }
+  commit_times_s_[static_cast<std::size_t>(data.steps) % commit_times_s_.size()] = now_s;
+  if (lockstep(config_)) {
+    if (++steps_since_refresh_ >= config_.refresh_every_steps) {
+      steps_since_refresh_ = 0;
+      fill_request(model_, data, now_s, request_);
+      linearizer_.compute(model_, request_, lockstep_);
+    }
+    return;
+  }
+  fill_request(model_, data, now_s, requests_->write_slot());
+  requests_->publish_written();
+}
+
+LinearizationStatus ComplianceSource::status(const InsertionData& data, double now_s) const {
+  if (sync()) {
+    return {};
+  }
+  const GelLinearization& linearization = newest();
+  const int age_steps = data.steps - linearization.source_step;
+  const int size = static_cast<int>(commit_times_s_.size());
+  // The first step after the linearised state (or the oldest remembered).
+  const int first_after = std::max(linearization.source_step + 1, data.steps - size + 1);
+  const double age_s =
+      age_steps <= 0 ? 0.0 : now_s - commit_times_s_[static_cast<std::size_t>(first_after % size)];
+  return {linearization.version, age_steps, age_s, linearization.compute_s};
+}
+
+}  // namespace needlesteer::fem

@@ -1,0 +1,195 @@
+#include "fem/sim/gel_linearization.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <optional>
+
+#include "fem/mesh/spatial_queries.hpp"
+
+namespace needlesteer::fem {
+
+namespace {
+
+// Points ahead of the tip (besides the tip's own) the worker computes columns for, spread over
+// one anchor spacing: a new anchor borrows from one at most spacing / (2 kPointsAhead) away
+// while the linearisation is younger than the tip's travel over one spacing.
+constexpr int kPointsAhead = 4;
+
+// The largest number of anchors the shaft can hold (one per anchor spacing along the needle),
+// with room for the constraints of a step that adds one.
+std::size_t point_capacity(const InsertionModel& model) {
+  const double spacing_m = std::max(model.interaction.anchor_spacing_m, 1e-4);
+  return static_cast<std::size_t>(model.needle.length_m / spacing_m) + 8;
+}
+
+// The gel material point under a tip contact (the surface triangle's owner tetrahedron).
+Anchor contact_point(const InsertionModel& model, const TipContact& contact) {
+  Anchor point;
+  point.id = -1;
+  point.tet = model.surface.owner_tets[contact.surface.triangle];
+  const Tet& tet = model.gel.mesh.tets[point.tet];
+  for (int k = 0; k < 3; ++k) {
+    const auto* const local =
+        std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
+    point.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
+  }
+  return point;
+}
+
+Eigen::Vector3d rest_position(const InsertionModel& model, const PointWeights& point) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int k = 0; k < point.count; ++k) {
+    p += point.weights[static_cast<std::size_t>(k)] *
+         model.gel_rest_W.col(point.nodes[static_cast<std::size_t>(k)]);
+  }
+  return p;
+}
+
+// The point of the linearisation nearest to a rest position, and its distance.
+std::pair<std::size_t, double> nearest_point(const GelLinearization& linearization,
+                                             const Eigen::Vector3d& p_rest) {
+  std::pair<std::size_t, double> best{0, std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < linearization.points_rest_W.size(); ++i) {
+    const double d = (linearization.points_rest_W[i] - p_rest).norm();
+    if (d < best.second) {
+      best = {i, d};
+    }
+  }
+  return best;
+}
+
+// B_p^T scattered over the free dofs: 3 columns (x, y, z) at column `first`.
+void scatter_point(const InsertionModel& model, const Anchor& point, Eigen::MatrixXd& rhs,
+                   Eigen::Index first) {
+  const Tet& tet = model.gel.mesh.tets[point.tet];
+  for (int k = 0; k < 4; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const int f =
+          model.gel.free_index[3 * static_cast<std::size_t>(tet[k]) + static_cast<std::size_t>(c)];
+      if (f >= 0) {
+        rhs(f, first + c) += point.barycentric[k];
+      }
+    }
+  }
+}
+
+// The entry point (on the surface at rest) as a material point, when the rest mesh holds it.
+std::optional<Anchor> entry_point(const InsertionModel& model) {
+  const auto at = TetLocator(model.gel.mesh, model.gel_rest_W).locate(model.p_WEntry, 1e-6);
+  if (!at) {
+    return std::nullopt;
+  }
+  return Anchor{-1, at->tet, at->barycentric};
+}
+
+void set_fault(GelLinearization& out, const std::string& fault) {
+  out.ok = false;
+  const std::size_t n = std::min(fault.size(), out.fault.size() - 1);
+  std::copy_n(fault.begin(), n, out.fault.begin());
+  out.fault[n] = '\0';
+}
+
+}  // namespace
+
+LinearizationRequest::LinearizationRequest(const InsertionModel& model)
+    : x_gel(model.gel_rest_W), max_points(point_capacity(model)) {
+  points.reserve(max_points);
+}
+
+void fill_request(const InsertionModel& model, const InsertionData& data, double time_s,
+                  LinearizationRequest& request) {
+  request.step = data.steps;
+  request.time_s = time_s;
+  request.x_gel = data.x_gel;
+  request.points.clear();
+  for (const Anchor& anchor : data.anchors) {
+    if (request.points.size() < request.max_points) {
+      request.points.push_back(anchor);
+    }
+  }
+  if (data.contact && request.points.size() < request.max_points) {
+    request.points.push_back(contact_point(model, *data.contact));
+  }
+  request.p_WTip = data.needle.tip();
+  request.u_WTip = data.needle.nodes.back().R * model.needle.elements.back().R0.col(0);
+}
+
+GelLinearizer::GelLinearizer(const InsertionModel& model)
+    : tangent_(model.gel), entry_(entry_point(model)) {}
+
+void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequest& request,
+                            GelLinearization& out) {
+  const auto start = std::chrono::steady_clock::now();
+  out.version = ++version_;
+  out.source_step = request.step;
+  out.source_time_s = request.time_s;
+  out.ok = true;
+  std::string fault;
+  if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_, fault)) {
+    set_fault(out, fault);
+    return;
+  }
+  out.x_free.resize(model.gel.free_count);
+  for (std::size_t dof = 0; dof < model.gel.free_index.size(); ++dof) {
+    const int k = model.gel.free_index[dof];
+    if (k >= 0) {
+      out.x_free[k] = request.x_gel.reshaped()[static_cast<Eigen::Index>(dof)] + dx_free_[k];
+    }
+  }
+  out.points = request.points;
+  if (entry_) {
+    out.points.push_back(*entry_);
+  }
+  // Where the next anchors will be made: the material points at the tip and ahead of it.
+  const TetLocator locator(model.gel.mesh, request.x_gel);
+  for (int k = 0; k <= kPointsAhead; ++k) {
+    const double ahead_m = model.interaction.anchor_spacing_m * k / kPointsAhead;
+    if (const auto at = locator.locate(request.p_WTip + ahead_m * request.u_WTip)) {
+      out.points.push_back({-1, at->tet, at->barycentric});
+    }
+  }
+  out.points_rest_W.clear();
+  const auto count = static_cast<Eigen::Index>(out.points.size());
+  rhs_.setZero(model.gel.free_count, 3 * count);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Anchor& point = out.points[static_cast<std::size_t>(i)];
+    out.points_rest_W.push_back(anchor_position(model.gel.mesh, model.gel_rest_W, point));
+    scatter_point(model, point, rhs_, 3 * i);
+  }
+  tangent_.factor.solve(rhs_, out.columns);
+  out.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void gel_free_motion_from(const InsertionModel& model, const GelLinearization& linearization,
+                          const Eigen::Matrix3Xd& x_gel, Eigen::VectorXd& dx_gel_free) {
+  dx_gel_free.resize(model.gel.free_count);
+  for (std::size_t dof = 0; dof < model.gel.free_index.size(); ++dof) {
+    const int k = model.gel.free_index[dof];
+    if (k >= 0) {
+      dx_gel_free[k] = linearization.x_free[k] - x_gel.reshaped()[static_cast<Eigen::Index>(dof)];
+    }
+  }
+}
+
+double gel_compliance_from(const InsertionModel& model, const GelLinearization& linearization,
+                           const ConstraintRows& rows, Eigen::MatrixXd& solution,
+                           Eigen::MatrixXd& W_gel) {
+  solution.setZero(model.gel.free_count, rows.rows());
+  double proxy_m = 0.0;
+  const std::vector<RowGelPoint>& gel_points = rows.gel_points();
+  for (std::size_t r = 0; r < gel_points.size(); ++r) {
+    const RowGelPoint& row = gel_points[r];
+    if (row.point.count == 0) {
+      continue;
+    }
+    const auto [point, distance_m] = nearest_point(linearization, rest_position(model, row.point));
+    proxy_m = std::max(proxy_m, distance_m);
+    solution.col(static_cast<Eigen::Index>(r)).noalias() =
+        -linearization.columns.middleCols<3>(3 * static_cast<Eigen::Index>(point)) * row.direction;
+  }
+  gel_compliance_from_solution(rows.H_gel(), model.gel.free_index, solution, W_gel);
+  return proxy_m;
+}
+
+}  // namespace needlesteer::fem

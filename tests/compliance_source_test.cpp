@@ -1,0 +1,149 @@
+// The async compliance mode (ARCHITECTURE.md section 2, fem/sim/compliance_source.hpp): the
+// linearisation's point columns rebuild the sync step's compliance exactly, lock-step refreshes
+// follow the sync insertion, the free-running worker delivers, and a stale linearisation is a
+// fault.
+#include <chrono>
+#include <thread>
+
+#include <catch2/catch.hpp>
+
+#include "config/scenario_loader.hpp"
+#include "fem/sim/compliance_source.hpp"
+#include "fem/sim/insertion_step.hpp"
+#include "fem/sim/replay_trajectory.hpp"
+#include "fem/sim/scenario_models.hpp"
+
+using namespace needlesteer;
+
+namespace {
+
+// The straight push into a coarse gel (600 nodes), 7.5 mm/s: the puncture, then anchors
+// every 5 mm.
+config::Scenario push_scenario() {
+  return config::load_scenario(
+      std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "config/scenarios/straight_insertion.toml",
+      {"gel.target_nodes=600", "interaction.anchor_spacing_m=0.005",
+       "replay.push=[[0.0, 0.0], [4.0, 0.03]]"});
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Push {
+  Push(const config::Scenario& s, const config::ComplianceConfig& compliance)
+      : scenario(s),
+        model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
+        data(model),
+        push(fem::straight_push(scenario)),
+        source(model, compliance) {
+    source.start(data, now_s());
+  }
+
+  // Step k of the push through the compliance source; the tip afterwards.
+  fem::StepReport step(int k) {
+    REQUIRE(source.prepare(data, now_s()));
+    fem::StepReport report = fem::step(model, data, push.at(k / scenario.run.rate_Hz));
+    REQUIRE(report.ok);
+    source.committed(data, now_s());
+    return report;
+  }
+
+  config::Scenario scenario;
+  fem::InsertionModel model;
+  fem::InsertionData data;
+  robot::JointTrajectory push;
+  fem::ComplianceSource source;
+};
+
+constexpr config::ComplianceConfig kSync{config::ComplianceMode::sync, 0, 0.2};
+
+config::ComplianceConfig lockstep(int every) { return {config::ComplianceMode::async, every, 0.2}; }
+
+}  // namespace
+
+TEST_CASE("A linearisation's point columns give the sync step's compliance and free motion",
+          "[async]") {
+  Push run(push_scenario(), kSync);
+  int anchors = 0;
+  for (int k = 1; k <= 120; ++k) {
+    anchors = run.step(k).anchors;
+  }
+  REQUIRE(anchors >= 3);
+  const robot::JointVector q = run.push.at(121 / run.scenario.run.rate_Hz);
+  fem::StepReport sync_report;
+  REQUIRE(fem::linearize(run.model, run.data, q, sync_report));
+  const Eigen::MatrixXd W_sync = run.data.W;
+  const Eigen::VectorXd free_sync = run.data.dx_gel_free;
+
+  fem::LinearizationRequest request(run.model);
+  fem::fill_request(run.model, run.data, 0.0, request);
+  fem::GelLinearization linearization;
+  fem::GelLinearizer(run.model).compute(run.model, request, linearization);
+  REQUIRE(linearization.ok);
+  run.data.gel_linearization = &linearization;
+  fem::StepReport async_report;
+  REQUIRE(fem::linearize(run.model, run.data, q, async_report));
+  REQUIRE(run.data.W.rows() == W_sync.rows());
+  // The same solves in another order: equal to rounding.
+  CHECK((run.data.W - W_sync).norm() <= 1e-10 * W_sync.norm());
+  CHECK((run.data.dx_gel_free - free_sync).lpNorm<Eigen::Infinity>() <= 1e-12);
+  CHECK(async_report.compliance_proxy_m < 1e-12);  // every row's point had its own columns
+}
+
+TEST_CASE("Lock-step refreshes follow the sync insertion: exactly every step, closely every 8",
+          "[async]") {
+  const config::Scenario scenario = push_scenario();
+  Push sync(scenario, kSync);
+  Push every_step(scenario, lockstep(1));
+  Push every_8(scenario, lockstep(8));
+  double gap_1_m = 0.0;
+  double gap_8_m = 0.0;
+  double proxy_8_m = 0.0;
+  double displacement_m = 0.0;
+  for (int k = 1; k <= 160; ++k) {
+    const fem::StepReport reference = sync.step(k);
+    every_step.step(k);
+    proxy_8_m = std::max(proxy_8_m, every_8.step(k).compliance_proxy_m);
+    gap_1_m = std::max(gap_1_m, (every_step.data.needle.tip() - sync.data.needle.tip()).norm());
+    gap_8_m = std::max(gap_8_m, (every_8.data.needle.tip() - sync.data.needle.tip()).norm());
+    displacement_m = std::max(displacement_m, reference.gel_max_displacement_m);
+  }
+  CHECK(sync.data.anchors.size() >= 4);
+  INFO("tip gaps: every step " << gap_1_m << " m, every 8 steps " << gap_8_m << " m; gel moved "
+                               << displacement_m << " m");
+  CHECK(gap_1_m < 1e-7);
+  CHECK(gap_8_m < 0.05 * displacement_m);  // measured 1.9 %
+  CHECK(proxy_8_m > 0.0);                  // new anchors borrowed columns between refreshes...
+  CHECK(proxy_8_m < 0.5 * scenario.interaction.anchor_spacing_m);  // ...from a point near them
+}
+
+TEST_CASE("The free-running compliance worker delivers newer linearisations as the steps run",
+          "[async]") {
+  const config::Scenario scenario = push_scenario();
+  Push sync(scenario, kSync);
+  Push async(scenario, {config::ComplianceMode::async, 0, 5.0});
+  int max_age_steps = 0;
+  for (int k = 1; k <= 80; ++k) {
+    sync.step(k);
+    async.step(k);
+    max_age_steps = std::max(max_age_steps, async.source.status(async.data, now_s()).age_steps);
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));  // the control period
+  }
+  const fem::LinearizationStatus status = async.source.status(async.data, now_s());
+  INFO("linearisation " << status.version << ", largest age " << max_age_steps << " steps");
+  CHECK(status.version > 10);  // a refresh at least every 8 steps
+  CHECK(status.compute_s > 0.0);
+  CHECK((async.data.needle.tip() - sync.data.needle.tip()).norm() < 2e-4);
+}
+
+TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a silent step",
+          "[async]") {
+  Push run(push_scenario(), {config::ComplianceMode::async, 0, 1e-9});
+  REQUIRE(run.source.prepare(run.data, now_s()));  // the start-up linearisation is current
+  run.step(1);
+  // The worker needs milliseconds for the next one; the first step on the old one is too old.
+  CHECK_FALSE(run.source.prepare(run.data, now_s()));
+  CHECK(run.data.gel_linearization == nullptr);
+  CHECK_THAT(run.source.fault(), Catch::Matchers::StartsWith("stale linearisation: "));
+}
