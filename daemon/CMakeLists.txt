@@ -7,10 +7,17 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 needlesteer_library(needlesteer_daemon_state
   SOURCES cycle_clock.cpp daemon_state.cpp)
 
+# The compliance worker of the async mode (and the sync and lock-step ways of the same interface),
+# shared with the offline `needlesteer run`.
+needlesteer_library(needlesteer_compliance
+  SOURCES compliance_source.cpp
+  PUBLIC needlesteer_sim needlesteer_config
+  PRIVATE Threads::Threads)
+
 needlesteer_library(needlesteer_daemon
   SOURCES insertion_session.cpp control_loop.cpp dds_bridge.cpp realtime.cpp service_notify.cpp
           daemon.cpp
-  PUBLIC needlesteer_daemon_state needlesteer_inverse needlesteer_config needlesteer_ipc
+  PUBLIC needlesteer_daemon_state needlesteer_compliance needlesteer_inverse needlesteer_config needlesteer_ipc
          spdlog::spdlog
   PRIVATE PkgConfig::SYSTEMD)
 

@@ -10,7 +10,7 @@
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/mesh/tet_mesh.hpp"
-#include "fem/sim/compliance_source.hpp"
+#include "daemon/compliance_source.hpp"
 #include "fem/sim/insertion_model.hpp"
 
 namespace needlesteer::daemon {
@@ -27,7 +27,7 @@ struct CycleResult {
   Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
   double inserted_length_m = 0.0;
   int constraint_rows = 0;
-  fem::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
+  daemon::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
 };
 
 class InsertionSession {
@@ -58,7 +58,7 @@ class InsertionSession {
   fem::TetMesh mesh_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
-  fem::ComplianceSource compliance_;
+  daemon::ComplianceSource compliance_;
   fem::EmbeddedPath path_;
   fem::InverseOptions options_;
   robot::JointVector q_rad_;

@@ -54,7 +54,7 @@ needlesteer_test(constraint_tests
 
 needlesteer_test(insertion_tests
   SOURCES insertion_test.cpp compliance_source_test.cpp
-  LIBS needlesteer_sim)
+  LIBS needlesteer_sim needlesteer_compliance)
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(inverse_tests

@@ -6,10 +6,17 @@
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+thread_local std::size_t t_allocations = 0;  // constant-initialised: no allocation to reach it
+
+void count() {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
+}
 }  // namespace
 
 namespace needlesteer::testing {
 std::size_t allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t thread_allocation_count() { return t_allocations; }
 }  // namespace needlesteer::testing
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -20,9 +27,7 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(con
                                                          void (*free_hook)(const volatile void*));
 
 namespace {
-void on_malloc(const volatile void* /*memory*/, std::size_t /*size*/) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
+void on_malloc(const volatile void* /*memory*/, std::size_t /*size*/) { count(); }
 void on_free(const volatile void* /*memory*/) {}
 const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
 }  // namespace
@@ -40,10 +45,6 @@ void* __libc_realloc(void* memory, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 }
 // NOLINTEND(bugprone-reserved-identifier)
-
-namespace {
-void count() { g_allocations.fetch_add(1, std::memory_order_relaxed); }
-}  // namespace
 
 // NOLINTBEGIN(cppcoreguidelines-no-malloc,readability-inconsistent-declaration-parameter-name)
 extern "C" {

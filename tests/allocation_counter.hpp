@@ -10,6 +10,20 @@ namespace needlesteer::testing {
 /// Number of allocations so far in this process (all threads).
 std::size_t allocation_count();
 
+/// Number of allocations so far by the calling thread.
+std::size_t thread_allocation_count();
+
+/// Counts the calling thread's allocations between its construction and allocations(): other
+/// threads (a worker, DDS) may allocate meanwhile.
+class ThreadAllocationScope {
+ public:
+  ThreadAllocationScope() : start_(thread_allocation_count()) {}
+  [[nodiscard]] std::size_t allocations() const { return thread_allocation_count() - start_; }
+
+ private:
+  std::size_t start_;
+};
+
 /// Counts the allocations made between its construction and a call to allocations().
 class AllocationScope {
  public:

@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "config/scenario_loader.hpp"
-#include "fem/sim/compliance_source.hpp"
+#include "daemon/compliance_source.hpp"
 #include "fem/sim/insertion_step.hpp"
 #include "fem/sim/replay_trajectory.hpp"
 #include "fem/sim/scenario_models.hpp"
@@ -53,7 +53,7 @@ struct Push {
   fem::InsertionModel model;
   fem::InsertionData data;
   robot::JointTrajectory push;
-  fem::ComplianceSource source;
+  daemon::ComplianceSource source;
 };
 
 constexpr config::ComplianceConfig kSync{config::ComplianceMode::sync, 0, 0.2};
@@ -130,7 +130,7 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
     max_age_steps = std::max(max_age_steps, async.source.status(async.data, now_s()).age_steps);
     std::this_thread::sleep_for(std::chrono::milliseconds(25));  // the control period
   }
-  const fem::LinearizationStatus status = async.source.status(async.data, now_s());
+  const daemon::LinearizationStatus status = async.source.status(async.data, now_s());
   INFO("linearisation " << status.version << ", largest age " << max_age_steps << " steps");
   CHECK(status.version > 10);  // a refresh at least every 8 steps
   CHECK(status.compute_s > 0.0);

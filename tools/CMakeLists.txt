@@ -3,7 +3,8 @@ needlesteer_library(needlesteer_cli
   SOURCES cli/scenario_options.cpp cli/logging.cpp cli/json_pose.cpp cli/run_cli.cpp
           cli/vtk_writer.cpp cli/joints_csv.cpp cli/insertion_trace.cpp
           cli/insertion_run.cpp
-  PUBLIC needlesteer_config needlesteer_sim needlesteer_inverse CLI11::CLI11 spdlog::spdlog
+  PUBLIC needlesteer_config needlesteer_sim needlesteer_inverse needlesteer_compliance
+         CLI11::CLI11 spdlog::spdlog
          nlohmann_json::nlohmann_json)
 
 add_executable(needlesteer

@@ -13,7 +13,7 @@
 #include "config/scenario_geometry.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/scenario_path.hpp"
-#include "fem/sim/compliance_source.hpp"
+#include "daemon/compliance_source.hpp"
 #include "fem/sim/replay_trajectory.hpp"
 #include "fem/sim/scenario_models.hpp"
 #include "tools/cli/insertion_trace.hpp"
@@ -204,7 +204,7 @@ struct Run {
   fem::InsertionData data;
   fem::NeedleState needle_rest;
   Scene scene;
-  fem::ComplianceSource compliance;
+  daemon::ComplianceSource compliance;
 
   explicit Run(const RunRequest& r)
       : request(r),

@@ -56,7 +56,7 @@ void TraceWriter::write(const StepRecord& record) {
                       r.constraint_rows, k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m,
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
                       r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
-  const fem::LinearizationStatus& l = record.linearization;
+  const daemon::LinearizationStatus& l = record.linearization;
   out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f}\n", l.version, l.age_steps, l.age_s * 1e3,
                       l.compute_s * 1e3, r.compliance_proxy_m * 1e3);
 }

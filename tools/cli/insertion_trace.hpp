@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fem/sim/compliance_source.hpp"
+#include "daemon/compliance_source.hpp"
 #include "fem/sim/insertion_step.hpp"
 
 namespace needlesteer::cli {
@@ -37,7 +37,7 @@ struct StepRecord {
   robot::JointVector q_rad = robot::JointVector::Zero();
   fem::StepReport report;
   Tracking tracking;
-  fem::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
+  daemon::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
 };
 
 class TraceWriter {

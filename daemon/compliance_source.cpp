@@ -1,10 +1,10 @@
-#include "fem/sim/compliance_source.hpp"
+#include "daemon/compliance_source.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
-namespace needlesteer::fem {
+namespace needlesteer::daemon {
 
 namespace {
 
@@ -18,24 +18,24 @@ bool free_running(const config::ComplianceConfig& config) {
 
 }  // namespace
 
-ComplianceSource::ComplianceSource(const InsertionModel& model,
+ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
                                    const config::ComplianceConfig& config)
     : model_(model), config_(config), request_(model), linearizer_(model) {
   if (free_running(config_)) {
-    requests_ = std::make_unique<ipc::LatestValue<LinearizationRequest>>(
-        [&model] { return LinearizationRequest(model); });
-    results_ = std::make_unique<ipc::LatestValue<GelLinearization>>();
+    requests_ = std::make_unique<ipc::LatestValue<fem::LinearizationRequest>>(
+        [&model] { return fem::LinearizationRequest(model); });
+    results_ = std::make_unique<ipc::LatestValue<fem::GelLinearization>>();
   }
 }
 
 ComplianceSource::~ComplianceSource() { stop_worker(); }
 
-void ComplianceSource::start(const InsertionData& data, double now_s) {
+void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
   if (sync()) {
     return;
   }
   stop_worker();
-  fill_request(model_, data, now_s, request_);
+  fem::fill_request(model_, data, now_s, request_);
   steps_since_refresh_ = 0;
   if (lockstep(config_)) {
     linearizer_.compute(model_, request_, lockstep_);
@@ -66,11 +66,11 @@ void ComplianceSource::run_worker() {
   }
 }
 
-const GelLinearization& ComplianceSource::newest() const {
+const fem::GelLinearization& ComplianceSource::newest() const {
   return lockstep(config_) ? lockstep_ : results_->current();
 }
 
-bool ComplianceSource::prepare(InsertionData& data, double now_s) {
+bool ComplianceSource::prepare(fem::InsertionData& data, double now_s) {
   data.gel_linearization = nullptr;
   if (sync()) {
     return true;
@@ -89,7 +89,7 @@ bool ComplianceSource::prepare(InsertionData& data, double now_s) {
   return true;
 }
 
-void ComplianceSource::committed(const InsertionData& data, double now_s) {
+void ComplianceSource::committed(const fem::InsertionData& data, double now_s) {
   if (sync()) {
     return;
   }
@@ -97,20 +97,20 @@ void ComplianceSource::committed(const InsertionData& data, double now_s) {
   if (lockstep(config_)) {
     if (++steps_since_refresh_ >= config_.refresh_every_steps) {
       steps_since_refresh_ = 0;
-      fill_request(model_, data, now_s, request_);
+      fem::fill_request(model_, data, now_s, request_);
       linearizer_.compute(model_, request_, lockstep_);
     }
     return;
   }
-  fill_request(model_, data, now_s, requests_->write_slot());
+  fem::fill_request(model_, data, now_s, requests_->write_slot());
   requests_->publish_written();
 }
 
-LinearizationStatus ComplianceSource::status(const InsertionData& data, double now_s) const {
+LinearizationStatus ComplianceSource::status(const fem::InsertionData& data, double now_s) const {
   if (sync()) {
     return {};
   }
-  const GelLinearization& linearization = newest();
+  const fem::GelLinearization& linearization = newest();
   const int age_steps = data.steps - linearization.source_step;
   const int size = static_cast<int>(commit_times_s_.size());
   // The first step after the linearised state (or the oldest remembered).
@@ -120,4 +120,4 @@ LinearizationStatus ComplianceSource::status(const InsertionData& data, double n
   return {linearization.version, age_steps, age_s, linearization.compute_s};
 }
 
-}  // namespace needlesteer::fem
+}  // namespace needlesteer::daemon

@@ -7,7 +7,8 @@
 //  - async, refresh_every_steps = 0: the compliance worker thread linearises the newest committed
 //    state as fast as it can; each step takes the newest linearisation (a triple buffer, no locks,
 //    no copies on the step's side). A linearisation older than max_age_s is a fault.
-// The step's side (prepare, committed) allocates nothing and never blocks.
+// The step's side (prepare, committed) allocates nothing and never blocks. The worker is the
+// compliance worker thread of ARCHITECTURE.md section 3: daemon/ owns the thread, fem/ computes.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -18,7 +19,7 @@
 #include "fem/sim/gel_linearization.hpp"
 #include "ipc/latest_value.hpp"
 
-namespace needlesteer::fem {
+namespace needlesteer::daemon {
 
 struct LinearizationStatus {
   std::uint64_t version = 0;  ///< 0 in sync mode
@@ -31,43 +32,43 @@ struct LinearizationStatus {
 
 class ComplianceSource {
  public:
-  ComplianceSource(const InsertionModel& model, const config::ComplianceConfig& config);
+  ComplianceSource(const fem::InsertionModel& model, const config::ComplianceConfig& config);
   ~ComplianceSource();
   ComplianceSource(const ComplianceSource&) = delete;
   ComplianceSource& operator=(const ComplianceSource&) = delete;
 
   /// Start-up, and after a reset of data (allocates, may wait for the worker): the first
   /// linearisation, of data's state, computed here; then the worker runs (free-running mode).
-  void start(const InsertionData& data, double now_s);
+  void start(const fem::InsertionData& data, double now_s);
   /// Before a step: data.gel_linearization at the newest linearisation (null in sync). False, with
   /// the reason in fault() (valid until the next call), when it is older than max_age_s.
-  bool prepare(InsertionData& data, double now_s);
+  bool prepare(fem::InsertionData& data, double now_s);
   /// After a committed step: the state for the next linearisation.
-  void committed(const InsertionData& data, double now_s);
+  void committed(const fem::InsertionData& data, double now_s);
 
-  [[nodiscard]] LinearizationStatus status(const InsertionData& data, double now_s) const;
+  [[nodiscard]] LinearizationStatus status(const fem::InsertionData& data, double now_s) const;
   [[nodiscard]] const char* fault() const { return fault_.data(); }
   [[nodiscard]] bool sync() const { return config_.mode == config::ComplianceMode::sync; }
 
  private:
   void stop_worker();
   void run_worker();
-  [[nodiscard]] const GelLinearization& newest() const;
+  [[nodiscard]] const fem::GelLinearization& newest() const;
 
-  const InsertionModel& model_;
+  const fem::InsertionModel& model_;
   config::ComplianceConfig config_;
-  LinearizationRequest request_;  ///< lock-step: the state to linearise
-  GelLinearization lockstep_;     ///< lock-step: the linearisation in use
-  GelLinearizer linearizer_;      ///< lock-step's, and the worker's
+  fem::LinearizationRequest request_;  ///< lock-step: the state to linearise
+  fem::GelLinearization lockstep_;     ///< lock-step: the linearisation in use
+  fem::GelLinearizer linearizer_;      ///< lock-step's, and the worker's
   int steps_since_refresh_ = 0;
   /// When the last steps were committed, by step number modulo the size.
   std::array<double, 64> commit_times_s_{};
   // Free-running: requests to the worker, linearisations back, each the newest only.
-  std::unique_ptr<ipc::LatestValue<LinearizationRequest>> requests_;
-  std::unique_ptr<ipc::LatestValue<GelLinearization>> results_;
+  std::unique_ptr<ipc::LatestValue<fem::LinearizationRequest>> requests_;
+  std::unique_ptr<ipc::LatestValue<fem::GelLinearization>> results_;
   std::atomic<bool> stop_{false};
   std::thread worker_;
   std::array<char, 160> fault_{};
 };
 
-}  // namespace needlesteer::fem
+}  // namespace needlesteer::daemon
