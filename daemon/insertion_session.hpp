@@ -7,10 +7,10 @@
 #include <Eigen/Core>
 
 #include "config/scenario.hpp"
+#include "daemon/compliance_source.hpp"
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/mesh/tet_mesh.hpp"
-#include "daemon/compliance_source.hpp"
 #include "fem/sim/insertion_model.hpp"
 
 namespace needlesteer::daemon {

@@ -70,6 +70,10 @@ needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
   LIBS needlesteer_daemon_state)
 
+needlesteer_test(control_step_tests
+  SOURCES control_step_realtime_test.cpp allocation_counter.cpp
+  LIBS needlesteer_daemon)
+
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp
   LIBS needlesteer_ipc nlohmann_json::nlohmann_json)

@@ -46,8 +46,8 @@ TEST_CASE("Gel compliance of anchor-like rows matches a dense inverse",
   ConstraintJacobian H(9, model.dof_count());
   H.setFromTriplets(entries.begin(), entries.end());
   ComplianceWorkspace workspace;
-  Eigen::MatrixXd W;
-  gel_compliance(H, model.free_index, cholesky, workspace, W);
+  ConstraintMatrix W;
+  gel_compliance(view_of(H), model.free_index, cholesky, workspace, W);
 
   // Dense reference over the free dofs.
   const Eigen::MatrixXd K_dense = Eigen::MatrixXd(K).selfadjointView<Eigen::Lower>();
@@ -86,8 +86,8 @@ TEST_CASE("Needle compliance matches a dense inverse of the block-tridiagonal ta
       {0, n - 6, 1.0}, {1, n - 5, 1.0}, {2, 6 * 4 + 0, 0.5}, {2, 6 * 5 + 0, 0.5}};
   H.setFromTriplets(entries.begin(), entries.end());
   ComplianceWorkspace workspace;
-  Eigen::MatrixXd W;
-  needle_compliance(H, K, workspace, W);
+  ConstraintMatrix W;
+  needle_compliance(view_of(H), K, workspace, W);
   const Eigen::MatrixXd Hd = Eigen::MatrixXd(H);
   const Eigen::MatrixXd W_ref = Hd * K_dense.partialPivLu().solve(Hd.transpose());
   CHECK((W - W_ref).norm() <= 1e-9 * W_ref.norm());

@@ -49,7 +49,7 @@ Eigen::VectorXd enumerate_active_sets(const Eigen::MatrixXd& W, const Eigen::Vec
     if (!valid) {
       continue;
     }
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+    ConstraintVector lambda = ConstraintVector::Zero(m);
     if (!active.empty()) {
       const auto n = static_cast<int>(active.size());
       Eigen::MatrixXd Waa(n, n);
@@ -103,8 +103,8 @@ TEST_CASE("Frictionless problems match active-set enumeration", "[nlcp]") {
     NlcpOptions options;
     options.tolerance_m = 1e-13;
     options.max_iterations = 20000;
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
-    Eigen::VectorXd delta;
+    ConstraintVector lambda = ConstraintVector::Zero(m);
+    ConstraintVector delta;
     const NlcpResult result = solve_nlcp(W, b, blocks, options, lambda, delta);
     INFO("sample " << sample << ", " << result.iterations << " sweeps");
     REQUIRE(result.converged);
@@ -124,8 +124,8 @@ TEST_CASE("A single decoupled contact matches the analytic Coulomb solution", "[
   std::normal_distribution<double> normal;
   for (int sample = 0; sample < 100; ++sample) {
     const Eigen::Vector3d b(1e-3 * normal(rng), 1e-3 * normal(rng), 1e-3 * normal(rng));
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(3);
-    Eigen::VectorXd delta;
+    ConstraintVector lambda = ConstraintVector::Zero(3);
+    ConstraintVector delta;
     const NlcpResult result = solve_nlcp(W, b, blocks, {}, lambda, delta);
     REQUIRE(result.converged);
     // Independent: normal by itself; tangent sticks if it can, else slides at mu lambda_n.
@@ -155,8 +155,8 @@ TEST_CASE("Coupled frictional problems satisfy Signorini and Coulomb", "[nlcp]")
     if (bilateral) {
       blocks.push_back({BlockKind::bilateral, 3 * contacts, 2, 0.0, 0.0, 0.0});
     }
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
-    Eigen::VectorXd delta;
+    ConstraintVector lambda = ConstraintVector::Zero(m);
+    ConstraintVector delta;
     NlcpOptions options;
     options.tolerance_m = 1e-12;
     options.max_iterations = 20000;
@@ -190,8 +190,8 @@ TEST_CASE("Coupled frictional problems satisfy Signorini and Coulomb", "[nlcp]")
 TEST_CASE("A bounded row saturates at its threshold and slips", "[nlcp]") {
   const Eigen::MatrixXd W = Eigen::MatrixXd::Constant(1, 1, 2e-3);
   const std::vector<ConstraintBlock> blocks{{BlockKind::bounded, 0, 1, 0.0, -0.5, 0.5}};
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(1);
-  Eigen::VectorXd delta;
+  ConstraintVector lambda = ConstraintVector::Zero(1);
+  ConstraintVector delta;
   // Sticking would need 1.5 N > 0.5 N: saturates at 0.5 N and 2 mm - 1 mm slip remain.
   const NlcpResult result =
       solve_nlcp(W, Eigen::VectorXd::Constant(1, -3e-3), blocks, {}, lambda, delta);
@@ -215,8 +215,8 @@ TEST_CASE("Warm start, redundant rows and no allocation", "[nlcp]") {
   Eigen::VectorXd b(4);
   b << 1e-3, -2e-3, 1e-3, -2e-3;  // consistent duplicates
   const std::vector<ConstraintBlock> blocks{{BlockKind::bilateral, 0, 4, 0.0, 0.0, 0.0}};
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(4);
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(4);
+  ConstraintVector lambda = ConstraintVector::Zero(4);
+  ConstraintVector delta = ConstraintVector::Zero(4);
   NlcpOptions options;
   const NlcpResult first = solve_nlcp(W, b, blocks, options, lambda, delta);
   CHECK(first.converged);

@@ -4,6 +4,22 @@
 
 namespace needlesteer::fem {
 
+ConstraintRows::ConstraintRows() {
+  constexpr auto rows = static_cast<std::size_t>(kMaxConstraintRows);
+  blocks_.reserve(rows);
+  records_.reserve(rows);
+  delta0_.reserve(rows);
+  gel_points_.reserve(rows);
+  // A needle row touches 2 nodes (3 dofs each) or one node's 6; a gel row a tetrahedron's 12.
+  for (CompressedRows* H : {&H_n_, &H_v_}) {
+    H->outer.reserve(rows + 1);
+    H->inner.reserve(12 * rows);
+    H->values.reserve(12 * rows);
+  }
+  needle_entries_.reserve(12 * rows);
+  gel_entries_.reserve(12 * rows);
+}
+
 void ConstraintRows::clear() {
   blocks_.clear();
   records_.clear();
@@ -74,16 +90,39 @@ void ConstraintRows::add_node_row(int needle_node, const Eigen::Matrix<double, 6
   append_row_direction(records_.back(), selector);
 }
 
+// The entries come row by row (each row is added whole): sorted by column within each row and
+// duplicates summed, they are the compressed rows.
+void ConstraintRows::CompressedRows::build(std::vector<Eigen::Triplet<double>>& entries, int rows,
+                                           Eigen::Index columns) {
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {  // in place
+    return a.row() != b.row() ? a.row() < b.row() : a.col() < b.col();
+  });
+  cols = columns;
+  outer.assign(1, 0);
+  inner.clear();
+  values.clear();
+  std::size_t e = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (; e < entries.size() && entries[e].row() == r; ++e) {
+      if (static_cast<int>(inner.size()) > outer.back() && inner.back() == entries[e].col()) {
+        values.back() += entries[e].value();
+      } else {
+        inner.push_back(entries[e].col());
+        values.push_back(entries[e].value());
+      }
+    }
+    outer.push_back(static_cast<int>(inner.size()));
+  }
+}
+
 void ConstraintRows::finish(int needle_nodes, Eigen::Index gel_nodes) {
-  H_n_.resize(rows(), 6 * needle_nodes);
-  H_n_.setFromTriplets(needle_entries_.begin(), needle_entries_.end());
-  H_v_.resize(rows(), 3 * gel_nodes);
-  H_v_.setFromTriplets(gel_entries_.begin(), gel_entries_.end());
+  H_n_.build(needle_entries_, rows(), 6 * static_cast<Eigen::Index>(needle_nodes));
+  H_v_.build(gel_entries_, rows(), 3 * gel_nodes);
 }
 
 void ConstraintRows::warm_start(
     const std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& previous,
-    Eigen::VectorXd& lambda) const {
+    ConstraintVector& lambda) const {
   lambda.setZero(rows());
   for (const ConstraintRecord& record : records_) {
     const auto found = std::find_if(previous.begin(), previous.end(),
@@ -96,7 +135,7 @@ void ConstraintRows::warm_start(
 }
 
 void ConstraintRows::world_forces(
-    const Eigen::VectorXd& lambda,
+    const ConstraintVector& lambda,
     std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& forces) const {
   forces.clear();
   for (const ConstraintRecord& record : records_) {

@@ -45,6 +45,9 @@ struct RowGelPoint {
 
 class ConstraintRows {
  public:
+  /// Room for kMaxConstraintRows rows, so that no step allocates.
+  ConstraintRows();
+
   void clear();
 
   /// Starts a constraint; then each of its blocks with begin_block, and the block's rows with
@@ -61,6 +64,8 @@ class ConstraintRows {
 
   /// Builds H_n (rows x 6 needle nodes) and H_v (rows x 3 gel nodes).
   void finish(int needle_nodes, Eigen::Index gel_nodes);
+  /// Whether one more constraint of `rows` rows fits in kMaxConstraintRows.
+  [[nodiscard]] bool has_room(int rows) const { return this->rows() + rows <= kMaxConstraintRows; }
 
   [[nodiscard]] int rows() const { return static_cast<int>(delta0_.size()); }
   [[nodiscard]] const std::vector<ConstraintBlock>& blocks() const { return blocks_; }
@@ -68,28 +73,41 @@ class ConstraintRows {
   [[nodiscard]] Eigen::Map<const Eigen::VectorXd> delta0() const {
     return {delta0_.data(), static_cast<Eigen::Index>(delta0_.size())};
   }
-  [[nodiscard]] const ConstraintJacobian& H_needle() const { return H_n_; }
-  [[nodiscard]] const ConstraintJacobian& H_gel() const { return H_v_; }
+  [[nodiscard]] ConstraintJacobianView H_needle() const { return H_n_.view(rows()); }
+  [[nodiscard]] ConstraintJacobianView H_gel() const { return H_v_.view(rows()); }
   /// Per row, its gel point (H_gel's row r is -direction . the point's interpolation).
   [[nodiscard]] const std::vector<RowGelPoint>& gel_points() const { return gel_points_; }
 
   /// The multipliers of this step's rows from world forces of last step's constraints with the
   /// same id (previous: id -> 6-vector); rows of new constraints start at 0.
   void warm_start(const std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& previous,
-                  Eigen::VectorXd& lambda) const;
+                  ConstraintVector& lambda) const;
   /// The world force (and moment) of every constraint, for the next step's warm start.
-  void world_forces(const Eigen::VectorXd& lambda,
+  void world_forces(const ConstraintVector& lambda,
                     std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>>& forces) const;
 
  private:
+  // One body's rows in compressed row storage, built in place (capacity reserved once).
+  struct CompressedRows {
+    std::vector<int> outer{0};
+    std::vector<int> inner;
+    std::vector<double> values;
+    Eigen::Index cols = 0;
+    void build(std::vector<Eigen::Triplet<double>>& entries, int rows, Eigen::Index columns);
+    [[nodiscard]] ConstraintJacobianView view(int rows) const {
+      return {rows,         cols,         static_cast<Eigen::Index>(inner.size()),
+              outer.data(), inner.data(), values.data()};
+    }
+  };
+
   std::vector<ConstraintBlock> blocks_;
   std::vector<ConstraintRecord> records_;
   std::vector<double> delta0_;
   std::vector<RowGelPoint> gel_points_;
   std::vector<Eigen::Triplet<double>> needle_entries_;
   std::vector<Eigen::Triplet<double>> gel_entries_;
-  ConstraintJacobian H_n_;
-  ConstraintJacobian H_v_;
+  CompressedRows H_n_;
+  CompressedRows H_v_;
 };
 
 }  // namespace needlesteer::fem

@@ -14,8 +14,8 @@ using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 // Applies a change of the block's multipliers and keeps delta = delta_free + W lambda current.
 template <class Change>
-void apply(const Eigen::MatrixXd& W, const ConstraintBlock& block, const Change& change,
-           Eigen::VectorXd& lambda, Eigen::VectorXd& delta) {
+void apply(const ConstraintMatrix& W, const ConstraintBlock& block, const Change& change,
+           ConstraintVector& lambda, ConstraintVector& delta) {
   lambda.segment(block.first_row, block.rows) += change;
   delta.noalias() += W.middleCols(block.first_row, block.rows) * change;
 }
@@ -52,8 +52,8 @@ Eigen::Vector2d minimize_on_disc(const Eigen::Matrix2d& A, const Eigen::Vector2d
 namespace {
 
 // One Gauss-Seidel step: the block's law solved exactly with all other multipliers fixed.
-void solve_block(const Eigen::MatrixXd& W, const ConstraintBlock& block, double regularization,
-                 Eigen::VectorXd& lambda, Eigen::VectorXd& delta) {
+void solve_block(const ConstraintMatrix& W, const ConstraintBlock& block, double regularization,
+                 ConstraintVector& lambda, ConstraintVector& delta) {
   const int r = block.first_row;
   switch (block.kind) {
     case BlockKind::bilateral: {
@@ -88,9 +88,9 @@ void solve_block(const Eigen::MatrixXd& W, const ConstraintBlock& block, double 
 
 }  // namespace
 
-NlcpResult solve_nlcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& delta_free,
+NlcpResult solve_nlcp(const ConstraintMatrix& W, const ConstraintVector& delta_free,
                       const std::vector<ConstraintBlock>& blocks, const NlcpOptions& options,
-                      Eigen::VectorXd& lambda, Eigen::VectorXd& delta) {
+                      ConstraintVector& lambda, ConstraintVector& delta) {
   delta = delta_free;
   delta.noalias() += W * lambda;
   const double scale = W.rows() > 0 ? W.diagonal().cwiseAbs().maxCoeff() : 1.0;
@@ -115,8 +115,8 @@ NlcpResult solve_nlcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& delta_fre
   return result;
 }
 
-double block_violation(const ConstraintBlock& block, const Eigen::VectorXd& lambda,
-                       const Eigen::VectorXd& delta) {
+double block_violation(const ConstraintBlock& block, const ConstraintVector& lambda,
+                       const ConstraintVector& delta) {
   const int r = block.first_row;
   switch (block.kind) {
     case BlockKind::bilateral:

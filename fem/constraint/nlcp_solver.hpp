@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "fem/constraint/constraint_space.hpp"
+
 namespace needlesteer::fem {
 
 enum class BlockKind { bilateral, contact, bounded };
@@ -45,13 +47,13 @@ struct NlcpResult {
 /// lambda holds the warm start on entry (zeros for a cold start) and the solution on exit;
 /// delta, on exit, holds delta_free + W lambda. Allocation-free when lambda and delta already have
 /// the right size (blocks of at most 6 rows), so the control thread may call it.
-NlcpResult solve_nlcp(const Eigen::MatrixXd& W, const Eigen::VectorXd& delta_free,
+NlcpResult solve_nlcp(const ConstraintMatrix& W, const ConstraintVector& delta_free,
                       const std::vector<ConstraintBlock>& blocks, const NlcpOptions& options,
-                      Eigen::VectorXd& lambda, Eigen::VectorXd& delta);
+                      ConstraintVector& lambda, ConstraintVector& delta);
 
 /// The violation (m) of one block's law at (lambda, delta); 0 when the law holds exactly.
-double block_violation(const ConstraintBlock& block, const Eigen::VectorXd& lambda,
-                       const Eigen::VectorXd& delta);
+double block_violation(const ConstraintBlock& block, const ConstraintVector& lambda,
+                       const ConstraintVector& delta);
 
 /// Exact minimiser of 1/2 x^T A x + c^T x over the disc |x| <= radius (A symmetric positive
 /// definite 2x2): the local friction problem. On the boundary, x = -(A + nu I)^-1 c with nu >= 0.

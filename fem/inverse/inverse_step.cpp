@@ -51,7 +51,7 @@ bool path_at_rest(const InsertionData& data) { return data.phase != ContactPhase
 
 // The objective on the state the corrective motion of lambda would leave.
 Objective corrected_objective(const InsertionModel& model, const InsertionData& data,
-                              const EmbeddedPath& path, double c, const Eigen::VectorXd& lambda,
+                              const EmbeddedPath& path, double c, const ConstraintVector& lambda,
                               const InverseOptions& options) {
   const auto position = [&](const MaterialPoint& p) -> Eigen::Vector3d {
     return path_at_rest(data) ? anchor_position(model.gel.mesh, model.gel_rest_W, p)
@@ -84,8 +84,8 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   // SC: the constraint solves of steps 2 to 5 and what they feed (objectives, the joint step).
   const auto solves_start = std::chrono::steady_clock::now();
   // Steps 2 and 3: T at q and at q +- dq e_i, each from one constraint solve on the same H, W.
-  const Eigen::VectorXd lambda_q = [&] {
-    Eigen::VectorXd lambda = data.lambda;
+  const ConstraintVector lambda_q = [&] {  // constraint-space vectors are inline: no allocation
+    ConstraintVector lambda = data.lambda;
     solve_for_robot(model, data, q, lambda);
     return lambda;
   }();
@@ -95,8 +95,8 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   if (report.before.e.norm() > options.tolerance_m) {
     // T and the needle's largest bending stress (the scratch needle is data.needle_next, which
     // only commit writes).
-    Eigen::VectorXd lambda = lambda_q;
-    const auto rows_of = [&](const Eigen::VectorXd& lambda_i) {
+    ConstraintVector lambda = lambda_q;
+    const auto rows_of = [&](const ConstraintVector& lambda_i) {
       Eigen::Matrix<double, 5, 1> rows;
       rows << corrected_objective(model, data, path, c, lambda_i, options).T,
           corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;

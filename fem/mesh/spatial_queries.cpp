@@ -121,12 +121,17 @@ SurfacePoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Ve
 
 SurfaceLocator::SurfaceLocator(const BoundarySurface& surface, const Eigen::Matrix3Xd& positions)
     : surface_(&surface), positions_(&positions) {
-  std::vector<Eigen::AlignedBox3d> boxes;
-  boxes.reserve(surface.triangles.size());
-  for (const Triangle& t : surface.triangles) {
-    boxes.push_back(triangle_box(t, positions));
+  boxes_.reserve(surface.triangles.size());
+  update(positions);
+}
+
+void SurfaceLocator::update(const Eigen::Matrix3Xd& positions) {
+  positions_ = &positions;
+  boxes_.clear();
+  for (const Triangle& t : surface_->triangles) {
+    boxes_.push_back(triangle_box(t, positions));
   }
-  grid_ = UniformGrid(boxes, 2.0);
+  grid_.build(boxes_, 2.0);
 }
 
 void SurfaceLocator::test_cell(const UniformGrid::CellIndex& cell, const Eigen::Vector3d& p,
@@ -169,6 +174,32 @@ SurfacePoint SurfaceLocator::closest(const Eigen::Vector3d& p) const {
     }
   }
   return best;
+}
+
+std::optional<TetLocation> locate_deformed(const TetLocator& rest_locator, const TetMesh& mesh,
+                                           const Eigen::Matrix3Xd& x, const Eigen::Vector3d& p,
+                                           const Eigen::Vector3d& rest_guess) {
+  constexpr int kIterations = 20;  // each step divides the error by about the strain: a few do
+  constexpr double kTolerance = 1e-9;
+  Eigen::Vector3d X = rest_guess;
+  for (int i = 0; i < kIterations; ++i) {
+    const std::optional<TetLocation> at_rest = rest_locator.locate(X, kTolerance);
+    if (!at_rest) {
+      return std::nullopt;
+    }
+    const Tet& t = mesh.tets[at_rest->tet];
+    const Eigen::Vector4d w =
+        tet_barycentric(x.col(t[0]), x.col(t[1]), x.col(t[2]), x.col(t[3]), p);
+    if (w.minCoeff() >= -kTolerance) {
+      return TetLocation{at_rest->tet, w};
+    }
+    Eigen::Vector3d x_of_X = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      x_of_X += at_rest->barycentric[k] * x.col(t[static_cast<std::size_t>(k)]);
+    }
+    X += p - x_of_X;
+  }
+  return std::nullopt;
 }
 
 }  // namespace needlesteer::fem

@@ -46,6 +46,9 @@ SurfacePoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Ve
 class SurfaceLocator {
  public:
   SurfaceLocator(const BoundarySurface& surface, const Eigen::Matrix3Xd& positions);
+  /// The same surface at new positions, rebuilt in the storage it has (no allocation once warm:
+  /// the insertion step's contact detection, every step).
+  void update(const Eigen::Matrix3Xd& positions);
   /// The boundary point closest to p (any p, inside or outside the mesh).
   [[nodiscard]] SurfacePoint closest(const Eigen::Vector3d& p) const;
 
@@ -55,7 +58,16 @@ class SurfaceLocator {
 
   const BoundarySurface* surface_;
   const Eigen::Matrix3Xd* positions_;
+  std::vector<Eigen::AlignedBox3d> boxes_;
   UniformGrid grid_;
 };
+
+/// The tetrahedron of the deformed mesh (node positions x) containing p, found without a locator
+/// on x: from a guess of p's rest position, a fixed-point walk X <- X + (p - x(X)) through the
+/// locator on the rest mesh, checked in the deformed tetrahedron. Allocation-free; none when it
+/// does not settle (far from a rest position, or outside the mesh).
+std::optional<TetLocation> locate_deformed(const TetLocator& rest_locator, const TetMesh& mesh,
+                                           const Eigen::Matrix3Xd& x, const Eigen::Vector3d& p,
+                                           const Eigen::Vector3d& rest_guess);
 
 }  // namespace needlesteer::fem

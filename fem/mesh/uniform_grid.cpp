@@ -5,7 +5,24 @@
 
 namespace needlesteer::fem {
 
+namespace {
+
+// Resizes within the capacity, reserving twice the size when it has to grow.
+void resize_with_headroom(std::vector<int>& v, std::size_t size, int value) {
+  if (v.capacity() < size) {
+    v.reserve(2 * size);
+  }
+  v.assign(size, value);
+}
+
+}  // namespace
+
 UniformGrid::UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes, double cell_factor) {
+  build(item_boxes, cell_factor);
+}
+
+void UniformGrid::build(const std::vector<Eigen::AlignedBox3d>& item_boxes, double cell_factor) {
+  bounds_.setEmpty();
   Eigen::Vector3d mean_extent = Eigen::Vector3d::Zero();
   for (const auto& box : item_boxes) {
     bounds_.extend(box);
@@ -24,7 +41,7 @@ UniformGrid::UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes, dou
   }
   // Two passes: count items per cell, then fill.
   const std::size_t cell_count = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
-  std::vector<int> counts(cell_count + 1, 0);
+  resize_with_headroom(offsets_, cell_count + 1, 0);
   const auto for_each_cell = [this](const Eigen::AlignedBox3d& box, auto&& visit) {
     const CellIndex lo = cell_of(box.min());
     const CellIndex hi = cell_of(box.max());
@@ -37,17 +54,17 @@ UniformGrid::UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes, dou
     }
   };
   for (const auto& box : item_boxes) {
-    for_each_cell(box, [&counts](std::size_t c) { ++counts[c + 1]; });
+    for_each_cell(box, [this](std::size_t c) { ++offsets_[c + 1]; });
   }
   for (std::size_t c = 0; c < cell_count; ++c) {
-    counts[c + 1] += counts[c];
+    offsets_[c + 1] += offsets_[c];
   }
-  offsets_ = counts;
-  items_.resize(static_cast<std::size_t>(offsets_.back()));
-  std::vector<int> cursor(offsets_.begin(), offsets_.end() - 1);
+  resize_with_headroom(items_, static_cast<std::size_t>(offsets_.back()), 0);
+  resize_with_headroom(cursor_, cell_count, 0);
+  std::copy(offsets_.begin(), offsets_.end() - 1, cursor_.begin());
   for (std::size_t item = 0; item < item_boxes.size(); ++item) {
     for_each_cell(item_boxes[item], [&](std::size_t c) {
-      items_[static_cast<std::size_t>(cursor[c]++)] = static_cast<int>(item);
+      items_[static_cast<std::size_t>(cursor_[c]++)] = static_cast<int>(item);
     });
   }
 }

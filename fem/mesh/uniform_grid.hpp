@@ -14,6 +14,9 @@ class UniformGrid {
   /// Builds the grid over item_boxes; cell edge about the mean item box size times cell_factor.
   explicit UniformGrid(const std::vector<Eigen::AlignedBox3d>& item_boxes,
                        double cell_factor = 1.0);
+  /// Builds it again in the storage it has: no allocation while the cells and the listed items
+  /// stay within twice what the first build needed (a deforming mesh's grid, every step).
+  void build(const std::vector<Eigen::AlignedBox3d>& item_boxes, double cell_factor = 1.0);
 
   using CellIndex = std::array<int, 3>;
 
@@ -35,6 +38,7 @@ class UniformGrid {
   std::array<int, 3> cells_{1, 1, 1};
   std::vector<int> offsets_;  // per cell, into items_
   std::vector<int> items_;
+  std::vector<int> cursor_;  // build's scratch
 };
 
 }  // namespace needlesteer::fem

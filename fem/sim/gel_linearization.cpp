@@ -173,9 +173,11 @@ void gel_free_motion_from(const InsertionModel& model, const GelLinearization& l
 }
 
 double gel_compliance_from(const InsertionModel& model, const GelLinearization& linearization,
-                           const ConstraintRows& rows, Eigen::MatrixXd& solution,
-                           Eigen::MatrixXd& W_gel) {
-  solution.setZero(model.gel.free_count, rows.rows());
+                           const ConstraintRows& rows, ComplianceWorkspace& workspace,
+                           ConstraintMatrix& W_gel) {
+  workspace.use(model.gel.free_count, rows.rows(), workspace.solution);
+  Eigen::MatrixXd& solution = workspace.solution;
+  solution.leftCols(rows.rows()).setZero();
   double proxy_m = 0.0;
   const std::vector<RowGelPoint>& gel_points = rows.gel_points();
   for (std::size_t r = 0; r < gel_points.size(); ++r) {
@@ -188,7 +190,7 @@ double gel_compliance_from(const InsertionModel& model, const GelLinearization& 
     solution.col(static_cast<Eigen::Index>(r)).noalias() =
         -linearization.columns.middleCols<3>(3 * static_cast<Eigen::Index>(point)) * row.direction;
   }
-  gel_compliance_from_solution(rows.H_gel(), model.gel.free_index, solution, W_gel);
+  gel_compliance_from_solution(rows.H_gel(), model.gel.free_index, workspace, W_gel);
   return proxy_m;
 }
 

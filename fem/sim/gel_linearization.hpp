@@ -79,7 +79,7 @@ void gel_free_motion_from(const InsertionModel& model, const GelLinearization& l
 /// CC for the gel from a linearisation: X = K_v^-1 H_gel^T from the points' columns, W_gel = H X.
 /// Returns the largest rest distance from a row's gel point to the point it borrowed (m).
 double gel_compliance_from(const InsertionModel& model, const GelLinearization& linearization,
-                           const ConstraintRows& rows, Eigen::MatrixXd& solution,
-                           Eigen::MatrixXd& W_gel);
+                           const ConstraintRows& rows, ComplianceWorkspace& workspace,
+                           ConstraintMatrix& W_gel);
 
 }  // namespace needlesteer::fem

@@ -1,5 +1,8 @@
 #include "fem/sim/insertion_model.hpp"
 
+#include <sstream>
+
+#include "config/config_error.hpp"
 #include "fem/mesh/boundary.hpp"
 #include "fem/sim/scenario_models.hpp"
 
@@ -30,8 +33,28 @@ BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
 
 }  // namespace
 
+namespace {
+
+// The shaft holds an anchor every anchor spacing: as many as the constraint space has room for.
+void require_anchor_room(const config::Scenario& scenario) {
+  const double length_m = scenario.needle.length_m;
+  const double spacing_m = scenario.interaction.anchor_spacing_m;
+  if (length_m / spacing_m + 1.0 > kMaxAnchors) {
+    std::ostringstream message;
+    message << "interaction.anchor_spacing_m = " << spacing_m
+            << ": the needle (needle.length_m = " << length_m << ") would hold "
+            << static_cast<int>(length_m / spacing_m) + 1 << " anchors; a step holds at most "
+            << kMaxAnchors << " (allowed: anchor_spacing_m >= needle.length_m / " << kMaxAnchors - 1
+            << " = " << length_m / (kMaxAnchors - 1) << ")";
+    throw config::ConfigError(message.str());
+  }
+}
+
+}  // namespace
+
 InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
                                     const InsertionOptions& options) {
+  require_anchor_room(scenario);
   InsertionModel model;
   model.gel = make_gel_model(scenario.gel, std::move(mesh));
   model.surface = extract_boundary(model.gel.mesh);
@@ -54,7 +77,13 @@ InsertionData::InsertionData(const InsertionModel& model)
       needle_next(needle),
       x_gel(model.gel_rest_W),
       gel_tangent(model.gel),
-      K_needle(model.needle.node_count()) {
+      K_needle(model.needle.node_count()),
+      rest_locator(model.gel.mesh, model.gel_rest_W),
+      surface_locator(model.surface, model.gel_rest_W) {
+  anchors.reserve(kMaxAnchors);
+  forces.reserve(kMaxConstraintRows);
+  needle_workspace.reserve(6 * static_cast<Eigen::Index>(model.needle.node_count()));
+  gel_workspace.reserve(model.gel.free_count);
   dx_gel_all.setZero(model.gel.dof_count());
 }
 

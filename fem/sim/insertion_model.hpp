@@ -96,15 +96,17 @@ struct InsertionData {
   Eigen::VectorXd dx_gel;     ///< the same over the gel's free dofs
 
   // Constraints (collision detection, compliance, solve).
+  TetLocator rest_locator;         ///< on the gel at rest: where new anchors are (locate_deformed)
+  SurfaceLocator surface_locator;  ///< on the deformed surface, rebuilt in place each step
   std::optional<TipContact> contact;
   ConstraintRows rows;
   ComplianceWorkspace needle_workspace;
   ComplianceWorkspace gel_workspace;
-  Eigen::MatrixXd W;
-  Eigen::MatrixXd W_gel;
-  Eigen::VectorXd delta_free;
-  Eigen::VectorXd lambda;
-  Eigen::VectorXd delta;
+  ConstraintMatrix W;
+  ConstraintMatrix W_gel;
+  ConstraintVector delta_free;
+  ConstraintVector lambda;
+  ConstraintVector delta;
 
   explicit InsertionData(const InsertionModel& model);
 };

@@ -74,23 +74,35 @@ void scatter_free(const GelModel& gel, const Eigen::VectorXd& over_free, Eigen::
 void update_anchors(const InsertionModel& model, InsertionData& data) {
   const TetMesh& mesh = model.gel.mesh;
   double deepest_m = -1.0;
+  Eigen::Vector3d deepest_displacement = Eigen::Vector3d::Zero();
   std::erase_if(data.anchors, [&](const Anchor& anchor) {
     const Eigen::Vector3d p = anchor_position(mesh, data.x_gel, anchor);
     const ShaftPoint shaft = closest_shaft_point(model.needle, data.needle, p);
     if (anchor_left_behind(model.needle, shaft, p)) {
       return true;
     }
-    deepest_m = std::max(deepest_m, shaft.arc_length_m);
+    if (shaft.arc_length_m > deepest_m) {
+      deepest_m = shaft.arc_length_m;
+      deepest_displacement = p - anchor_position(mesh, model.gel_rest_W, anchor);
+    }
     return false;
   });
   if (data.anchors.empty()) {
     data.phase = ContactPhase::approach;  // pulled out of the gel: the surface holds again
     return;
   }
-  if (model.needle.length_m - deepest_m < model.interaction.anchor_spacing_m) {
+  if (model.needle.length_m - deepest_m < model.interaction.anchor_spacing_m ||
+      data.anchors.size() >= static_cast<std::size_t>(kMaxAnchors)) {
     return;
   }
-  const std::optional<TetLocation> at_tip = TetLocator(mesh, data.x_gel).locate(data.needle.tip());
+  // The tip's material point, walking from the deepest anchor's displacement (no allocation);
+  // a locator on the deformed mesh only if the walk does not settle.
+  const Eigen::Vector3d tip = data.needle.tip();
+  std::optional<TetLocation> at_tip =
+      locate_deformed(data.rest_locator, mesh, data.x_gel, tip, tip - deepest_displacement);
+  if (!at_tip) {
+    at_tip = TetLocator(mesh, data.x_gel).locate(tip);
+  }
   if (at_tip) {
     data.anchors.push_back({data.next_anchor_id++, at_tip->tet, at_tip->barycentric});
   }
@@ -108,9 +120,9 @@ void detect_collisions(const InsertionModel& model, InsertionData& data,
     update_anchors(model, data);
   }
   if (data.phase != ContactPhase::punctured) {
-    const SurfaceLocator locator(model.surface, data.x_gel);
-    data.contact = detect_tip_contact(model.surface, locator, data.x_gel, data.needle.tip(),
-                                      model.options.contact_alarm_m);
+    data.surface_locator.update(data.x_gel);
+    data.contact = detect_tip_contact(model.surface, data.surface_locator, data.x_gel,
+                                      data.needle.tip(), model.options.contact_alarm_m);
     if (data.contact) {
       add_tip_contact(rows, kTipContactId, *data.contact, model.needle.node_count() - 1,
                       model.interaction.tip_friction_coefficient);
@@ -130,7 +142,7 @@ void compute_compliance(const InsertionModel& model, InsertionData& data, StepRe
   needle_compliance(data.rows.H_needle(), data.K_needle, data.needle_workspace, data.W);
   if (data.gel_linearization != nullptr) {
     report.compliance_proxy_m = gel_compliance_from(model, *data.gel_linearization, data.rows,
-                                                    data.gel_workspace.solution, data.W_gel);
+                                                    data.gel_workspace, data.W_gel);
   } else {
     gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_tangent.factor,
                    data.gel_workspace, data.W_gel);
@@ -142,8 +154,8 @@ void compute_compliance(const InsertionModel& model, InsertionData& data, StepRe
 void compute_free_violation(const InsertionModel& model, InsertionData& data) {
   scatter_free(model.gel, data.dx_gel_free, data.dx_gel_all);
   data.delta_free = data.rows.delta0();
-  data.delta_free += data.rows.H_needle() * data.dx_needle_free;
-  data.delta_free += data.rows.H_gel() * data.dx_gel_all;
+  data.delta_free.noalias() += data.rows.H_needle() * data.dx_needle_free;
+  data.delta_free.noalias() += data.rows.H_gel() * data.dx_gel_all;
 }
 
 std::string yield_fault(const InsertionModel& model, const BendingStress& bending) {
@@ -158,9 +170,9 @@ std::string yield_fault(const InsertionModel& model, const BendingStress& bendin
 // report gets the fault, or the needle's largest bending stress.
 bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& report) {
   data.dx_needle = data.dx_needle_free;
-  data.dx_needle.noalias() += data.needle_workspace.solution * data.lambda;
+  data.dx_needle.noalias() += data.needle_workspace.X() * data.lambda;
   data.dx_gel = data.dx_gel_free;
-  data.dx_gel.noalias() += data.gel_workspace.solution * data.lambda;
+  data.dx_gel.noalias() += data.gel_workspace.X() * data.lambda;
   if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() || !data.lambda.allFinite()) {
     report.fault = "the constraint solve produced a non-finite motion";
     return false;
@@ -275,7 +287,7 @@ bool linearize(const InsertionModel& model, InsertionData& data, const robot::Jo
 }
 
 NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
-                           const robot::JointVector& q_robot, Eigen::VectorXd& lambda) {
+                           const robot::JointVector& q_robot, ConstraintVector& lambda) {
   // Only chi's violation depends on the robot (its H is the identity on the base node).
   data.delta_free.head<6>() = base_violation(data.needle.nodes[0], model.needle_base(q_robot),
                                              model.needle.X_WB_rest.linear()) +
@@ -284,16 +296,16 @@ NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
                     data.delta);
 }
 
-BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& lambda, int node) {
+BeamNodeState corrected_node(const InsertionData& data, const ConstraintVector& lambda, int node) {
   const Eigen::Index at = 6 * node;
-  const Eigen::Matrix<double, 6, 1> dx = data.dx_needle_free.segment<6>(at) +
-                                         data.needle_workspace.solution.middleRows<6>(at) * lambda;
+  const Eigen::Matrix<double, 6, 1> dx =
+      data.dx_needle_free.segment<6>(at) + data.needle_workspace.X().middleRows<6>(at) * lambda;
   const BeamNodeState& now = data.needle.nodes[static_cast<std::size_t>(node)];
   return {now.x + dx.head<3>(), rotate_by_spin(dx.tail<3>(), now.R)};
 }
 
 BendingStress corrected_bending_stress(const InsertionModel& model, const InsertionData& data,
-                                       const Eigen::VectorXd& lambda, NeedleState& needle) {
+                                       const ConstraintVector& lambda, NeedleState& needle) {
   for (int i = 0; i < model.needle.node_count(); ++i) {
     needle.nodes[static_cast<std::size_t>(i)] = corrected_node(data, lambda, i);
   }
@@ -301,7 +313,7 @@ BendingStress corrected_bending_stress(const InsertionModel& model, const Insert
 }
 
 Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
-                                const Eigen::VectorXd& lambda, const Anchor& point) {
+                                const ConstraintVector& lambda, const Anchor& point) {
   const Tet& tet = model.gel.mesh.tets[point.tet];
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4; ++k) {
@@ -311,7 +323,7 @@ Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData
       const int f =
           model.gel.free_index[3 * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
       if (f >= 0) {
-        x[c] += data.dx_gel_free[f] + data.gel_workspace.solution.row(f).dot(lambda);
+        x[c] += data.dx_gel_free[f] + data.gel_workspace.X().row(f).dot(lambda);
       }
     }
     p += point.barycentric[k] * x;

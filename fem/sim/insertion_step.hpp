@@ -62,16 +62,16 @@ bool linearize(const InsertionModel& model, InsertionData& data, const robot::Jo
 /// violation changes with the robot. lambda holds the warm start on entry and the multipliers on
 /// exit; the committed state is not touched.
 NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
-                           const robot::JointVector& q_robot, Eigen::VectorXd& lambda);
+                           const robot::JointVector& q_robot, ConstraintVector& lambda);
 
 /// A needle node, and a gel material point, as the corrective motion of lambda would leave them.
-BeamNodeState corrected_node(const InsertionData& data, const Eigen::VectorXd& lambda, int node);
+BeamNodeState corrected_node(const InsertionData& data, const ConstraintVector& lambda, int node);
 Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData& data,
-                                const Eigen::VectorXd& lambda, const Anchor& point);
+                                const ConstraintVector& lambda, const Anchor& point);
 /// The needle as the corrective motion of lambda would leave it (into `needle`, sized like
 /// data.needle: no allocation), and its largest bending stress.
 BendingStress corrected_bending_stress(const InsertionModel& model, const InsertionData& data,
-                                       const Eigen::VectorXd& lambda, NeedleState& needle);
+                                       const ConstraintVector& lambda, NeedleState& needle);
 
 /// Applies the corrective motion of data.lambda (the multipliers of the last solve_for_robot into
 /// it), keeps them for the next warm start, then the puncture switch; fills the report.

@@ -129,6 +129,14 @@ void SparseCholesky::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) {
   solve_block(B.data(), B.cols(), X.data());
 }
 
+void SparseCholesky::solve_columns(const Eigen::MatrixXd& B, Eigen::Index cols,
+                                   Eigen::MatrixXd& X) {
+  if (B.rows() != impl_->n || X.rows() != impl_->n || B.cols() < cols || X.cols() < cols) {
+    throw std::invalid_argument("SparseCholesky::solve_columns: the matrices have the wrong size");
+  }
+  solve_block(B.data(), cols, X.data());
+}
+
 void SparseCholesky::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   if (b.rows() != impl_->n) {
     throw std::invalid_argument("SparseCholesky::solve: right-hand side has the wrong size");

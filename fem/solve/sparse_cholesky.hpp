@@ -36,6 +36,9 @@ class SparseCholesky {
   FactorStatus factorize(const SymmetricLower& A);
   /// X = A^-1 B for all columns of B at once. X is resized when needed.
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X);
+  /// The first `cols` columns of X = A^-1 B (X has A's size in rows, at least cols columns: the
+  /// rest are left alone, nothing is resized).
+  void solve_columns(const Eigen::MatrixXd& B, Eigen::Index cols, Eigen::MatrixXd& X);
   /// x = A^-1 b.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
