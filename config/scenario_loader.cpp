@@ -26,7 +26,8 @@ std::string trajectory_location(const toml::table& document) {
 
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides,
-                       const std::vector<std::string>& program_defaults) {
+                       const std::vector<std::string>& program_defaults,
+                       const std::string& top_layer, const std::string& top_layer_source) {
   toml::table document = parse_layer(default_scenario_text(), kDefaultSourceName);
   for (const auto& argument : program_defaults) {
     merge_layer(document, parse_override(argument));
@@ -38,6 +39,9 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   }
   for (const auto& argument : overrides) {
     merge_layer(document, parse_override(argument));
+  }
+  if (!top_layer.empty()) {
+    merge_layer(document, parse_layer(top_layer, top_layer_source));
   }
   Scenario scenario = read_scenario(document, base_dir);
   scenario.source = file ? file->string() : std::string(kDefaultSourceName);

@@ -18,8 +18,11 @@ std::string_view default_scenario_text();
 /// validates everything including that the robot reaches the start pose. Throws ConfigError.
 /// program_defaults ("section.key=value") are a program's own defaults, layered between the
 /// built-in default and the file (needlesteerd runs the async compliance mode unless told).
+/// top_layer, when not empty, is TOML text (named top_layer_source in messages) over everything
+/// else: a trajectory received by needlesteerd.
 Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& overrides = {},
-                       const std::vector<std::string>& program_defaults = {});
+                       const std::vector<std::string>& program_defaults = {},
+                       const std::string& top_layer = {}, const std::string& top_layer_source = {});
 
 }  // namespace needlesteer::config

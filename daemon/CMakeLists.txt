@@ -15,8 +15,8 @@ needlesteer_library(needlesteer_compliance
   PRIVATE Threads::Threads)
 
 needlesteer_library(needlesteer_daemon
-  SOURCES insertion_session.cpp control_loop.cpp dds_bridge.cpp realtime.cpp service_notify.cpp
-          daemon.cpp
+  SOURCES insertion_session.cpp session_exchange.cpp session_loader.cpp control_loop.cpp
+          dds_bridge.cpp realtime.cpp service_notify.cpp daemon.cpp
   PUBLIC needlesteer_daemon_state needlesteer_compliance needlesteer_inverse needlesteer_config needlesteer_ipc
          spdlog::spdlog
   PRIVATE PkgConfig::SYSTEMD)

@@ -47,8 +47,9 @@ std::int64_t monotonic_ns() {
 }
 
 ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
-                         ControlInputs& inputs, ControlOutputs& outputs)
-    : session_(session),
+                         ControlInputs& inputs, ControlOutputs& outputs, SessionExchange* exchange)
+    : session_(&session),
+      exchange_(exchange),
       settings_(settings),
       inputs_(inputs),
       outputs_(outputs),
@@ -67,6 +68,7 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 void ControlLoop::cycle(std::int64_t now_ns) {
   wake_latencies_.add(
       static_cast<double>(std::max<std::int64_t>(0, now_ns - clock_.deadline_ns())) * 1e-9);
+  adopt_offered_session();
   apply_actions();
   check_setpoint(now_ns);
   check_overruns();
@@ -78,6 +80,23 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   outputs_.state.store(machine_.state(), std::memory_order_relaxed);
   outputs_.heartbeat_ns.store(end_ns, std::memory_order_release);
   clock_.finish_cycle(end_ns);
+}
+
+// A new trajectory's session replaces the one in use between insertions (the loader frees the old
+// one): READY on the new path.
+void ControlLoop::adopt_offered_session() {
+  if (exchange_ == nullptr) {
+    return;
+  }
+  exchange_->take_rejection(rejection_);
+  const State state = machine_.state();
+  if (state != State::idle && state != State::ready) {
+    return;
+  }
+  if (InsertionSession* const next = exchange_->swap(session_)) {
+    session_ = next;
+    machine_.handle(Event::trajectory);
+  }
 }
 
 void ControlLoop::apply_actions() {
@@ -100,7 +119,7 @@ void ControlLoop::apply_actions() {
         break;
       case ipc::Action::reset:
         if (machine_.handle(Event::reset)) {
-          session_.reset();
+          session_->reset();
           fault_ = "";
         }
         break;
@@ -133,12 +152,12 @@ void ControlLoop::check_overruns() {
 CycleResult ControlLoop::advance() {
   const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
   if (!machine_.stepping()) {
-    return session_.hold(c);
+    return session_->hold(c);
   }
   if (settings_.test_step_delay_s > 0.0) {  // a slow step, injected by the deadline tests
     sleep_until(monotonic_ns() + static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
-  CycleResult result = session_.step(c);
+  CycleResult result = session_->step(c);
   if (!result.ok) {
     machine_.handle(Event::fault);
     fault_ = result.fault;
@@ -203,7 +222,11 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.skipped_cycles = static_cast<std::uint32_t>(clock_.counts().skipped);
   status.linearization_age_s = result.linearization.age_s;  // 0 in sync: linearised in the step
   status.constraint_count = static_cast<std::uint32_t>(result.constraint_rows);
-  status.path_length_m = session_.path_length_m();
+  status.path_length_m = session_->path_length_m();
+  status.trajectory_sequence_number = session_->trajectory_sequence_number();
+  status.trajectory_rejected_sequence_number = rejection_.sequence_number;
+  static_assert(sizeof status.trajectory_error == sizeof rejection_.reason);
+  std::memcpy(status.trajectory_error, rejection_.reason.data(), sizeof status.trajectory_error);
   outputs_.status.publish(status);
 }
 

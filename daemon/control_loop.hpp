@@ -12,6 +12,7 @@
 #include "daemon/daemon_state.hpp"
 #include "daemon/insertion_session.hpp"
 #include "daemon/recent_times.hpp"
+#include "daemon/session_exchange.hpp"
 #include "ipc/latest_value.hpp"
 #include "ipc/spsc_queue.hpp"
 #include "ipc/topics.hpp"
@@ -57,8 +58,10 @@ std::int64_t monotonic_ns();
 
 class ControlLoop {
  public:
+  /// Runs `session`; with an exchange, swaps in the sessions of new trajectories it offers while
+  /// not inserting (IDLE or READY).
   ControlLoop(InsertionSession& session, const LoopSettings& settings, ControlInputs& inputs,
-              ControlOutputs& outputs);
+              ControlOutputs& outputs, SessionExchange* exchange = nullptr);
 
   /// The thread's body: cycles until `stop` is set.
   void run(const std::atomic<bool>& stop);
@@ -70,6 +73,7 @@ class ControlLoop {
   [[nodiscard]] const CycleCounts& counts() const { return clock_.counts(); }
 
  private:
+  void adopt_offered_session();
   void apply_actions();
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
@@ -77,7 +81,9 @@ class ControlLoop {
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
 
-  InsertionSession& session_;
+  InsertionSession* session_;
+  SessionExchange* exchange_;
+  TrajectoryRejection rejection_;
   LoopSettings settings_;
   ControlInputs& inputs_;
   ControlOutputs& outputs_;

@@ -51,13 +51,14 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
 
 }  // namespace
 
-Daemon::Daemon(const config::Scenario& scenario)
+Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with)
     : scenario_(scenario),
-      session_(scenario),
+      sessions_(std::make_unique<InsertionSession>(scenario)),
+      loader_(std::move(scenario_with), sessions_),
       participant_(dds_settings(scenario.daemon)),
-      dds_inputs_(participant_, inputs_),
+      dds_inputs_(participant_, inputs_, loader_),
       publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz),
-      loop_(session_, loop_settings(scenario), inputs_, outputs_) {}
+      loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {}
 
 // Alive: a cycle ended within the last four periods, or half a second when a period is shorter
 // (a sync step at the paper's mesh sizes takes longer than the 25 ms period: it overruns, which
@@ -100,9 +101,10 @@ int Daemon::run() {
     loop_.run(stop_);
   });
   std::thread inputs([&] { dds_inputs_.run(stop_); });
+  std::thread loader([&] { loader_.run(stop_); });
   std::thread publisher([&] { publisher_.run(stop_); });
   spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {}", scenario_.run.rate_Hz,
-               session_.model().gel.mesh.node_count(), scenario_.daemon.dds_domain,
+               sessions_.first().model().gel.mesh.node_count(), scenario_.daemon.dds_domain,
                publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)");
   notify_ready("READY, waiting for a start command");
   supervise();
@@ -111,6 +113,7 @@ int Daemon::run() {
   stop_ = true;
   control.join();
   inputs.join();
+  loader.join();
   publisher.join();
   spdlog::info("stopped after {} cycles, {} overruns, {} skipped", loop_.counts().cycles,
                loop_.counts().overruns, loop_.counts().skipped);

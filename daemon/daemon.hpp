@@ -9,6 +9,8 @@
 #include "daemon/control_loop.hpp"
 #include "daemon/dds_bridge.hpp"
 #include "daemon/insertion_session.hpp"
+#include "daemon/session_exchange.hpp"
+#include "daemon/session_loader.hpp"
 #include "ipc/participant.hpp"
 
 namespace needlesteer::daemon {
@@ -20,7 +22,8 @@ ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon);
 class Daemon {
  public:
   /// Builds everything the threads use; throws on a bad configuration or DDS set-up.
-  explicit Daemon(const config::Scenario& scenario);
+  /// scenario_with makes the scenario of a trajectory received over DDS (session_loader.hpp).
+  Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with);
   /// Runs until SIGTERM or SIGINT (block them in every thread first: block_stop_signals).
   /// The exit status: 0 after a clean stop.
   int run();
@@ -30,7 +33,8 @@ class Daemon {
   void supervise();
 
   const config::Scenario& scenario_;
-  InsertionSession session_;
+  SessionExchange sessions_;
+  SessionLoader loader_;
   ControlInputs inputs_;
   ControlOutputs outputs_;
   ipc::Participant participant_;

@@ -7,18 +7,26 @@
 
 namespace needlesteer::daemon {
 
-DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs)
+DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
+                     SessionLoader& loader)
     : inputs_(inputs),
+      loader_(loader),
+      trajectory_(participant),
       setpoint_(participant),
       command_(participant),
       waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
   ipc::checked(dds_waitset_attach(waitset_.get(), setpoint_.get(), 0), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), command_.get(), 1), "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), trajectory_.get(), 2), "DDS waitset attach");
 }
 
 void DdsInputs::run(const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_relaxed)) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
+    ipc::Trajectory trajectory{};
+    if (trajectory_.take_newest(trajectory) > 0) {
+      loader_.submit(trajectory);
+    }
     ipc::Setpoint setpoint{};
     if (setpoint_.take_newest(setpoint) > 0) {
       inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});

@@ -1,23 +1,26 @@
 #pragma once
 // The daemon's two DDS threads (ARCHITECTURE.md section 3), so that the control thread makes no
 // DDS call: the input thread waits for setpoints and commands and hands them over through the
-// lock-free mailboxes; the publisher thread drains the control thread's queue into the writers
-// and publishes the status at its own rate.
+// lock-free mailboxes (trajectories go to the session loader); the publisher thread drains the
+// control thread's queue into the writers and publishes the status at its own rate.
 #include <atomic>
 
 #include "daemon/control_loop.hpp"
+#include "daemon/session_loader.hpp"
 #include "ipc/endpoint.hpp"
 
 namespace needlesteer::daemon {
 
 class DdsInputs {
  public:
-  DdsInputs(const ipc::Participant& participant, ControlInputs& inputs);
+  DdsInputs(const ipc::Participant& participant, ControlInputs& inputs, SessionLoader& loader);
   /// The thread's body: until `stop` (wakes at least every 100 ms to look).
   void run(const std::atomic<bool>& stop);
 
  private:
   ControlInputs& inputs_;
+  SessionLoader& loader_;
+  ipc::Reader<ipc::Trajectory> trajectory_;
   ipc::Reader<ipc::Setpoint> setpoint_;
   ipc::Reader<ipc::Command> command_;
   ipc::Entity waitset_;

@@ -47,6 +47,9 @@ class InsertionSession {
   [[nodiscard]] const robot::JointVector& q_rad() const { return q_rad_; }
   [[nodiscard]] const fem::InsertionModel& model() const { return model_; }
   [[nodiscard]] double path_length_m() const { return path_.length_m(); }
+  /// The trajectory sample it was built for (0: the scenario's own path).
+  [[nodiscard]] std::uint32_t trajectory_sequence_number() const { return trajectory_sequence_; }
+  void set_trajectory_sequence_number(std::uint32_t n) { trajectory_sequence_ = n; }
 
   static constexpr double kSettle_s = 0.5;
 
@@ -54,7 +57,7 @@ class InsertionSession {
   [[nodiscard]] CycleResult failed(double c, const char* reason);
   [[nodiscard]] CycleResult measure(double c, const robot::JointVector& qdot_rad_s) const;
 
-  const config::Scenario& scenario_;
+  const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone
   fem::TetMesh mesh_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
@@ -64,6 +67,7 @@ class InsertionSession {
   robot::JointVector q_rad_;
   int cycles_at_end_ = 0;
   std::string fault_;  ///< the last fault's reason (its storage, kept)
+  std::uint32_t trajectory_sequence_ = 0;
 };
 
 }  // namespace needlesteer::daemon

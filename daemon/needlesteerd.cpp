@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   int status = cli::kExitOk;
   const cli::Command serve{&app, [&] {
                              const config::Scenario scenario = scenario_options.load();
-                             daemon::Daemon daemon(scenario);
+                             daemon::Daemon daemon(
+                                 scenario, [&](const std::string& layer, const std::string& name) {
+                                   return scenario_options.load_with(layer, name);
+                                 });
                              status = daemon.run();
                            }};
   const int cli_status =

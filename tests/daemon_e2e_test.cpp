@@ -31,9 +31,21 @@ const std::string kDaemon = NEEDLESTEERD;
 const std::string kCtl = NEEDLECTL;
 const std::string kTool = NEEDLESTEER_TOOL;
 const std::string kRoudi = IOX_ROUDI;
-// A coarse gel: its sync step (13 ms median) leaves the 25 ms period a margin on a loaded machine,
-// so that skipped cycles do not change the tracking (at 600 nodes the step takes 20 ms).
+// A coarse gel keeps the tests short: the model builds in a second, and the offline sync run the
+// daemon is compared with takes seconds.
 const std::string kNodes = "gel.target_nodes=300";
+
+// The waypoints of config/scenarios/simple.toml (the built-in scenario's path), gel frame (m).
+const char* const kSimplePathCsv =
+    "x_m,y_m,z_m\n0.040,0.030,0.100\n0.041,0.030,0.085\n0.043,0.030,0.070\n"
+    "0.046,0.030,0.055\n0.050,0.030,0.040\n0.055,0.030,0.025\n";
+
+std::filesystem::path write_file(const TemporaryFolder& folder, const std::string& name,
+                                 const std::string& text) {
+  const std::filesystem::path file = folder.path() / name;
+  std::ofstream(file) << text;
+  return file;
+}
 
 struct RunningDaemon {
   RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
@@ -101,6 +113,13 @@ TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, a
   REQUIRE(daemon.wait_for("READY=1", 60s));
   CHECK(daemon.watchdogs_within(1000ms) >= 5);  // every 100 ms asked (a quarter of 400 ms)
 
+  // The client sends the path (the scenario's own, so the offline run below is the reference).
+  const auto sent = run_program(
+      daemon.ctl("trajectory " + write_file(folder, "simple.csv", kSimplePathCsv).string()));
+  INFO(sent.out << sent.err);
+  REQUIRE(sent.status == 0);
+  CHECK_THAT(sent.out, Catch::Matchers::Contains("accepted: 6 points, path length 76.8 mm; READY"));
+
   // The joint commands' rate, counted while needlectl inserts along the whole path at 3.84
   // mm/s (c from 0 to 1 in 20 s over the 76.8 mm path, the scenario's own speed).
   const ipc::Participant participant(client_settings(daemon.domain));
@@ -137,16 +156,41 @@ TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, a
   const double max = number_after(result.out, "max");
   INFO("daemon " << mean << " / " << max << " mm, offline " << offline_mean << " / " << offline_max
                  << " mm");
-  // The daemon's c comes from setpoints on the wall clock and a cycle may be skipped (each skip
-  // doubles that step's advance of c): the mean within 30 % and 0.03 mm, the max within 30 % and
-  // 0.4 mm (offline 0.196 / 0.524 mm; alone 0.20 / 0.52, under CI's load 0.207 / 0.811 with 108
-  // overruns, the max at the path's end; at 600 nodes by hand 0.069 / 0.459 against 0.067 /
-  // 0.464 mm).
+  // The daemon runs the async mode, the offline reference the sync one (the paper's step); its c
+  // comes from setpoints on the wall clock and a cycle may be skipped (each skip doubles that
+  // step's advance of c): the mean within 30 % and 0.03 mm, the max within 30 % and 0.4 mm
+  // (offline 0.196 / 0.524 mm; the sync daemon alone 0.20 / 0.52, under CI's load 0.207 / 0.811
+  // with 108 overruns, the max at the path's end; async at 1500 nodes by hand 0.079 / 0.421
+  // against 0.073 / 0.480 mm).
   CHECK(std::abs(mean - offline_mean) < 0.3 * offline_mean + 0.03);
   CHECK(std::abs(max - offline_max) < 0.3 * offline_max + 0.4);
 
   CHECK(daemon.process.terminate() == 0);
   CHECK(daemon.wait_for("STOPPING=1", 1s));
+}
+
+TEST_CASE("needlesteerd: a trajectory is validated like a scenario's, refused with the reason",
+          "[daemon][dds][trajectory]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  // Its second point lies below the gel's bottom face: refused, the path in use kept.
+  const auto refused = run_program(daemon.ctl(
+      "trajectory " + write_file(folder, "bad.csv", "0.04,0.03,0.10\n0.04,0.03,-0.02\n").string()));
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("trajectory.points_m[1] = [0.04, 0.03, -0.02]: "
+                                                    "outside the gel"));
+  CHECK_THAT(run_program(daemon.ctl("status")).out,
+             Catch::Matchers::Contains("path length 76.8 mm"));
+  // A straight 40 mm path is taken: READY on it.
+  const auto taken = run_program(
+      daemon.ctl("trajectory " +
+                 write_file(folder, "straight.csv", "0.04,0.03,0.10\n0.04,0.03,0.06\n").string()));
+  INFO(taken.out << taken.err);
+  CHECK(taken.status == 0);
+  CHECK_THAT(taken.out,
+             Catch::Matchers::Contains("accepted: 2 points, path length 40.0 mm; READY"));
+  CHECK(daemon.process.terminate() == 0);
 }
 
 TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT holds the command",

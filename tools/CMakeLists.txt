@@ -18,9 +18,11 @@ target_link_libraries(needlesteer PRIVATE needlesteer_cli)
 needlesteer_target_defaults(needlesteer)
 
 # needlectl: the DDS client of needlesteerd.
-add_executable(needlectl needlectl/main.cpp needlectl/client.cpp needlectl/insert.cpp)
+add_executable(needlectl needlectl/main.cpp needlectl/client.cpp needlectl/insert.cpp
+                         needlectl/trajectory.cpp)
 target_link_libraries(needlectl PRIVATE needlesteer_ipc needlesteer_daemon_state CLI11::CLI11
-                                        spdlog::spdlog nlohmann_json::nlohmann_json)
+                                        spdlog::spdlog nlohmann_json::nlohmann_json
+                                        tomlplusplus::tomlplusplus)
 target_include_directories(needlectl PRIVATE ${PROJECT_SOURCE_DIR})
 needlesteer_target_defaults(needlectl)
 install(TARGETS needlectl RUNTIME DESTINATION bin)

@@ -26,6 +26,15 @@ config::Scenario ScenarioOptions::load() const {
   return scenario;
 }
 
+config::Scenario ScenarioOptions::load_with(const std::string& layer,
+                                            const std::string& source_name) const {
+  std::optional<std::filesystem::path> path;
+  if (!file.empty()) {
+    path = file;
+  }
+  return config::load_scenario(path, overrides, program_defaults, layer, source_name);
+}
+
 CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
                                const std::string& description, ScenarioOptions& options) {
   CLI::App* command = app.add_subcommand(name, description);

@@ -21,6 +21,9 @@ struct ScenarioOptions {
   void add_to(CLI::App& command);
   /// Loads and validates the scenario; throws config::ConfigError.
   [[nodiscard]] config::Scenario load() const;
+  /// The same with a TOML layer over everything (named source_name in messages).
+  [[nodiscard]] config::Scenario load_with(const std::string& layer,
+                                           const std::string& source_name) const;
 };
 
 /// A subcommand of app that takes the scenario options (SCENARIO, --set).

@@ -2,6 +2,8 @@
 
 #include <dds/ddsc/dds_loan_api.h>
 
+#include <algorithm>
+#include <stdexcept>
 #include <thread>
 
 #include "daemon/daemon_state.hpp"
@@ -29,6 +31,7 @@ Client::Client(const ipc::DdsSettings& settings)
     : participant_(settings),
       setpoint_(participant_),
       command_(participant_),
+      trajectory_(participant_),
       status_(participant_),
       tip_(participant_) {}
 
@@ -42,7 +45,8 @@ std::optional<ipc::Status> Client::status(std::chrono::milliseconds timeout) {
 
 bool Client::wait_for_daemon(std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
-  while (setpoint_.matched_readers() < 1 || command_.matched_readers() < 1) {
+  while (setpoint_.matched_readers() < 1 || command_.matched_readers() < 1 ||
+         trajectory_.matched_readers() < 1) {
     if (std::chrono::steady_clock::now() > until) {
       return false;
     }
@@ -65,6 +69,25 @@ void Client::send_setpoint(double progress) {
   setpoint.sequence_number = setpoints_sent_++;
   setpoint.progress = progress;
   setpoint_.write(setpoint);
+}
+
+std::uint32_t Client::send_trajectory(const std::vector<std::array<double, 3>>& points_G_m) {
+  if (points_G_m.size() < 2 || points_G_m.size() > ipc::kMaxTrajectoryPoints) {
+    throw std::invalid_argument("a trajectory holds 2 to " +
+                                std::to_string(ipc::kMaxTrajectoryPoints) + " points, not " +
+                                std::to_string(points_G_m.size()));
+  }
+  ipc::Trajectory trajectory{};
+  trajectory.stamp = now_stamp();
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::system_clock::now().time_since_epoch());
+  trajectory.sequence_number = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(ms.count()));
+  trajectory.point_count = static_cast<std::uint32_t>(points_G_m.size());
+  for (std::size_t i = 0; i < points_G_m.size(); ++i) {
+    std::copy(points_G_m[i].begin(), points_G_m[i].end(), &trajectory.points_g_m[3 * i]);
+  }
+  trajectory_.write(trajectory);
+  return trajectory.sequence_number;
 }
 
 bool Client::shared_memory() const { return dds_is_shared_memory_available(tip_.get()); }

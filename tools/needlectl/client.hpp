@@ -1,10 +1,12 @@
 #pragma once
 // needlectl's side of the DDS interface: one participant with the daemon's inputs as writers and
 // its outputs as readers (docs/DAEMON.md).
+#include <array>
 #include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ipc/endpoint.hpp"
 
@@ -18,6 +20,9 @@ class Client {
   std::optional<ipc::Status> status(std::chrono::milliseconds timeout);
   void send(ipc::Action action);
   void send_setpoint(double progress);
+  /// Publishes the path (points in the gel rest frame G, m; 2 to kMaxTrajectoryPoints) under a
+  /// sequence number of its own (from the clock, so that runs of needlectl differ); returns it.
+  std::uint32_t send_trajectory(const std::vector<std::array<double, 3>>& points_G_m);
   /// Every tip error received since the last call, in order; their number.
   int poll_tips(const std::function<void(const ipc::TipError&)>& each);
   /// Whether this client's readers receive through shared memory (iceoryx).
@@ -29,6 +34,7 @@ class Client {
   ipc::Participant participant_;
   ipc::Writer<ipc::Setpoint> setpoint_;
   ipc::Writer<ipc::Command> command_;
+  ipc::Writer<ipc::Trajectory> trajectory_;
   ipc::Reader<ipc::Status> status_;
   ipc::Reader<ipc::TipError> tip_;
   std::uint32_t setpoints_sent_ = 0;

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/needlectl/insert.hpp"
+#include "tools/needlectl/trajectory.hpp"
 
 namespace {
 
@@ -82,6 +83,8 @@ void add_action(CLI::App& app, const char* name, const char* description, ipc::A
 // The values the subcommands' options fill (they outlive parsing, which runs the callbacks).
 struct Arguments {
   Options options;
+  std::string trajectory_file;
+  double verdict_timeout_s = 120.0;
   double progress = 0.0;
   double speed_mm_s = 4.0;
   int count = 0;
@@ -106,6 +109,38 @@ void add_setpoint_and_actions(CLI::App& app, Arguments& a) {
   add_action(app, "resume", "Continue after pause", ipc::Action::resume, a.options);
   add_action(app, "abort", "Stop: FAULT until reset", ipc::Action::abort, a.options);
   add_action(app, "reset", "Back to READY at the start pose", ipc::Action::reset, a.options);
+}
+
+// A trajectory is taken while the daemon is not inserting (IDLE or READY, or after a reset).
+void add_trajectory(CLI::App& app, Arguments& a) {
+  CLI::App* command = app.add_subcommand(
+      "trajectory",
+      "Send the path to follow (CSV x_m,y_m,z_m in the gel frame, or a TOML file's "
+      "trajectory.points_m) and wait for the daemon to accept or refuse it");
+  command->callback([&a] {
+    const auto points = needlectl::read_trajectory_file(a.trajectory_file);
+    needlectl::Client client(settings_of(a.options));
+    const ipc::Status before = daemon_status(client, a.options);
+    const std::string state = needlectl::state_name(before.state);
+    if (state != "IDLE" && state != "READY") {
+      throw std::runtime_error("the daemon is " + state +
+                               ": it takes a trajectory in IDLE or READY (abort and reset first)");
+    }
+    client.wait_for_daemon(2s);
+    const ipc::Status accepted = needlectl::send_trajectory(
+        client, points,
+        std::chrono::milliseconds(static_cast<std::int64_t>(a.verdict_timeout_s * 1e3)));
+    std::cout << fmt::format("trajectory {} accepted: {} points, path length {:.1f} mm; {}\n",
+                             accepted.trajectory_sequence_number, points.size(),
+                             accepted.path_length_m * 1e3, needlectl::state_name(accepted.state));
+  });
+  command->add_option("file", a.trajectory_file, "Waypoints file (.csv or .toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--verdict-timeout", a.verdict_timeout_s,
+                   "Seconds to wait for the daemon to build the insertion and answer")
+      ->capture_default_str();
 }
 
 void add_insert_and_watch(CLI::App& app, Arguments& a) {
@@ -154,6 +189,7 @@ int main(int argc, char** argv) {
     std::cout << "DDS transport: "
               << (client.shared_memory() ? "shared memory (iceoryx)" : "network (UDP)") << '\n';
   });
+  add_trajectory(app, a);
   add_setpoint_and_actions(app, a);
   add_insert_and_watch(app, a);
   try {

@@ -1,0 +1,60 @@
+#pragma once
+// Insertion sessions between the loader thread, which builds and frees them (each new trajectory
+// is a new session: its model, start pose and path), and the control thread, which runs one and
+// swaps in the newest offered while it is not inserting. The control thread's side takes no lock
+// and allocates or frees nothing: the session it lets go is handed back for the loader to free.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "daemon/insertion_session.hpp"
+#include "ipc/latest_value.hpp"
+#include "ipc/spsc_queue.hpp"
+
+namespace needlesteer::daemon {
+
+/// A trajectory the loader refused, and why.
+struct TrajectoryRejection {
+  std::uint32_t sequence_number = 0;
+  std::array<char, 256> reason{};
+};
+
+class SessionExchange {
+ public:
+  /// Owns `first`, the session the control thread starts with.
+  explicit SessionExchange(std::unique_ptr<InsertionSession> first);
+  ~SessionExchange();
+  SessionExchange(const SessionExchange&) = delete;
+  SessionExchange& operator=(const SessionExchange&) = delete;
+
+  [[nodiscard]] InsertionSession& first() { return *first_; }
+
+  // The loader thread.
+  /// Offers a session; one offered before and not taken yet is freed (the newest trajectory wins).
+  void offer(std::unique_ptr<InsertionSession> session);
+  void reject(std::uint32_t sequence_number, std::string_view reason);
+  /// Frees the sessions the control thread has let go.
+  void free_retired();
+
+  // The control thread (real-time safe).
+  /// The session offered, now the caller's to run in place of `running` (which is handed back);
+  /// null when none is offered.
+  InsertionSession* swap(InsertionSession* running);
+  /// The newest rejection, when there is a new one.
+  bool take_rejection(TrajectoryRejection& rejection);
+
+ private:
+  void free(InsertionSession* session);
+
+  InsertionSession* first_;
+  std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
+  std::atomic<InsertionSession*> offered_{nullptr};
+  static constexpr std::size_t kRetiredCapacity = 8;
+  ipc::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;
+  ipc::LatestValue<TrajectoryRejection> rejection_;
+};
+
+}  // namespace needlesteer::daemon

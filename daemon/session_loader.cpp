@@ -1,0 +1,66 @@
+#include "daemon/session_loader.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include "config/config_error.hpp"
+
+namespace needlesteer::daemon {
+
+std::string trajectory_layer(const ipc::Trajectory& sample) {
+  const auto count = static_cast<int>(sample.point_count);
+  if (count < 2 || count > ipc::kMaxTrajectoryPoints) {
+    throw std::invalid_argument(fmt::format("point_count = {}: allowed 2 to {} points",
+                                            sample.point_count, ipc::kMaxTrajectoryPoints));
+  }
+  std::string layer = "[trajectory]\npoints_m = [\n";
+  for (int i = 0; i < count; ++i) {
+    const double* p = &sample.points_g_m[3 * i];
+    layer += fmt::format("  [{:.17g}, {:.17g}, {:.17g}],\n", p[0], p[1], p[2]);
+  }
+  return layer + "]\n";
+}
+
+SessionLoader::SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange)
+    : scenario_with_(std::move(scenario_with)), exchange_(exchange) {}
+
+void SessionLoader::submit(const ipc::Trajectory& sample) { samples_.publish(sample); }
+
+void SessionLoader::run(const std::atomic<bool>& stop) {
+  ipc::Trajectory sample{};
+  while (!stop.load(std::memory_order_relaxed)) {
+    exchange_.free_retired();
+    if (samples_.read_new(sample)) {
+      load(sample);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  exchange_.free_retired();
+}
+
+void SessionLoader::load(const ipc::Trajectory& sample) {
+  const std::string source = fmt::format("trajectory sample {}", sample.sequence_number);
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    auto session =
+        std::make_unique<InsertionSession>(scenario_with_(trajectory_layer(sample), source));
+    session->set_trajectory_sequence_number(sample.sequence_number);
+    spdlog::info("{}: {} points, path {:.1f} mm, session built in {:.1f} s", source,
+                 sample.point_count, session->path_length_m() * 1e3,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    exchange_.offer(std::move(session));
+  } catch (const config::ConfigError& error) {  // names the sample, the key and the value
+    spdlog::warn("refused: {}", error.what());
+    exchange_.reject(sample.sequence_number, error.what());
+  } catch (const std::exception& error) {
+    spdlog::warn("{} refused: {}", source, error.what());
+    exchange_.reject(sample.sequence_number, fmt::format("{}: {}", source, error.what()));
+  }
+}
+
+}  // namespace needlesteer::daemon
