@@ -321,6 +321,9 @@ EquilibriumConfig read_equilibrium(TableReader table) {
 DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
+  daemon.joint_state_max_age_s = table.number("joint_state_max_age_s", Range::left_open(0.0, 60.0));
+  daemon.max_joint_deviation_rad =
+      table.number("max_joint_deviation_rad", Range::left_open(0.0, 3.2));
   daemon.status_rate_Hz = table.number("status_rate_Hz", Range::left_open(0.0, 100.0));
   daemon.max_consecutive_overruns =
       table.integer("max_consecutive_overruns", Range::closed(0, 1000000));

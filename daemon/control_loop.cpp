@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 namespace needlesteer::daemon {
@@ -72,6 +73,7 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   apply_actions();
   check_setpoint(now_ns);
   check_overruns();
+  check_joint_state(now_ns);
   const std::int64_t start_ns = monotonic_ns();
   const CycleResult result = advance();
   const std::int64_t end_ns = monotonic_ns();
@@ -149,6 +151,46 @@ void ControlLoop::check_overruns() {
   }
 }
 
+// With a robot driver, the step starts from the joints it measured; a stale or far-off
+// measurement is a FAULT (the last command holds).
+void ControlLoop::check_joint_state(std::int64_t now_ns) {
+  if (inputs_.joint_state.read_new(joint_state_)) {
+    have_joint_state_ = true;
+  }
+  if (!have_joint_state_ || !machine_.stepping()) {
+    return;
+  }
+  const double age_s = static_cast<double>(now_ns - joint_state_.received_ns) * 1e-9;
+  // The robot's following error against the command it answers (the last one when not known):
+  // the state the step starts from is the last command plus that error, so the latency of the
+  // measurement does not turn into a delay in the loop.
+  const auto& [sequence, answered] =
+      recent_commands_[joint_state_.command_sequence_number % recent_commands_.size()];
+  const bool known =
+      joint_state_.command_sequence_number != 0 && sequence == joint_state_.command_sequence_number;
+  const robot::JointVector error_rad =
+      joint_state_.position_rad - (known ? answered : session_->q_rad());
+  Eigen::Index joint = 0;
+  const double deviation_rad = error_rad.cwiseAbs().maxCoeff(&joint);
+  if (age_s > settings_.joint_state_max_age_s) {
+    std::snprintf(fault_text_.data(), fault_text_.size(),
+                  "the measured joint state is %.3f s old (daemon.joint_state_max_age_s = %.3f "
+                  "s): the robot driver stopped",
+                  age_s, settings_.joint_state_max_age_s);
+  } else if (deviation_rad > settings_.max_joint_deviation_rad) {
+    std::snprintf(fault_text_.data(), fault_text_.size(),
+                  "measured joint %d is %.4f rad from the command "
+                  "(daemon.max_joint_deviation_rad = %.4f): the robot does not follow",
+                  static_cast<int>(joint) + 1, deviation_rad, settings_.max_joint_deviation_rad);
+  } else {
+    session_->set_robot_joints(session_->q_rad() + error_rad);
+    return;
+  }
+  if (machine_.handle(Event::fault)) {
+    fault_ = fault_text_.data();
+  }
+}
+
 CycleResult ControlLoop::advance() {
   const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
   if (!machine_.stepping()) {
@@ -194,6 +236,7 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
   tip.progress = setpoint_.progress;
   copy3(result.p_WTip, tip.tip_w_m);
   copy3(result.p_WTarget, tip.target_w_m);
+  recent_commands_[sequence_ % recent_commands_.size()] = {sequence_, result.q_rad};
   ++sequence_;
   if (!outputs_.cycles.push(samples)) {
     outputs_.dropped.fetch_add(1, std::memory_order_relaxed);

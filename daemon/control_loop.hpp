@@ -26,9 +26,17 @@ struct TimedSetpoint {
   std::int64_t received_ns = 0;
 };
 
+/// Joint positions measured by a robot driver, and when they arrived (CLOCK_MONOTONIC).
+struct TimedJointState {
+  robot::JointVector position_rad = robot::JointVector::Zero();
+  std::uint32_t command_sequence_number = 0;  ///< the command it answers (0: not known)
+  std::int64_t received_ns = 0;
+};
+
 /// What the DDS input thread hands to the control thread.
 struct ControlInputs {
   ipc::LatestValue<TimedSetpoint> setpoint;
+  ipc::LatestValue<TimedJointState> joint_state;
   ipc::SpscQueue<ipc::Action, 16> actions;
 };
 
@@ -49,6 +57,8 @@ struct ControlOutputs {
 struct LoopSettings {
   double rate_Hz = 40.0;
   double setpoint_max_age_s = 1.0;
+  double joint_state_max_age_s = 0.1;
+  double max_joint_deviation_rad = 0.05;
   int max_consecutive_overruns = 0;  ///< FAULT after so many overruns in a row; 0: never
   double test_step_delay_s = 0.0;    ///< tests only: added to every step
 };
@@ -77,6 +87,7 @@ class ControlLoop {
   void apply_actions();
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
+  void check_joint_state(std::int64_t now_ns);
   CycleResult advance();
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
@@ -92,9 +103,14 @@ class ControlLoop {
   TimedSetpoint setpoint_;
   bool have_setpoint_ = false;
   const char* fault_ = "";
+  std::array<char, 200> fault_text_{};  ///< a fault's reason with numbers in it
+  TimedJointState joint_state_;
+  /// The last commands by sequence number modulo the size: what a measured state answers.
+  std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_commands_{};
+  bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
   int consecutive_overruns_ = 0;
   std::uint64_t overruns_seen_ = 0;
-  std::uint32_t sequence_ = 0;
+  std::uint32_t sequence_ = 1;       // 0 is "not known" in JointState_
   RecentTimes<512> step_times_;      ///< the inverse steps' durations
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
 };

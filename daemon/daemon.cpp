@@ -34,6 +34,8 @@ namespace {
 LoopSettings loop_settings(const config::Scenario& scenario) {
   return {.rate_Hz = scenario.run.rate_Hz,
           .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s,
+          .joint_state_max_age_s = scenario.daemon.joint_state_max_age_s,
+          .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
           .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
           .test_step_delay_s = scenario.daemon.test_step_delay_s};
 }

@@ -14,10 +14,12 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
       trajectory_(participant),
       setpoint_(participant),
       command_(participant),
+      joint_state_(participant),
       waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
   ipc::checked(dds_waitset_attach(waitset_.get(), setpoint_.get(), 0), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), command_.get(), 1), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), trajectory_.get(), 2), "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), joint_state_.get(), 3), "DDS waitset attach");
 }
 
 void DdsInputs::run(const std::atomic<bool>& stop) {
@@ -26,6 +28,11 @@ void DdsInputs::run(const std::atomic<bool>& stop) {
     ipc::Trajectory trajectory{};
     if (trajectory_.take_newest(trajectory) > 0) {
       loader_.submit(trajectory);
+    }
+    ipc::JointState joint_state{};
+    if (joint_state_.take_newest(joint_state) > 0) {
+      inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
+                                   joint_state.command_sequence_number, monotonic_ns()});
     }
     ipc::Setpoint setpoint{};
     if (setpoint_.take_newest(setpoint) > 0) {

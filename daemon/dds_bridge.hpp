@@ -23,6 +23,7 @@ class DdsInputs {
   ipc::Reader<ipc::Trajectory> trajectory_;
   ipc::Reader<ipc::Setpoint> setpoint_;
   ipc::Reader<ipc::Command> command_;
+  ipc::Reader<ipc::JointState> joint_state_;
   ipc::Entity waitset_;
 };
 

@@ -45,6 +45,9 @@ class InsertionSession {
   void reset();
 
   [[nodiscard]] const robot::JointVector& q_rad() const { return q_rad_; }
+  /// The robot's joints as a driver measured them: the next step starts from them (without a
+  /// driver the robot is virtual, and the command is where it is).
+  void set_robot_joints(const robot::JointVector& q_rad) { q_rad_ = q_rad; }
   [[nodiscard]] const fem::InsertionModel& model() const { return model_; }
   [[nodiscard]] double path_length_m() const { return path_.length_m(); }
   /// The trajectory sample it was built for (0: the scenario's own path).

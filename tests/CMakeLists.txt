@@ -2,15 +2,18 @@ include(Catch)
 
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
 # SERIAL: its cases run alone (timing-sensitive: a control loop against the wall clock).
+# "-w NoTests": a registered name that matches no case fails (a ';' in a case's name splits it,
+# and the pieces would pass having run nothing).
 function(needlesteer_test name)
   cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} test_main.cpp ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
   needlesteer_target_defaults(${name})
   if(ARG_SERIAL)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES RUN_SERIAL TRUE)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests
+                         PROPERTIES RUN_SERIAL TRUE)
   else()
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
   endif()
 endfunction()
 

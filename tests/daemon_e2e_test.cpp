@@ -247,6 +247,78 @@ TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT
   CHECK(daemon.process.terminate() == 0);
 }
 
+namespace {
+
+// A robot driver in the test: publishes as measured joint state each joint command it receives,
+// joint 1 shifted by offset_rad.
+class EchoDriver {
+ public:
+  explicit EchoDriver(std::uint32_t domain)
+      : participant_(client_settings(domain)),
+        commands_(participant_),
+        states_(participant_),
+        thread_([this] { run(); }) {}
+  ~EchoDriver() {
+    stop_ = true;
+    thread_.join();
+  }
+  EchoDriver(const EchoDriver&) = delete;
+  EchoDriver& operator=(const EchoDriver&) = delete;
+
+  std::atomic<double> offset_rad{0.0};
+  std::atomic<int> echoed{0};
+
+ private:
+  void run() {
+    while (!stop_) {
+      commands_.take_each([this](const ipc::JointCommand& command) {
+        ipc::JointState state{};
+        state.stamp = command.stamp;
+        state.command_sequence_number = command.sequence_number;
+        std::copy(std::begin(command.position_rad), std::end(command.position_rad),
+                  std::begin(state.position_rad));
+        state.position_rad[0] += offset_rad.load();
+        states_.write(state);
+        ++echoed;
+      });
+      std::this_thread::sleep_for(2ms);
+    }
+  }
+
+  ipc::Participant participant_;
+  ipc::Reader<ipc::JointCommand> commands_;
+  ipc::Writer<ipc::JointState> states_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+TEST_CASE(
+    "needlesteerd: with a robot driver the measured joints drive the step, and far off is a FAULT",
+    "[daemon][dds][joint_state]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  EchoDriver driver(daemon.domain);
+  // The robot follows (its measured joints are the commands a cycle late): the insertion ends.
+  const auto followed = run_program(daemon.ctl("insert --speed 7.68"));
+  INFO(followed.out << followed.err);
+  CHECK(followed.status == 0);
+  CHECK_THAT(followed.out, Catch::Matchers::StartsWith("DONE"));
+  CHECK(driver.echoed > 100);
+  // A robot 0.1 rad off on joint 1 (the allowed deviation is 0.05 rad): FAULT at the first step.
+  REQUIRE(run_program(daemon.ctl("reset")).status == 0);
+  driver.offset_rad = 0.1;
+  const auto refused = run_program(daemon.ctl("insert --speed 7.68"));
+  INFO(refused.out << refused.err);
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.out + refused.err,
+             Catch::Matchers::Contains("measured joint 1 is 0.1000 rad from the command "
+                                       "(daemon.max_joint_deviation_rad = 0.0500)"));
+  CHECK(daemon.process.terminate() == 0);
+}
+
 TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled", "[daemon][watchdog]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {"daemon.test_step_delay_s=3", "daemon.setpoint_max_age_s=60"});

@@ -130,7 +130,7 @@ TEST_CASE("A configuration Cyclone DDS rejects is reported with the configuratio
   CHECK_THROWS_WITH(ipc::Participant(settings), Contains("DDS domain") && Contains("no-such-nic0"));
 }
 
-TEST_CASE("SpscQueue: first in, first out; full and empty refuse", "[ipc]") {
+TEST_CASE("SpscQueue: first in, first out, and full and empty refuse", "[ipc]") {
   ipc::SpscQueue<int, 4> queue;
   int value = 0;
   CHECK_FALSE(queue.pop(value));

@@ -100,7 +100,7 @@ TEST_CASE("CHOLMOD reports an indefinite matrix with the failing column", "[solv
       cholesky.solve(Eigen::VectorXd::Ones(A.rows()), *std::make_unique<Eigen::VectorXd>()));
 }
 
-TEST_CASE("Preconditioned CG converges; an older factorisation preconditions well", "[solve]") {
+TEST_CASE("Preconditioned CG converges, and an older factorisation preconditions well", "[solve]") {
   const SymmetricLower A0 = laplacian(10, 0.05);
   // A1: the diagonal changed by up to 2 %.
   std::vector<Eigen::Triplet<double, int>> change;

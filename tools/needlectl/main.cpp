@@ -69,14 +69,43 @@ void watch(needlectl::Client& client, int count) {
   }
 }
 
+// The state an action leads to, when it leads to one state (empty: delivered is enough; a start
+// goes to APPROACH or, without a setpoint, HOLD; a resume to HOLD while the setpoint is stale).
+std::string state_after(ipc::Action action) {
+  switch (action) {
+    case ipc::Action::pause:
+      return "HOLD";
+    case ipc::Action::abort:
+      return "FAULT";
+    case ipc::Action::reset:
+      return "READY";
+    default:
+      return "";
+  }
+}
+
+// Sends the action and waits until the daemon's status shows the state it leads to, so that the
+// next command of a script finds the daemon there.
 void add_action(CLI::App& app, const char* name, const char* description, ipc::Action action,
                 const Options& options) {
-  app.add_subcommand(name, description)->callback([&options, action] {
+  app.add_subcommand(name, description)->callback([&options, action, name] {
     needlectl::Client client(settings_of(options));
-    daemon_status(client, options);
+    const std::string before = needlectl::state_name(daemon_status(client, options).state);
     client.wait_for_daemon(2s);
     client.send(action);
     std::this_thread::sleep_for(100ms);  // let reliable delivery finish before leaving
+    const std::string expected = state_after(action);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    std::string state = before;
+    while (!expected.empty() && state != expected) {
+      if (std::chrono::steady_clock::now() > until) {
+        throw std::runtime_error(
+            fmt::format("{} was not taken: the daemon stayed {} (from {})", name, state, before));
+      }
+      if (const auto status = client.status(200ms)) {
+        state = needlectl::state_name(status->state);
+      }
+    }
   });
 }
 
