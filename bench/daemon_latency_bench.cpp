@@ -1,8 +1,9 @@
 // The daemon's latencies (docs/DAEMON.md), against a needlesteerd already running in READY:
 // starts an insertion, sends setpoints at 200 Hz for a while, and times each setpoint from its
 // write to the first joint command that used it (it waits for the next cycle, the step, the
-// publisher and DDS); then reads the control loop's wake-up latency, step time and linearisation
-// age from the status, prints the table, and aborts and resets the daemon back to READY.
+// publisher and DDS) and samples the linearisation age of the status; then reads the control
+// loop's wake-up latency and step time from the status, prints the table, and aborts and resets
+// the daemon back to READY.
 //   build/bench/daemon_latency_bench [--domain N] [--dds-config FILE] [--seconds S]
 #include <algorithm>
 #include <chrono>
@@ -57,30 +58,42 @@ void send(ipc::Writer<ipc::Command>& writer, ipc::Action action) {
   writer.write(command);
 }
 
-// Setpoints at 200 Hz, c rising slowly; per used setpoint, write to first joint command (ms).
-std::vector<double> setpoint_latencies(const ipc::Participant& participant, double seconds) {
+struct Measured {
+  std::vector<double> latencies_ms;  ///< per used setpoint, write to first joint command
+  std::vector<double> ages_ms;       ///< the linearisation age of each status while inserting
+};
+
+// Setpoints at 200 Hz, c rising at the scenario's 0.05 per second (3.84 mm/s: through the
+// puncture and 30 mm into the gel in 10 s).
+Measured measure(const ipc::Participant& participant, ipc::Reader<ipc::Status>& statuses,
+                 double seconds) {
   ipc::Writer<ipc::Setpoint> setpoints(participant);
   ipc::Writer<ipc::Command> commands(participant);
   ipc::Reader<ipc::JointCommand> joint_commands(participant);
   wait_matched(setpoints);
   wait_matched(commands);
   std::map<std::uint32_t, Clock::time_point> sent;
-  std::vector<double> latencies_ms;
+  Measured measured;
   std::uint32_t newest_used = 0;
   ipc::Setpoint setpoint{};
   send(commands, ipc::Action::start);
   const auto start = Clock::now();
   for (std::uint32_t k = 1; Clock::now() - start < std::chrono::duration<double>(seconds); ++k) {
     setpoint.sequence_number = k;
-    setpoint.progress = 0.002 * std::chrono::duration<double>(Clock::now() - start).count();
+    setpoint.progress = 0.05 * std::chrono::duration<double>(Clock::now() - start).count();
     sent[k] = Clock::now();
     setpoints.write(setpoint);
     joint_commands.take_each([&](const ipc::JointCommand& command) {
       const std::uint32_t used = command.setpoint_sequence_number;
       if (used > newest_used && sent.contains(used)) {
-        latencies_ms.push_back(
+        measured.latencies_ms.push_back(
             std::chrono::duration<double, std::milli>(Clock::now() - sent[used]).count());
         newest_used = used;
+      }
+    });
+    statuses.take_each([&](const ipc::Status& status) {
+      if (status.state == 2 || status.state == 3) {  // APPROACH, INSERTING
+        measured.ages_ms.push_back(status.linearization_age_s * 1e3);
       }
     });
     std::this_thread::sleep_for(5ms);
@@ -89,7 +102,7 @@ std::vector<double> setpoint_latencies(const ipc::Participant& participant, doub
   std::this_thread::sleep_for(200ms);
   send(commands, ipc::Action::reset);
   std::this_thread::sleep_for(200ms);
-  return latencies_ms;
+  return measured;
 }
 
 // n = 0: the daemon's own statistics (its last 512 cycles), not counted here.
@@ -120,7 +133,7 @@ int main(int argc, char** argv) {
                  domain);
     return 1;
   }
-  const std::vector<double> latencies = setpoint_latencies(participant, seconds);
+  const Measured measured = measure(participant, status_reader, seconds);
   status_reader.wait_newest(status, 2s);
   std::printf(
       "needlesteerd latencies, %.0f s of insertion (%u cycles, %u overruns, %u skipped)\n\n",
@@ -130,11 +143,9 @@ int main(int argc, char** argv) {
   print_row("control loop wake-up latency (after deadline)",
             {status.wakeup_latency_p50_s * 1e3, status.wakeup_latency_p99_s * 1e3,
              status.wakeup_latency_max_s * 1e3, 0});
-  print_row("setpoint to joint command, over DDS", percentiles(latencies));
+  print_row("setpoint to joint command, over DDS", percentiles(measured.latencies_ms));
   print_row("inverse step time", {status.step_time_p50_s * 1e3, status.step_time_p99_s * 1e3,
                                   status.step_time_max_s * 1e3, 0});
-  print_row("linearisation age",
-            {status.linearization_age_s * 1e3, status.linearization_age_s * 1e3,
-             status.linearization_age_s * 1e3, 0});
+  print_row("linearisation age (status samples)", percentiles(measured.ages_ms));
   return 0;
 }

@@ -244,13 +244,17 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
   if (machine_.stepping()) {
     step_times_.add(step_s);
   }
-  update_status(result);
+  if (sequence_ % static_cast<std::uint32_t>(std::max(1, settings_.status_every_cycles)) == 0 ||
+      machine_.state() != status_state_) {
+    update_status(result);
+  }
 }
 
 void ControlLoop::update_status(const CycleResult& result) {
   ipc::Status status{};
   status.stamp = wall_stamp();
   status.state = static_cast<std::uint8_t>(machine_.state());
+  status_state_ = machine_.state();
   std::strncpy(status.fault_reason, fault_, sizeof status.fault_reason - 1);
   const auto steps = step_times_.summary();
   status.step_time_p50_s = steps.p50_s;

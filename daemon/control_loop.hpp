@@ -61,6 +61,9 @@ struct LoopSettings {
   double max_joint_deviation_rad = 0.05;
   int max_consecutive_overruns = 0;  ///< FAULT after so many overruns in a row; 0: never
   double test_step_delay_s = 0.0;    ///< tests only: added to every step
+  /// The status (its percentiles sort 512 values each) is made every so many cycles, and at once
+  /// when the state changes.
+  int status_every_cycles = 1;
 };
 
 /// CLOCK_MONOTONIC now, in nanoseconds. Real-time safe.
@@ -110,7 +113,9 @@ class ControlLoop {
   bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
   int consecutive_overruns_ = 0;
   std::uint64_t overruns_seen_ = 0;
-  std::uint32_t sequence_ = 1;       // 0 is "not known" in JointState_
+  std::uint32_t sequence_ = 1;
+  State status_state_ =
+      State::idle;  ///< the state of the last status made       // 0 is "not known" in JointState_
   RecentTimes<512> step_times_;      ///< the inverse steps' durations
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
 };

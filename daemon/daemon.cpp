@@ -1,5 +1,6 @@
 #include "daemon/daemon.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <ctime>
 #include <thread>
@@ -37,7 +38,10 @@ LoopSettings loop_settings(const config::Scenario& scenario) {
           .joint_state_max_age_s = scenario.daemon.joint_state_max_age_s,
           .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
           .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
-          .test_step_delay_s = scenario.daemon.test_step_delay_s};
+          .test_step_delay_s = scenario.daemon.test_step_delay_s,
+          // Twice the status rate: the status published is at most half its period old.
+          .status_every_cycles = std::max(
+              1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
 }
 
 // Waits up to `timeout` for SIGTERM or SIGINT (blocked, so they queue): true when one came.

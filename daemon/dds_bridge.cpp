@@ -2,6 +2,7 @@
 
 #include <dds/ddsc/dds_loan_api.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -72,9 +73,11 @@ void DdsPublisher::run(const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_relaxed)) {
     drain();
     outputs_.status.read_new(status);
-    if (Clock::now() >= next_status) {
+    if (const auto now = Clock::now(); now >= next_status) {
       status_.write(status);
-      next_status += std::chrono::duration_cast<Clock::duration>(status_period);
+      // On schedule, but never a burst to catch up after a stall.
+      next_status =
+          std::max(next_status + std::chrono::duration_cast<Clock::duration>(status_period), now);
     }
     // Polled: a cycle's samples leave within a millisecond of the control thread's push.
     std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -41,6 +41,8 @@ CycleResult InsertionSession::step(double c) {
   if (!compliance_.prepare(data_, steady_now_s())) {
     return failed(c, compliance_.fault());
   }
+  const LinearizationStatus used =
+      compliance_.status(data_, steady_now_s());  // as the step uses it
   const fem::InverseReport report = fem::inverse_step(model_, data_, path_, c, q_rad_, options_);
   if (!report.step.ok) {
     return failed(c, report.step.fault.c_str());
@@ -49,6 +51,7 @@ CycleResult InsertionSession::step(double c) {
   q_rad_ = report.q_command;
   CycleResult result = measure(c, (q_rad_ - q_before) * scenario_.run.rate_Hz);
   result.constraint_rows = report.step.constraint_rows;
+  result.linearization = used;
 
   cycles_at_end_ = c >= 1.0 ? cycles_at_end_ + 1 : 0;
   result.reached_end =

@@ -27,7 +27,7 @@ struct CycleResult {
   Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
   double inserted_length_m = 0.0;
   int constraint_rows = 0;
-  daemon::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
+  daemon::LinearizationStatus linearization;  ///< async: the linearisation the step used, then
 };
 
 class InsertionSession {
