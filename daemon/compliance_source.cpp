@@ -41,6 +41,8 @@ void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
     linearizer_.compute(model_, request_, lockstep_);
     return;
   }
+  // A request of the state before a reset, not taken yet, must not be linearised now.
+  requests_->take_new();
   linearizer_.compute(model_, request_, results_->write_slot());
   results_->publish_written();
   results_->take_new();

@@ -51,10 +51,10 @@ ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings
                          ControlInputs& inputs, ControlOutputs& outputs, SessionExchange* exchange)
     : session_(&session),
       exchange_(exchange),
-      settings_(settings),
       inputs_(inputs),
       outputs_(outputs),
-      clock_(monotonic_ns(), period_ns(settings.rate_Hz)) {
+      clock_(monotonic_ns(), period_ns(settings.rate_Hz)),
+      settings_(settings) {
   machine_.handle(Event::trajectory);  // the scenario's path is loaded
 }
 

@@ -95,29 +95,29 @@ class ControlLoop {
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
 
-  InsertionSession* session_;
-  SessionExchange* exchange_;
-  TrajectoryRejection rejection_;
-  LoopSettings settings_;
-  ControlInputs& inputs_;
-  ControlOutputs& outputs_;
-  StateMachine machine_;
-  CycleClock clock_;
-  TimedSetpoint setpoint_;
-  bool have_setpoint_ = false;
-  const char* fault_ = "";
-  std::array<char, 200> fault_text_{};  ///< a fault's reason with numbers in it
+  // Ordered by alignment (the fixed-size Eigen vectors first), so the class is not padded.
   TimedJointState joint_state_;
   /// The last commands by sequence number modulo the size: what a measured state answers.
   std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_commands_{};
-  bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
-  int consecutive_overruns_ = 0;
+  InsertionSession* session_;
+  SessionExchange* exchange_;
+  ControlInputs& inputs_;
+  ControlOutputs& outputs_;
+  const char* fault_ = "";
   std::uint64_t overruns_seen_ = 0;
-  std::uint32_t sequence_ = 1;
-  State status_state_ =
-      State::idle;  ///< the state of the last status made       // 0 is "not known" in JointState_
+  TimedSetpoint setpoint_;
+  CycleClock clock_;
+  LoopSettings settings_;
   RecentTimes<512> step_times_;      ///< the inverse steps' durations
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
+  TrajectoryRejection rejection_;
+  std::array<char, 200> fault_text_{};  ///< a fault's reason with numbers in it
+  StateMachine machine_;
+  int consecutive_overruns_ = 0;
+  std::uint32_t sequence_ = 1;        ///< 0 is "not known" in JointState_
+  State status_state_ = State::idle;  ///< the state of the last status made
+  bool have_setpoint_ = false;
+  bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
 };
 
 }  // namespace needlesteer::daemon

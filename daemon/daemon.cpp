@@ -58,8 +58,8 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
 }  // namespace
 
 Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with)
-    : scenario_(scenario),
-      sessions_(std::make_unique<InsertionSession>(scenario)),
+    : sessions_(std::make_unique<InsertionSession>(scenario)),
+      scenario_(scenario),
       loader_(std::move(scenario_with), sessions_),
       participant_(dds_settings(scenario.daemon)),
       dds_inputs_(participant_, inputs_, loader_),

@@ -32,11 +32,12 @@ class Daemon {
   [[nodiscard]] bool healthy() const;
   void supervise();
 
-  const config::Scenario& scenario_;
-  SessionExchange sessions_;
-  SessionLoader loader_;
+  // The cache-line aligned mailboxes first (no padding), then in the order of construction.
   ControlInputs inputs_;
   ControlOutputs outputs_;
+  SessionExchange sessions_;
+  const config::Scenario& scenario_;
+  SessionLoader loader_;
   ipc::Participant participant_;
   DdsInputs dds_inputs_;
   DdsPublisher publisher_;

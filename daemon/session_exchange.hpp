@@ -49,11 +49,11 @@ class SessionExchange {
  private:
   void free(InsertionSession* session);
 
-  InsertionSession* first_;
-  std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
-  std::atomic<InsertionSession*> offered_{nullptr};
   static constexpr std::size_t kRetiredCapacity = 8;
-  ipc::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;
+  ipc::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;  // first: cache-line aligned
+  InsertionSession* first_;
+  std::atomic<InsertionSession*> offered_{nullptr};
+  std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
   ipc::LatestValue<TrajectoryRejection> rejection_;
 };
 

@@ -13,25 +13,20 @@ std::size_t allocation_count();
 /// Number of allocations so far by the calling thread.
 std::size_t thread_allocation_count();
 
-/// Counts the calling thread's allocations between its construction and allocations(): other
-/// threads (a worker, DDS) may allocate meanwhile.
-class ThreadAllocationScope {
+/// Counts what `count` counts between its construction and allocations().
+template <std::size_t (*count)()>
+class CountingScope {
  public:
-  ThreadAllocationScope() : start_(thread_allocation_count()) {}
-  [[nodiscard]] std::size_t allocations() const { return thread_allocation_count() - start_; }
+  CountingScope() : start_(count()) {}
+  [[nodiscard]] std::size_t allocations() const { return count() - start_; }
 
  private:
   std::size_t start_;
 };
 
-/// Counts the allocations made between its construction and a call to allocations().
-class AllocationScope {
- public:
-  AllocationScope() : start_(allocation_count()) {}
-  [[nodiscard]] std::size_t allocations() const { return allocation_count() - start_; }
-
- private:
-  std::size_t start_;
-};
+/// The allocations made meanwhile, by every thread.
+using AllocationScope = CountingScope<allocation_count>;
+/// The calling thread's allocations meanwhile: other threads (a worker, DDS) may allocate.
+using ThreadAllocationScope = CountingScope<thread_allocation_count>;
 
 }  // namespace needlesteer::testing

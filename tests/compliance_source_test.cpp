@@ -4,6 +4,7 @@
 // fault.
 #include <chrono>
 #include <thread>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -31,8 +32,8 @@ double now_s() {
 }
 
 struct Push {
-  Push(const config::Scenario& s, const config::ComplianceConfig& compliance)
-      : scenario(s),
+  Push(config::Scenario s, const config::ComplianceConfig& compliance)
+      : scenario(std::move(s)),
         model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
         data(model),
         push(fem::straight_push(scenario)),
@@ -146,4 +147,32 @@ TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a sil
   CHECK_FALSE(run.source.prepare(run.data, now_s()));
   CHECK(run.data.gel_linearization == nullptr);
   CHECK_THAT(run.source.fault(), Catch::Matchers::StartsWith("stale linearisation: "));
+}
+
+TEST_CASE("After a reset the compliance worker linearises the new state, not the old one",
+          "[async]") {
+  const config::Scenario scenario = push_scenario();
+  Push async(scenario, {config::ComplianceMode::async, 0, 5.0});
+  for (int k = 1; k <= 80; ++k) {
+    async.step(k);  // no pause: the last requests are still waiting for the worker
+  }
+  async.data = fem::InsertionData(async.model);  // back to rest
+  async.source.start(async.data, now_s());
+  Push sync(scenario, kSync);
+  double tip_gap_m = 0.0;
+  double gel_gap_m = 0.0;
+  int least_age_steps = 0;  // negative: a linearisation of a state from before the reset
+  for (int k = 1; k <= 60; ++k) {
+    sync.step(k);
+    REQUIRE(async.source.prepare(async.data, now_s()));
+    least_age_steps = std::min(least_age_steps, async.source.status(async.data, now_s()).age_steps);
+    async.step(k);
+    tip_gap_m = std::max(tip_gap_m, (async.data.needle.tip() - sync.data.needle.tip()).norm());
+    gel_gap_m =
+        std::max(gel_gap_m, (async.data.x_gel - sync.data.x_gel).colwise().norm().maxCoeff());
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  CHECK(least_age_steps == 0);
+  CHECK(tip_gap_m < 2e-4);  // measured 1e-12 (the worker keeps up), 7e-5 with the old state
+  CHECK(gel_gap_m < 2e-4);
 }

@@ -42,7 +42,7 @@ const char* const kSimplePathCsv =
 
 std::filesystem::path write_file(const TemporaryFolder& folder, const std::string& name,
                                  const std::string& text) {
-  const std::filesystem::path file = folder.path() / name;
+  std::filesystem::path file = folder.path() / name;
   std::ofstream(file) << text;
   return file;
 }

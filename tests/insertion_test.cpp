@@ -272,3 +272,14 @@ TEST_CASE("A thin needle pressed on the surface buckles at Euler's load: a fault
   CHECK(forces.back() >= 0.99 * euler_N);
   CHECK(forces[forces.size() - 2] <= 1.01 * euler_N);
 }
+
+TEST_CASE("A needle that would hold more anchors than a step has room for is refused, by key",
+          "[insertion]") {
+  const config::Scenario scenario = straight_scenario({"interaction.anchor_spacing_m=0.002"});
+  CHECK_THROWS_WITH(
+      fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, "")),
+      Catch::Matchers::StartsWith("interaction.anchor_spacing_m = 0.002: the needle "
+                                  "(needle.length_m = ") &&
+          Catch::Matchers::Contains("a step holds at most 39 (allowed: anchor_spacing_m >= "
+                                    "needle.length_m / 38"));
+}

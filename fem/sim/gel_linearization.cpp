@@ -23,20 +23,6 @@ std::size_t point_capacity(const InsertionModel& model) {
   return static_cast<std::size_t>(model.needle.length_m / spacing_m) + 8;
 }
 
-// The gel material point under a tip contact (the surface triangle's owner tetrahedron).
-Anchor contact_point(const InsertionModel& model, const TipContact& contact) {
-  Anchor point;
-  point.id = -1;
-  point.tet = model.surface.owner_tets[contact.surface.triangle];
-  const Tet& tet = model.gel.mesh.tets[point.tet];
-  for (int k = 0; k < 3; ++k) {
-    const auto* const local =
-        std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
-    point.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
-  }
-  return point;
-}
-
 Eigen::Vector3d rest_position(const InsertionModel& model, const PointWeights& point) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int k = 0; k < point.count; ++k) {
@@ -109,7 +95,7 @@ void fill_request(const InsertionModel& model, const InsertionData& data, double
     }
   }
   if (data.contact && request.points.size() < request.max_points) {
-    request.points.push_back(contact_point(model, *data.contact));
+    request.points.push_back(contact_anchor(model, *data.contact, -1));
   }
   request.p_WTip = data.needle.tip();
   request.u_WTip = data.needle.nodes.back().R * model.needle.elements.back().R0.col(0);

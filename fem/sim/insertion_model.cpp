@@ -1,5 +1,6 @@
 #include "fem/sim/insertion_model.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "config/config_error.hpp"
@@ -51,6 +52,19 @@ void require_anchor_room(const config::Scenario& scenario) {
 }
 
 }  // namespace
+
+Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id) {
+  Anchor anchor;
+  anchor.id = id;
+  anchor.tet = model.surface.owner_tets[contact.surface.triangle];
+  const Tet& tet = model.gel.mesh.tets[anchor.tet];
+  for (int k = 0; k < 3; ++k) {
+    const auto* const local =
+        std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
+    anchor.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
+  }
+  return anchor;
+}
 
 InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
                                     const InsertionOptions& options) {

@@ -56,6 +56,10 @@ struct InsertionModel {
   [[nodiscard]] Eigen::Isometry3d needle_base(const robot::JointVector& q_rad) const;
 };
 
+/// The gel material point under a tip contact: the surface triangle's owner tetrahedron with the
+/// triangle's barycentric weights on its nodes (the entry anchor at the puncture).
+Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id);
+
 /// Builds the model from a validated scenario and its gel mesh (in G), the needle placed at the
 /// scenario's start pose.
 InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,

@@ -198,21 +198,6 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& 
   return true;
 }
 
-// The gel material point under the contact point: the triangle's owner tetrahedron with the
-// triangle's barycentric weights on its nodes.
-Anchor entry_anchor(const InsertionModel& model, const TipContact& contact, int id) {
-  Anchor anchor;
-  anchor.id = id;
-  anchor.tet = model.surface.owner_tets[contact.surface.triangle];
-  const Tet& tet = model.gel.mesh.tets[anchor.tet];
-  for (int k = 0; k < 3; ++k) {
-    const auto* const local =
-        std::find(tet.begin(), tet.end(), contact.triangle[static_cast<std::size_t>(k)]);
-    anchor.barycentric[local - tet.begin()] = contact.surface.barycentric[k];
-  }
-  return anchor;
-}
-
 // The multiplier on the first row of the constraint of a kind, summed over those constraints.
 double sum_first_rows(const InsertionData& data, ConstraintKind kind, int row_offset) {
   double sum = 0.0;
@@ -232,7 +217,7 @@ void update_contact_phase(const InsertionModel& model, InsertionData& data, Step
   report.contact_force_N = sum_first_rows(data, ConstraintKind::tip_contact, 0);
   data.phase = report.contact_force_N > 0.0 ? ContactPhase::contact : ContactPhase::approach;
   if (report.contact_force_N >= model.interaction.puncture_force_N) {
-    data.anchors.push_back(entry_anchor(model, *data.contact, data.next_anchor_id++));
+    data.anchors.push_back(contact_anchor(model, *data.contact, data.next_anchor_id++));
     data.phase = ContactPhase::punctured;
     report.punctured_now = true;
   }
