@@ -1,5 +1,6 @@
 // needlesteerd end to end, as a child process on loopback DDS in a domain of the test's own:
-// an insertion driven by needlectl matches the offline run; joint commands arrive at 40 Hz;
+// a trajectory and an insertion driven by needlectl match the offline run; joint commands and
+// tip errors arrive at 40 Hz; a refused trajectory; a robot driver's measured joints;
 // systemd's notifications (READY, WATCHDOG at the asked rate, STOPPING); a slow step counted as
 // overruns and skipped cycles, then FAULT with the last command held; no WATCHDOG while the
 // control loop is stalled; a clean stop on SIGTERM.
@@ -124,20 +125,26 @@ TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, a
   // mm/s (c from 0 to 1 in 20 s over the 76.8 mm path, the scenario's own speed).
   const ipc::Participant participant(client_settings(daemon.domain));
   ipc::Reader<ipc::JointCommand> commands(participant);
+  ipc::Reader<ipc::TipError> tips(participant);
   auto insertion = std::async(std::launch::async,
                               [&] { return run_program(daemon.ctl("insert --speed 3.84")); });
   std::this_thread::sleep_for(3s);
   commands.take_each([](const ipc::JointCommand&) {});  // what came before the window
+  tips.take_each([](const ipc::TipError&) {});
   int received = 0;
+  int tip_errors = 0;
   const auto window_start = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - window_start < 2s) {
     received += commands.take_each([](const ipc::JointCommand&) {});
+    tip_errors += tips.take_each([](const ipc::TipError&) {});
     std::this_thread::sleep_for(10ms);
   }
   // 80 in 2 s at 40 Hz; an overrun skips a deadline (CI's loaded run: 108 in 772 cycles, one in
   // seven), never more than 40 Hz.
   CHECK(received >= 60);
   CHECK(received <= 82);
+  CHECK(tip_errors >= 60);  // one per cycle too
+  CHECK(tip_errors <= 82);
   const auto result = insertion.get();
   INFO(result.out << result.err);
   REQUIRE(result.status == 0);
