@@ -70,10 +70,11 @@ void DdsPublisher::run(const std::atomic<bool>& stop) {
   const auto status_period = std::chrono::duration<double>(status_period_s_);
   auto next_status = Clock::now();
   ipc::Status status{};
+  bool have_status = false;  // none is published before the control loop has made one
   while (!stop.load(std::memory_order_relaxed)) {
     drain();
-    outputs_.status.read_new(status);
-    if (const auto now = Clock::now(); now >= next_status) {
+    have_status = outputs_.status.read_new(status) || have_status;
+    if (const auto now = Clock::now(); have_status && now >= next_status) {
       status_.write(status);
       // On schedule, but never a burst to catch up after a stall.
       next_status =
