@@ -18,6 +18,10 @@ bool free_running(const config::ComplianceConfig& config) {
 
 }  // namespace
 
+double compliance_clock_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
                                    const config::ComplianceConfig& config)
     : model_(model), config_(config), request_(model), linearizer_(model) {

@@ -30,6 +30,9 @@ struct LinearizationStatus {
   double compute_s = 0.0;  ///< how long the worker took for it
 };
 
+/// The clock of every time ComplianceSource takes (steady, seconds).
+double compliance_clock_s();
+
 class ComplianceSource {
  public:
   ComplianceSource(const fem::InsertionModel& model, const config::ComplianceConfig& config);

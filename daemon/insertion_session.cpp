@@ -1,7 +1,5 @@
 #include "daemon/insertion_session.hpp"
 
-#include <chrono>
-
 #include "config/layers.hpp"
 #include "fem/inverse/scenario_path.hpp"
 #include "fem/sim/scenario_models.hpp"
@@ -17,10 +15,6 @@ fem::TetMesh gel_mesh(const config::Scenario& scenario) {
                                 : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
 }
 
-double steady_now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 }  // namespace
 
 InsertionSession::InsertionSession(const config::Scenario& scenario)
@@ -33,21 +27,21 @@ InsertionSession::InsertionSession(const config::Scenario& scenario)
       options_(fem::inverse_options(scenario)),
       q_rad_(scenario.start.ik.q_rad) {
   fault_.reserve(512);
-  compliance_.start(data_, steady_now_s());
+  compliance_.start(data_, compliance_clock_s());
 }
 
 CycleResult InsertionSession::step(double c) {
   const robot::JointVector q_before = q_rad_;
-  if (!compliance_.prepare(data_, steady_now_s())) {
+  if (!compliance_.prepare(data_, compliance_clock_s())) {
     return failed(c, compliance_.fault());
   }
   const LinearizationStatus used =
-      compliance_.status(data_, steady_now_s());  // as the step uses it
+      compliance_.status(data_, compliance_clock_s());  // as the step uses it
   const fem::InverseReport report = fem::inverse_step(model_, data_, path_, c, q_rad_, options_);
   if (!report.step.ok) {
     return failed(c, report.step.fault.c_str());
   }
-  compliance_.committed(data_, steady_now_s());
+  compliance_.committed(data_, compliance_clock_s());
   q_rad_ = report.q_command;
   CycleResult result = measure(c, (q_rad_ - q_before) * scenario_.run.rate_Hz);
   result.constraint_rows = report.step.constraint_rows;
@@ -80,14 +74,14 @@ CycleResult InsertionSession::measure(double c, const robot::JointVector& qdot_r
   result.p_WTip = data_.needle.tip();
   result.p_WTarget = result.p_WTip + result.objective.e;
   result.in_gel = data_.phase == fem::ContactPhase::punctured;
-  result.linearization = compliance_.status(data_, steady_now_s());
+  result.linearization = compliance_.status(data_, compliance_clock_s());
   result.inserted_length_m = data_.inserted_length_m;
   return result;
 }
 
 void InsertionSession::reset() {
   data_ = fem::InsertionData(model_);
-  compliance_.start(data_, steady_now_s());
+  compliance_.start(data_, compliance_clock_s());
   q_rad_ = scenario_.start.ik.q_rad;
   cycles_at_end_ = 0;
 }

@@ -27,9 +27,7 @@ config::Scenario push_scenario() {
        "replay.push=[[0.0, 0.0], [4.0, 0.03]]"});
 }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return daemon::compliance_clock_s(); }
 
 struct Push {
   Push(config::Scenario s, const config::ComplianceConfig& compliance)

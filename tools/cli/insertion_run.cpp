@@ -1,6 +1,5 @@
 #include "tools/cli/insertion_run.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -223,12 +222,7 @@ struct Run {
         needle_rest(data.needle),
         scene(embed_scene(r.scenario, model)),
         compliance(model, r.scenario.compliance) {
-    compliance.start(data, now_s());
-  }
-
-  static double now_s() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
+    compliance.start(data, daemon::compliance_clock_s());
   }
 
   // One control step and its measurement; false (with the fault) when the step failed.
@@ -237,18 +231,18 @@ struct Run {
     record.t_s = k / request.scenario.run.rate_Hz;
     const double c = config::setpoint_at(request.scenario.run, record.t_s);
     int solves = 1;
-    if (!compliance.prepare(data, now_s())) {
+    if (!compliance.prepare(data, daemon::compliance_clock_s())) {
       fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, compliance.fault());
       return false;
     }
-    record.linearization = compliance.status(data, now_s());
+    record.linearization = compliance.status(data, daemon::compliance_clock_s());
     record.report =
         control_step(request, options, model, data, scene, joints, record.t_s, c, q, solves);
     if (!record.report.ok) {
       fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
       return false;
     }
-    compliance.committed(data, now_s());
+    compliance.committed(data, daemon::compliance_clock_s());
     record.q_rad = q;
     record.tracking = measure(options, model, data, scene, c);
     record.tracking.constraint_solves = solves;
