@@ -4,6 +4,10 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# Unity build (CMake batches of 8 sources per compiler run): a clean build, which is what make demo,
+# make test and CI do, takes less time, and so does make lint's clang-tidy (scripts/tidy_units.py).
+# UNITY=OFF for one compiler run per source (incremental work; checks each source's includes).
+UNITY ?= ON
 # Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
 PYTHON ?= /usr/bin/python3
 
@@ -16,7 +20,7 @@ deps:
 
 configure: deps
 	@mkdir -p $(BUILD_DIR)
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > $(BUILD_DIR)/configure.log 2>&1 \
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=$(UNITY) $(CMAKE_FLAGS) > $(BUILD_DIR)/configure.log 2>&1 \
 	  || { cat $(BUILD_DIR)/configure.log; exit 1; }
 
 build: configure

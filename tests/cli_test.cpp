@@ -10,11 +10,11 @@
 #include "scenario_file.hpp"
 
 using Catch::Matchers::Contains;
+using needlesteer::testing::kTool;
 using needlesteer::testing::run_program;
 
 namespace {
 
-const std::string kTool = NEEDLESTEER_TOOL;
 const std::string kSimple = std::string(NEEDLESTEER_SOURCE_DIR) + "/config/scenarios/simple.toml";
 
 Eigen::Vector3d vec3(const nlohmann::json& j) {

@@ -12,13 +12,13 @@
 #include "scenario_file.hpp"
 
 using needlesteer::testing::CsvTable;
+using needlesteer::testing::kTool;
 using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-const std::string kTool = NEEDLESTEER_TOOL;
 // 6 s to c = 0.3 (23 mm of path), then 0.5 s more: 260 steps.
 const std::string kShort =
     " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";

@@ -22,6 +22,7 @@
 using namespace needlesteer;
 using namespace std::chrono_literals;
 using needlesteer::testing::ChildProcess;
+using needlesteer::testing::kTool;
 using needlesteer::testing::NotifySocket;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
@@ -30,7 +31,6 @@ namespace {
 
 const std::string kDaemon = NEEDLESTEERD;
 const std::string kCtl = NEEDLECTL;
-const std::string kTool = NEEDLESTEER_TOOL;
 const std::string kRoudi = IOX_ROUDI;
 // A coarse gel keeps the tests short: the model builds in a second, and the offline sync run the
 // daemon is compared with takes seconds.

@@ -12,12 +12,12 @@
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
+using needlesteer::testing::kTool;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-const std::string kTool = NEEDLESTEER_TOOL;
 const std::string kStraight =
     std::string(NEEDLESTEER_SOURCE_DIR) + "/config/scenarios/straight_insertion.toml";
 // A coarse gel and a 15 mm push at 10 mm/s: 60 steps.

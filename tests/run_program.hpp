@@ -11,6 +11,11 @@
 
 namespace needlesteer::testing {
 
+#ifdef NEEDLESTEER_TOOL
+// The needlesteer command-line tool built with the tests (its path is set by tests/CMakeLists.txt).
+inline const std::string kTool = NEEDLESTEER_TOOL;
+#endif
+
 struct ProgramResult {
   int status = -1;
   std::string out;
