@@ -71,7 +71,10 @@ struct ControllerConfig {
   double tolerance_m = 0.0;     ///< epsilon: tip error below which no correction is made
   double angle_weight_m = 0.0;  ///< weight of the angle row of T against the tip error (m/rad)
   double lookahead_m = 0.0;     ///< L: the tip rows of T are read a distance L ahead of the tip
-  double damping = 0.0;         ///< damping of the pseudo-inverse (m^2 on the normal matrix)
+  /// L_p: where the path within L_p ahead bends more sharply than the needle can (elastically),
+  /// the tip rows aim at the path's point L_p ahead instead (pure pursuit; 0: never).
+  double pursuit_m = 0.0;
+  double damping = 0.0;  ///< damping of the pseudo-inverse (m^2 on the normal matrix)
   double max_joint_step_rad = 0.0;
   /// The steps keep the needle's bending stress below this fraction of needle.yield_stress_Pa.
   double max_needle_stress_ratio = 0.0;

@@ -161,6 +161,7 @@ ControllerConfig read_controller(TableReader table) {
   controller.tolerance_m = table.number("tolerance_m", Range::at_least(0.0));
   controller.angle_weight_m = table.number("angle_weight_m", Range::closed(0.0, 1.0));
   controller.lookahead_m = table.number("lookahead_m", Range::closed(0.0, 0.1));
+  controller.pursuit_m = table.number("pursuit_m", Range::closed(0.0, 0.1));
   controller.damping = table.number("damping", Range::at_least(0.0));
   controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
   controller.max_needle_stress_ratio =

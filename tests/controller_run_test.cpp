@@ -100,3 +100,31 @@ TEST_CASE("The inverse controller keeps the needle's bending stress under its bo
   CHECK(summary["needle_max_stress_MPa"].get<double>() < 1.1 * bound_MPa);
   CHECK(largest_stress_after_puncture_MPa(out, 3) < 1.06 * bound_MPa);
 }
+
+TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle cannot follow",
+          "[cli][controller]") {
+  // The complex path bends at up to 31 /m, four times the needle's yield curvature: chasing its
+  // tangent, the tip falls 14 mm behind where the path turns back; aiming 25 mm ahead there, it
+  // stays within 4.1 mm (measured at 600 nodes: 2.30 / 4.09 mm mean / max, pursuit off 3.23 /
+  // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3).
+  const auto complex_run = [](const TemporaryFolder& out, const std::string& settings) {
+    const auto result = run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
+                                    "/config/scenarios/complex.toml --set gel.target_nodes=600" +
+                                    settings + " --out " + out.path().string());
+    INFO(result.err);
+    REQUIRE(result.status == 0);
+    std::ifstream in(out.path() / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const TemporaryFolder pursuit_out;
+  const nlohmann::json pursuit = complex_run(pursuit_out, "");
+  CHECK(pursuit["completed"] == true);
+  CHECK(pursuit["obstacle_hits"] == 0);
+  CHECK(pursuit["target_error_mean_mm"].get<double>() < 2.6);
+  CHECK(pursuit["target_error_max_mm"].get<double>() < 5.0);
+
+  const TemporaryFolder chase_out;
+  const nlohmann::json chase = complex_run(chase_out, " --set controller.pursuit_m=0");
+  CHECK(chase["target_error_max_mm"].get<double>() >
+        2.0 * pursuit["target_error_max_mm"].get<double>());
+}

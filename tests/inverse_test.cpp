@@ -2,6 +2,7 @@
 // computations, the finite-difference Jacobian of the tip rows against the robot's analytic
 // Jacobian (rigid needle and gel), and the limited joint step.
 #include <cmath>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -9,11 +10,15 @@
 #include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/scenario_path.hpp"
+#include "fem/mesh/box_mesh.hpp"
 #include "fem/sim/scenario_models.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using needlesteer::fem::choose_box_resolution;
+using needlesteer::fem::make_box_mesh;
+using needlesteer::fem::TetMesh;
 
 TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
   const double a = 0.3;
@@ -61,6 +66,68 @@ TEST_CASE("Objective: the angle rows and their blend, by hand", "[inverse]") {
              WithinAbs(1e-9, 1e-22));
   CHECK_THAT(fem::angle_between(Eigen::Vector3d::UnitX(), Eigen::Vector3d(-1.0, 1e-9, 0.0)),
              WithinAbs(M_PI - 1e-9, 1e-15));
+}
+
+TEST_CASE("Objective: the pursuit rows and their weight, by hand", "[inverse]") {
+  fem::ObjectiveInputs in;
+  in.p_tip = Eigen::Vector3d(0.0, 0.0, 0.05);
+  in.u_tip = Eigen::Vector3d(0.0, 0.0, -1.0);
+  in.p_target = Eigen::Vector3d(0.001, 0.0, 0.05);  // 1 mm to the side
+  in.u_path = Eigen::Vector3d(0.0, 0.0, -1.0);
+  in.p_pursuit = Eigen::Vector3d(0.006, 0.0, 0.025);  // the path 25 mm on turns 6 mm to +x
+  in.inserted_depth_m = 0.03;
+  const double Lp = 0.025;
+  const fem::ObjectiveWeights weights{0.02, 0.005, 0.005, Lp};
+  const Eigen::Vector3d tangent_rows(0.001, 0.0, 0.0);  // u_path = u_tip: e alone
+  const Eigen::Vector3d pursuit_rows(0.006, 0.0, 0.0);  // p_pursuit - (n + Lp u_tip)
+  for (const double w : {0.0, 0.25, 1.0}) {
+    CAPTURE(w);
+    in.pursuit_weight = w;
+    const fem::Objective o = fem::evaluate_objective(in, weights);
+    CHECK((o.T.head<3>() - ((1.0 - w) * tangent_rows + w * pursuit_rows)).norm() < 1e-18);
+    CHECK((o.e - Eigen::Vector3d(0.001, 0.0, 0.0)).norm() < 1e-18);  // e is still t - n
+  }
+  // On a straight path followed along its tangent the pursuit rows vanish, as the tangent rows do.
+  in.p_target = in.p_tip;
+  in.p_pursuit = in.p_tip + Lp * in.u_tip;
+  in.pursuit_weight = 1.0;
+  CHECK(fem::evaluate_objective(in, weights).T.head<3>().norm() < 1e-18);
+
+  // The weight: 0 up to the needle's yield curvature (7.6 /m for the 18 G steel needle), linear
+  // to 1 at twice it.
+  const double kappa_y = 965e6 / (200e9 * 0.000635);
+  CHECK(fem::pursuit_weight(6.0, kappa_y) == 0.0);  // the simple path's sharpest bend
+  CHECK(fem::pursuit_weight(kappa_y, kappa_y) == 0.0);
+  CHECK_THAT(fem::pursuit_weight(1.5 * kappa_y, kappa_y), WithinAbs(0.5, 1e-15));
+  CHECK(fem::pursuit_weight(31.0, kappa_y) == 1.0);  // the complex path's second bend
+}
+
+TEST_CASE("Embedded path: its rest curvature, and its extension beyond the end", "[inverse]") {
+  const Eigen::Vector3d size(0.08, 0.06, 0.1);
+  const TetMesh mesh = make_box_mesh(size, choose_box_resolution(size, 300));
+  // A quarter circle of radius 40 mm in the x-z plane sampled every degree, then a straight 20 mm.
+  const double R = 0.04;
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 90; ++i) {
+    const double a = M_PI / 180.0 * i;
+    points.emplace_back(0.075 - R + R * std::cos(a), 0.03, 0.09 - R * std::sin(a));
+  }
+  for (int i = 1; i <= 4; ++i) {
+    points.emplace_back(0.035 - 0.005 * i, 0.03, 0.05);
+  }
+  const fem::EmbeddedPath path(mesh, mesh.rest_positions_G_m, points);
+  const double arc_m = path.length_m();
+  const double quarter_m = M_PI / 2.0 * R;
+  // The chords' turning over their length: 1 / R to second order in the 1-degree step.
+  CHECK_THAT(path.max_rest_curvature_per_m(0.0, 0.5 * quarter_m / arc_m), WithinRel(1.0 / R, 1e-4));
+  CHECK(path.max_rest_curvature_per_m((quarter_m + 0.003) / arc_m, 1.0) < 1e-9);  // the straight
+  // Past the end: along the last tangent (-x), by the arc length beyond c = 1.
+  const auto at_rest = [&](const fem::MaterialPoint& p) {
+    return fem::anchor_position(mesh, mesh.rest_positions_G_m, p);
+  };
+  const Eigen::Vector3d beyond = path.extended_at(1.0 + 0.01 / arc_m, at_rest);
+  CHECK((beyond - Eigen::Vector3d(0.005, 0.03, 0.05)).norm() < 1e-12);
+  CHECK((path.extended_at(0.5, at_rest) - path.at(0.5, at_rest).p_W).norm() == 0.0);
 }
 
 namespace {

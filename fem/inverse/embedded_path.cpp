@@ -1,8 +1,11 @@
 #include "fem/inverse/embedded_path.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "config/scenario_geometry.hpp"
 #include "fem/mesh/tet_mesh.hpp"
@@ -41,6 +44,25 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
       arc_m_.push_back(arc_m_.back() + (points_W[i] - points_W[i - 1]).norm());
     }
   }
+  curvature_m_.assign(points_W.size(), 0.0);
+  for (std::size_t i = 1; i + 1 < points_W.size(); ++i) {
+    const Eigen::Vector3d before = points_W[i] - points_W[i - 1];
+    const Eigen::Vector3d after = points_W[i + 1] - points_W[i];
+    const double turning_rad = std::atan2(before.cross(after).norm(), before.dot(after));
+    curvature_m_[i] = turning_rad / (0.5 * (before.norm() + after.norm()));
+  }
+}
+
+double EmbeddedPath::max_rest_curvature_per_m(double c0, double c1) const {
+  const double s0 = std::clamp(c0, 0.0, 1.0) * length_m();
+  const double s1 = std::clamp(c1, 0.0, 1.0) * length_m();
+  double largest = 0.0;
+  for (std::size_t i = 0; i < arc_m_.size(); ++i) {
+    if (arc_m_[i] >= s0 && arc_m_[i] <= s1) {
+      largest = std::max(largest, curvature_m_[i]);
+    }
+  }
+  return largest;
 }
 
 std::vector<Eigen::Vector3d> EmbeddedPath::vertices(const Eigen::Matrix3Xd& x_gel) const {

@@ -45,6 +45,18 @@ class EmbeddedPath {
     const Eigen::Vector3d b = position(points_[s.index + 1]);
     return {a + s.fraction * (b - a), (b - a).normalized(), static_cast<int>(s.index)};
   }
+  /// The point at c on the deformed path, beyond its end (c > 1) continued along its last tangent.
+  template <class PointPosition>
+  [[nodiscard]] Eigen::Vector3d extended_at(double c, const PointPosition& position) const {
+    if (c <= 1.0) {
+      return at(c, position).p_W;
+    }
+    const PathPoint end = at(1.0, position);
+    return end.p_W + (c - 1.0) * length_m() * end.tangent_W;
+  }
+  /// The largest curvature (1/m) of the path at rest between fractions c0 and c1 of its length:
+  /// at each vertex, the turning angle over the mean length of its two segments.
+  [[nodiscard]] double max_rest_curvature_per_m(double c0, double c1) const;
   /// The path's vertices at the gel's positions.
   [[nodiscard]] std::vector<Eigen::Vector3d> vertices(const Eigen::Matrix3Xd& x_gel) const;
   /// Distance from p to the deformed polyline.
@@ -62,7 +74,8 @@ class EmbeddedPath {
 
   const TetMesh* mesh_;
   std::vector<MaterialPoint> points_;
-  std::vector<double> arc_m_;  // rest arc length at each vertex
+  std::vector<double> arc_m_;        // rest arc length at each vertex
+  std::vector<double> curvature_m_;  // rest curvature at each vertex (1/m; 0 at the ends)
 };
 
 }  // namespace needlesteer::fem

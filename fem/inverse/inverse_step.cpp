@@ -14,11 +14,15 @@ InverseOptions inverse_options(const config::Scenario& scenario) {
   options.weights.blend_depth_m = scenario.controller.blend_depth_m;
   options.weights.angle_weight_m = scenario.controller.angle_weight_m;
   options.weights.lookahead_m = scenario.controller.lookahead_m;
+  options.weights.pursuit_m = scenario.controller.pursuit_m;
   options.limits.damping = scenario.controller.damping;
   options.limits.max_step_rad = scenario.controller.max_joint_step_rad;
   options.limits.period_s = 1.0 / scenario.run.rate_Hz;
   options.max_needle_stress_Pa =
       scenario.controller.max_needle_stress_ratio * scenario.needle.yield_stress_Pa;
+  options.needle_yield_curvature_per_m =
+      scenario.needle.yield_stress_Pa /
+      (scenario.needle.young_modulus_Pa * scenario.needle.outer_radius_m);
   return options;
 }
 
@@ -40,6 +44,12 @@ Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
   in.u_path = target.tangent_W;
   in.p_entry = position(path.points().front());
   in.inserted_depth_m = inserted_m;
+  if (inserted_m > 0.0 && options.weights.pursuit_m > 0.0) {  // in the gel only
+    const double c_pursuit = c + options.weights.pursuit_m / path.length_m();
+    in.p_pursuit = path.extended_at(c_pursuit, position);
+    in.pursuit_weight = pursuit_weight(path.max_rest_curvature_per_m(c, c_pursuit),
+                                       options.needle_yield_curvature_per_m);
+  }
   return evaluate_objective(in, options.weights);
 }
 

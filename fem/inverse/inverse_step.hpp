@@ -28,6 +28,8 @@ struct InverseOptions {
   ObjectiveWeights weights;
   JointStepLimits limits;
   double max_needle_stress_Pa = std::numeric_limits<double>::infinity();
+  /// sigma_y / (E r_outer): the curvature at which the needle starts to yield (pursuit_weight).
+  double needle_yield_curvature_per_m = std::numeric_limits<double>::infinity();
 };
 
 /// From the scenario's [controller] and run.rate_Hz.

@@ -11,13 +11,19 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+double pursuit_weight(double path_curvature_per_m, double needle_yield_curvature_per_m) {
+  return std::clamp(path_curvature_per_m / needle_yield_curvature_per_m - 1.0, 0.0, 1.0);
+}
+
 Objective evaluate_objective(const ObjectiveInputs& in, const ObjectiveWeights& weights) {
   Objective out;
   out.e = in.p_target - in.p_tip;
   out.theta1_rad = angle_between(in.u_tip, in.u_path);
   out.theta2_rad = angle_between(in.u_base, in.p_entry - in.p_base);
   out.w2 = std::clamp(in.inserted_depth_m / weights.blend_depth_m, 0.0, 1.0);
-  out.T.head<3>() = out.e + weights.lookahead_m * (in.u_path - in.u_tip);
+  const Eigen::Vector3d tangent_rows = out.e + weights.lookahead_m * (in.u_path - in.u_tip);
+  const Eigen::Vector3d pursuit_rows = in.p_pursuit - (in.p_tip + weights.pursuit_m * in.u_tip);
+  out.T.head<3>() = (1.0 - in.pursuit_weight) * tangent_rows + in.pursuit_weight * pursuit_rows;
   out.T[3] = weights.angle_weight_m * ((1.0 - out.w2) * out.theta1_rad + out.w2 * out.theta2_rad);
   return out;
 }

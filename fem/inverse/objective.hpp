@@ -7,6 +7,9 @@
 // The blend follows the paper's prose (ARCHITECTURE.md section 1), not its formula for k, which
 // contradicts it: outside the gel only theta1 counts (w1 = 1, w2 = 0); deeper than d (the blend
 // depth) only theta2 (w1 = 0, w2 = 1); linearly in between, by the inserted depth.
+// The tip rows are e read a look-ahead L ahead of the tip; where the path bends more sharply than
+// the needle can, they aim at the path's point L_p ahead instead (pure pursuit), see
+// ObjectiveWeights and docs/controller.md.
 #include <Eigen/Core>
 
 namespace needlesteer::fem {
@@ -20,7 +23,9 @@ struct ObjectiveInputs {
   Eigen::Vector3d p_target = Eigen::Vector3d::Zero();  ///< t(c)
   Eigen::Vector3d u_path = Eigen::Vector3d::UnitZ();   ///< path tangent at t(c)
   Eigen::Vector3d p_entry = Eigen::Vector3d::Zero();
-  double inserted_depth_m = 0.0;  ///< 0 before puncture
+  double inserted_depth_m = 0.0;                        ///< 0 before puncture
+  Eigen::Vector3d p_pursuit = Eigen::Vector3d::Zero();  ///< the path's point L_p ahead of t
+  double pursuit_weight = 0.0;  ///< w_p in [0, 1], pursuit_weight(): 0 ignores p_pursuit
 };
 
 struct Objective {
@@ -48,7 +53,18 @@ struct ObjectiveWeights {
   /// the shaft is held by the gel (docs/controller.md). Zero at the same state as e = 0 on a path
   /// followed with its tangent.
   double lookahead_m = 0.0;
+  /// L_p: the pursuit rows p_pursuit - (n + L_p u_tip) compare the point L_p ahead of the tip along
+  /// its direction with the path's point L_p ahead of t along the path (not its tangent): they
+  /// turn the tip towards where the path goes, at the price of cutting its bends. The tip rows are
+  /// (1 - w_p) (tangent rows) + w_p (pursuit rows).
+  double pursuit_m = 0.0;
 };
+
+/// w_p: 0 while the path's curvature within L_p ahead stays within the needle's elastic curvature
+/// (sigma_y / (E r): the needle bends along the path without yielding, and the tangent rows track
+/// it exactly), rising linearly to 1 at twice it (the needle cannot follow the bend, so it is
+/// better anticipated than chased).
+double pursuit_weight(double path_curvature_per_m, double needle_yield_curvature_per_m);
 
 /// Real-time safe.
 Objective evaluate_objective(const ObjectiveInputs& in, const ObjectiveWeights& weights);
