@@ -48,6 +48,17 @@ double largest_stress_after_puncture_MPa(const TemporaryFolder& out, int skip) {
   return largest;
 }
 
+// The largest weight of the objective's pursuit rows (trace.csv wp).
+double largest_pursuit_weight(const TemporaryFolder& out) {
+  const CsvTable trace = read_csv(out.path() / "trace.csv");
+  const std::size_t wp = trace.column("wp");
+  double largest = 0.0;
+  for (const auto& row : trace.rows) {
+    largest = std::max(largest, std::stod(row.at(wp)));
+  }
+  return largest;
+}
+
 }  // namespace
 
 TEST_CASE("The inverse controller follows the path, and far better than the rigid baseline",
@@ -69,6 +80,8 @@ TEST_CASE("The inverse controller follows the path, and far better than the rigi
   // The insertion is real: the needle is in and the gel moved.
   CHECK(inverse["insertion_depth_mm"].get<double>() > 20.0);
   CHECK(inverse["gel_max_displacement_mm"].get<double>() > 1.0);
+  // The needle bends along this path without yielding: the pursuit rows stay off.
+  CHECK(largest_pursuit_weight(inverse_out) == 0.0);
 
   const TemporaryFolder rigid_out;
   const nlohmann::json rigid = run_controller(rigid_out, "rigid");
@@ -122,6 +135,7 @@ TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle 
   CHECK(pursuit["obstacle_hits"] == 0);
   CHECK(pursuit["target_error_mean_mm"].get<double>() < 2.6);
   CHECK(pursuit["target_error_max_mm"].get<double>() < 5.0);
+  CHECK(largest_pursuit_weight(pursuit_out) == 1.0);  // 31 /m: four times the yield curvature
 
   const TemporaryFolder chase_out;
   const nlohmann::json chase = complex_run(chase_out, " --set controller.pursuit_m=0");

@@ -21,6 +21,7 @@ Objective evaluate_objective(const ObjectiveInputs& in, const ObjectiveWeights& 
   out.theta1_rad = angle_between(in.u_tip, in.u_path);
   out.theta2_rad = angle_between(in.u_base, in.p_entry - in.p_base);
   out.w2 = std::clamp(in.inserted_depth_m / weights.blend_depth_m, 0.0, 1.0);
+  out.wp = in.pursuit_weight;
   const Eigen::Vector3d tangent_rows = out.e + weights.lookahead_m * (in.u_path - in.u_tip);
   const Eigen::Vector3d pursuit_rows = in.p_pursuit - (in.p_tip + weights.pursuit_m * in.u_tip);
   out.T.head<3>() = (1.0 - in.pursuit_weight) * tangent_rows + in.pursuit_weight * pursuit_rows;

@@ -85,6 +85,7 @@ Tracking measure(const fem::InverseOptions& options, const fem::InsertionModel& 
   k.theta1_rad = objective.theta1_rad;
   k.theta2_rad = objective.theta2_rad;
   k.w2 = objective.w2;
+  k.wp = objective.wp;
   k.path_error_m = scene.path.distance(data.needle.tip(), data.x_gel);
   const std::vector<Eigen::Vector3d> vertices = scene.path.vertices(data.x_gel);
   for (std::size_t i = 0; i < vertices.size(); ++i) {

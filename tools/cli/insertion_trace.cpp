@@ -30,7 +30,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
   out_ << "step,t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,tip_x_m,tip_y_m,tip_z_m,"
           "tip_depth_mm,inserted_length_mm,anchors,phase,contact_force_N,shaft_friction_N,"
           "gel_max_displacement_mm,needle_max_deflection_mm,c,target_x_m,target_y_m,target_z_m,"
-          "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,obstacle_clearance_mm,"
+          "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,wp,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
           "cc_ms,sc_ms,step_ms,needle_max_stress_MPa,linearization_version,linearization_age_steps,"
           "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm\n";
@@ -48,10 +48,10 @@ void TraceWriter::write(const StepRecord& record) {
                       r.inserted_length_m * 1e3, r.anchors, phase_name(r.phase), r.contact_force_N,
                       r.shaft_friction_N, r.gel_max_displacement_m * 1e3,
                       r.needle_max_deflection_m * 1e3);
-  out_ << fmt::format(",{:.6f},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6g},{:.6g},{:.4f},{:.6f}", k.c,
-                      k.p_WTarget.x(), k.p_WTarget.y(), k.p_WTarget.z(), k.target_error_m * 1e3,
-                      k.path_error_m * 1e3, k.theta1_rad, k.theta2_rad, k.w2,
-                      k.obstacle_clearance_m * 1e3);
+  out_ << fmt::format(
+      ",{:.6f},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6g},{:.6g},{:.4f},{:.4f},{:.6f}", k.c,
+      k.p_WTarget.x(), k.p_WTarget.y(), k.p_WTarget.z(), k.target_error_m * 1e3,
+      k.path_error_m * 1e3, k.theta1_rad, k.theta2_rad, k.w2, k.wp, k.obstacle_clearance_m * 1e3);
   out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}",
                       r.constraint_rows, k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m,
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,

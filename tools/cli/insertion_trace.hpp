@@ -25,6 +25,7 @@ struct Tracking {
   double theta1_rad = 0.0;
   double theta2_rad = 0.0;
   double w2 = 0.0;
+  double wp = 0.0;                    ///< weight of the objective's pursuit rows
   double obstacle_clearance_m = 0.0;  ///< smallest gap between the shaft and an obstacle
   unsigned obstacles_hit_mask = 0;    ///< bit i: the shaft penetrates obstacle i now
   double path_max_displacement_m = 0.0;
