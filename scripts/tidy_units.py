@@ -3,10 +3,14 @@
 
 In a unity build (make's default, CMAKE_UNITY_BUILD) the units are CMake's batches of up to 8
 sources: the Eigen, Catch2 and spdlog headers that dominate clang-tidy's time are then parsed and
-matched once per batch rather than once per file. A batch lives in the build tree, where clang-tidy
-would not find the project's configuration, so each unit gets the project's .clang-tidy with the
-checks that apply to its first source (tests/.clang-tidy for the tests), and its sources'
-diagnostics are shown through the header filter (.clang-tidy HeaderFilterRegex covers .cpp). Every tracked .cpp must be in a unit.
+matched once per batch rather than once per file. Each batch is linted as a copy named
+UnifiedSource-*.cxx (in BUILD_DIR/lint, with its own compile database): the static analyzer
+(clang-analyzer-*) looks at the functions of the main file only, except in the .cpp files that a
+file of that name includes (clang's support for unified sources). A batch lives in the build tree,
+where clang-tidy would not find the project's configuration, so each unit gets the project's
+.clang-tidy with the checks that apply to its first source (tests/.clang-tidy for the tests), and
+its sources' diagnostics are shown through the header filter (HeaderFilterRegex covers .cpp).
+What a batch loses: misc-unused-using-decls and misc-unused-alias-decls look at the main file only. Every tracked .cpp must be in a unit.
 
 Usage: tidy_units.py BUILD_DIR; exits 1 when clang-tidy reports anything or a source is in no unit.
 """
@@ -26,24 +30,43 @@ def tracked_sources(root):
     return {os.path.join(root, name) for name in listing}
 
 
-def units_of(database, tracked):
-    """(unit, its first source of ours) for each unit, and the tracked sources in no unit."""
-    units, covered = {}, set()
+def unified_copy(batch_path, text, lint_dir):
+    """The batch's copy named for clang's unified-source support: .../CMakeFiles/T.dir/Unity/
+    unity_N_cxx.cxx becomes LINT_DIR/UnifiedSource-T-N.cxx."""
+    target = os.path.basename(os.path.dirname(os.path.dirname(batch_path)))[:-len(".dir")]
+    number = re.search(r"unity_(\d+)_cxx", batch_path).group(1)
+    copy = os.path.join(lint_dir, f"UnifiedSource-{target}-{number}.cxx")
+    with open(copy, "w", encoding="utf-8") as stream:
+        stream.write(text)
+    return copy
+
+
+def units_of(database, tracked, lint_dir):
+    """(unit, its first source of ours) for each unit, and the tracked sources in no unit; writes
+    the units' compile database (and the batches' copies) to lint_dir."""
+    units, covered, lint_entries = {}, set(), []
     with open(database, encoding="utf-8") as stream:
         entries = json.load(stream)
+    os.makedirs(lint_dir, exist_ok=True)
     for entry in entries:
         path = os.path.normpath(os.path.join(entry["directory"], entry["file"]))
         if path in tracked:
-            sources = [path]
+            sources, unit = [path], path
         elif UNITY_BATCH.search(path):
             with open(path, encoding="utf-8") as batch:
-                included = re.findall(r'^#include "([^"]+)"', batch.read(), re.MULTILINE)
+                text = batch.read()
+            included = re.findall(r'^#include "([^"]+)"', text, re.MULTILINE)
             sources = [os.path.normpath(f) for f in included if os.path.normpath(f) in tracked]
+            unit = unified_copy(path, text, lint_dir) if sources else None
         else:
             continue
         if sources:
-            units[path] = sources[0]
+            units[unit] = sources[0]
             covered.update(sources)
+            lint_entries.append({"directory": entry["directory"], "file": unit,
+                                 "command": entry["command"].replace(entry["file"], unit)})
+    with open(os.path.join(lint_dir, "compile_commands.json"), "w", encoding="utf-8") as stream:
+        json.dump(lint_entries, stream, indent=1)
     return sorted(units.items()), sorted(tracked - covered)
 
 
@@ -73,8 +96,9 @@ def tidy(build_dir, unit, checks):
 def main():
     build_dir = sys.argv[1]
     root = os.getcwd()
+    lint_dir = os.path.join(build_dir, "lint")
     units, missing = units_of(os.path.join(build_dir, "compile_commands.json"),
-                              tracked_sources(root))
+                              tracked_sources(root), lint_dir)
     if missing:
         sys.exit("lint: in no translation unit of " + build_dir + "/compile_commands.json "
                  "(not built by any target?): " + " ".join(os.path.relpath(m) for m in missing))
@@ -82,7 +106,7 @@ def main():
     jobs = [(unit, checks_for(source, cache)) for unit, source in units]
     failed = 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count()) as pool:
-        for (unit, _), (status, report) in zip(jobs, pool.map(lambda job: tidy(build_dir, *job),
+        for (unit, _), (status, report) in zip(jobs, pool.map(lambda job: tidy(lint_dir, *job),
                                                                jobs)):
             if report:
                 print(report, flush=True)

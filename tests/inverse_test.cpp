@@ -96,7 +96,7 @@ TEST_CASE("Objective: the pursuit rows and their weight, by hand", "[inverse]") 
   // The weight: 0 up to the needle's yield curvature (7.6 /m for the 18 G steel needle), linear
   // to 1 at twice it.
   const double kappa_y = 965e6 / (200e9 * 0.000635);
-  CHECK(fem::pursuit_weight(6.0, kappa_y) == 0.0);  // the simple path's sharpest bend
+  CHECK(fem::pursuit_weight(6.2, kappa_y) == 0.0);  // the simple path's sharpest bend
   CHECK(fem::pursuit_weight(kappa_y, kappa_y) == 0.0);
   CHECK_THAT(fem::pursuit_weight(1.5 * kappa_y, kappa_y), WithinAbs(0.5, 1e-15));
   CHECK(fem::pursuit_weight(31.0, kappa_y) == 1.0);  // the complex path's second bend
@@ -127,7 +127,7 @@ TEST_CASE("Embedded path: its rest curvature, and its extension beyond the end",
   };
   const Eigen::Vector3d beyond = path.extended_at(1.0 + 0.01 / arc_m, at_rest);
   CHECK((beyond - Eigen::Vector3d(0.005, 0.03, 0.05)).norm() < 1e-12);
-  CHECK((path.extended_at(0.5, at_rest) - path.at(0.5, at_rest).p_W).norm() == 0.0);
+  CHECK((path.extended_at(1.0, at_rest) - Eigen::Vector3d(0.015, 0.03, 0.05)).norm() < 1e-12);
 }
 
 namespace {

@@ -223,6 +223,9 @@ struct Run {
         needle_rest(data.needle),
         scene(embed_scene(r.scenario, model)),
         compliance(model, r.scenario.compliance) {
+    // The analyzer, which does not see InsertionData's constructor (another library), reports the
+    // fields of `data` as uninitialised here; every one it lists has a default member initialiser.
+    // NOLINTNEXTLINE(clang-analyzer-optin.cplusplus.UninitializedObject)
     compliance.start(data, daemon::compliance_clock_s());
   }
 
