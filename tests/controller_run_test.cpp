@@ -118,8 +118,9 @@ TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle 
           "[cli][controller]") {
   // The complex path bends at up to 31 /m, four times the needle's yield curvature: chasing its
   // tangent, the tip falls 14 mm behind where the path turns back; aiming 25 mm ahead there, it
-  // stays within 4.1 mm (measured at 600 nodes: 2.30 / 4.09 mm mean / max, pursuit off 3.23 /
-  // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3).
+  // stays within 4.3 mm (measured at 600 nodes: 2.06 / 4.21 mm mean / max, pursuit off 3.23 /
+  // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3). The mean's bound fails the
+  // pursuit that also set the depth (2.30 mm: the tip lagged t along the needle).
   const auto complex_run = [](const TemporaryFolder& out, const std::string& settings) {
     const auto result = run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
                                     "/config/scenarios/complex.toml --set gel.target_nodes=600" +
@@ -133,7 +134,7 @@ TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle 
   const nlohmann::json pursuit = complex_run(pursuit_out, "");
   CHECK(pursuit["completed"] == true);
   CHECK(pursuit["obstacle_hits"] == 0);
-  CHECK(pursuit["target_error_mean_mm"].get<double>() < 2.6);
+  CHECK(pursuit["target_error_mean_mm"].get<double>() < 2.25);
   CHECK(pursuit["target_error_max_mm"].get<double>() < 5.0);
   CHECK(largest_pursuit_weight(pursuit_out) == 1.0);  // 31 /m: four times the yield curvature
 

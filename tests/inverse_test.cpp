@@ -87,6 +87,13 @@ TEST_CASE("Objective: the pursuit rows and their weight, by hand", "[inverse]") 
     CHECK((o.T.head<3>() - ((1.0 - w) * tangent_rows + w * pursuit_rows)).norm() < 1e-18);
     CHECK((o.e - Eigen::Vector3d(0.001, 0.0, 0.0)).norm() < 1e-18);  // e is still t - n
   }
+  // Along the needle the pursuit rows read e, not p_pursuit: the bend's chord puts p_pursuit 2 mm
+  // short of n + Lp u_tip, t lies 1 mm ahead of the tip.
+  in.p_pursuit = Eigen::Vector3d(0.006, 0.0, 0.027);
+  in.p_target = Eigen::Vector3d(0.001, 0.0, 0.049);
+  in.pursuit_weight = 1.0;
+  CHECK((fem::evaluate_objective(in, weights).T.head<3>() - Eigen::Vector3d(0.006, 0.0, -0.001))
+            .norm() < 1e-17);
   // On a straight path followed along its tangent the pursuit rows vanish, as the tangent rows do.
   in.p_target = in.p_tip;
   in.p_pursuit = in.p_tip + Lp * in.u_tip;

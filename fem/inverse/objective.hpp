@@ -54,10 +54,13 @@ struct ObjectiveWeights {
   /// the shaft is held by the gel (docs/controller.md). Zero at the same state as e = 0 on a path
   /// followed with its tangent.
   double lookahead_m = 0.0;
-  /// L_p: the pursuit rows p_pursuit - (n + L_p u_tip) compare the point L_p ahead of the tip along
-  /// its direction with the path's point L_p ahead of t along the path (not its tangent): they
-  /// turn the tip towards where the path goes, at the price of cutting its bends. The tip rows are
-  /// (1 - w_p) (tangent rows) + w_p (pursuit rows).
+  /// L_p: the pursuit rows compare the point L_p ahead of the tip along its direction with the
+  /// path's point L_p ahead of t along the path (not its tangent), p_pursuit - (n + L_p u_tip),
+  /// across the needle: they turn the tip towards where the path goes, at the price of cutting its
+  /// bends. Along the needle (u_tip) they are e's component, as in the tangent rows: p_pursuit
+  /// lies less than L_p ahead along the chord of a bend, and the tip lagged t by up to 2 mm when
+  /// the pursuit set the depth as well. The tip rows are (1 - w_p) (tangent rows) + w_p (pursuit
+  /// rows).
   double pursuit_m = 0.0;
 };
 
