@@ -63,6 +63,7 @@ target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PRO
 needlesteer_test(inverse_tests
   SOURCES inverse_test.cpp
   LIBS needlesteer_inverse)
+target_compile_definitions(inverse_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(ipc_tests
   SOURCES ipc_test.cpp

@@ -1,17 +1,22 @@
 // The inverse controller's parts (issue 5): the objective's angle rows and blend against hand
 // computations, the finite-difference Jacobian of the tip rows against the robot's analytic
 // Jacobian (rigid needle and gel), and the limited joint step.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
 #include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/scenario_path.hpp"
 #include "fem/mesh/box_mesh.hpp"
 #include "fem/sim/scenario_models.hpp"
+#include "robot/inverse_kinematics.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::WithinAbs;
@@ -128,6 +133,11 @@ TEST_CASE("Embedded path: its rest curvature, and its extension beyond the end",
   // The chords' turning over their length: 1 / R to second order in the 1-degree step.
   CHECK_THAT(path.max_rest_curvature_per_m(0.0, 0.5 * quarter_m / arc_m), WithinRel(1.0 / R, 1e-4));
   CHECK(path.max_rest_curvature_per_m((quarter_m + 0.003) / arc_m, 1.0) < 1e-9);  // the straight
+  // A window reads the vertices inside it only: the arc's last 5 mm, and the last millimetre.
+  CHECK_THAT(path.max_rest_curvature_per_m((quarter_m - 0.005) / arc_m, quarter_m / arc_m),
+             WithinRel(1.0 / R, 1e-4));
+  CHECK(path.max_rest_curvature_per_m((quarter_m + 0.0051) / arc_m, (quarter_m + 0.006) / arc_m) ==
+        0.0);
   // Past the end: along the last tangent (-x), by the arc length beyond c = 1.
   const auto at_rest = [&](const fem::MaterialPoint& p) {
     return fem::anchor_position(mesh, mesh.rest_positions_G_m, p);
@@ -149,8 +159,8 @@ robot::JointLimits unit_limits() {
 }
 
 struct RigidSetup {
-  RigidSetup()
-      : scenario(config::load_scenario(std::nullopt, {"gel.target_nodes=600"})),
+  explicit RigidSetup(const std::optional<std::filesystem::path>& file = std::nullopt)
+      : scenario(config::load_scenario(file, {"gel.target_nodes=600"})),
         model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
         path(fem::scenario_path(scenario, model)) {}
 
@@ -199,6 +209,47 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
       CHECK((central.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.1 * dq * dq + 1e-7);
     }
   }
+}
+
+TEST_CASE("Pursuit weight along a run: where the path ahead bends beyond the needle, in the gel",
+          "[inverse]") {
+  const RigidSetup complex(std::filesystem::path(NEEDLESTEER_SOURCE_DIR) /
+                           "config/scenarios/complex.toml");
+  fem::InverseOptions options = fem::inverse_options(complex.scenario);
+  const double length_m = complex.path.length_m();
+  // The complex path's sharpest bend (31 /m, four times the needle's 7.6 /m) is 46 mm along it;
+  // its last 10 % bend within the needle's reach.
+  const double before_bend = (0.046 - 0.010) / length_m;
+  CHECK(fem::path_goal(complex.path, before_bend, options).pursuit_weight == 1.0);
+  CHECK_THAT(fem::path_goal(complex.path, before_bend, options).c_pursuit,
+             WithinAbs(before_bend + 0.025 / length_m, 1e-15));
+  CHECK(fem::path_goal(complex.path, 0.9, options).pursuit_weight == 0.0);
+
+  // In the gel only: the rigid needle at the start pose (5 mm above the entry), then 20 mm in.
+  const robot::JointVector q_out = complex.scenario.start.ik.q_rad;
+  robot::IkTarget deeper;
+  deeper.axis_only = true;
+  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.025);
+  const robot::IkResult in = robot::solve_ik(
+      complex.scenario.robot.chain,
+      config::tip_in_flange(complex.scenario.robot, complex.scenario.needle), deeper, q_out);
+  REQUIRE(in.converged);
+  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, q_out, options).wp == 0.0);
+  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, in.q_rad, options).wp ==
+        1.0);
+  options.weights.pursuit_m = 0.0;  // off
+  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, in.q_rad, options).wp ==
+        0.0);
+
+  // The simple path never bends beyond the needle's reach: its pursuit weight is 0 all along.
+  const RigidSetup simple;
+  const fem::InverseOptions simple_options = fem::inverse_options(simple.scenario);
+  double largest = 0.0;
+  for (int i = 0; i <= 100; ++i) {
+    largest =
+        std::max(largest, fem::path_goal(simple.path, 0.01 * i, simple_options).pursuit_weight);
+  }
+  CHECK(largest == 0.0);
 }
 
 TEST_CASE(

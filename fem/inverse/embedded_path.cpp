@@ -56,13 +56,11 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
 double EmbeddedPath::max_rest_curvature_per_m(double c0, double c1) const {
   const double s0 = std::clamp(c0, 0.0, 1.0) * length_m();
   const double s1 = std::clamp(c1, 0.0, 1.0) * length_m();
-  double largest = 0.0;
-  for (std::size_t i = 0; i < arc_m_.size(); ++i) {
-    if (arc_m_[i] >= s0 && arc_m_[i] <= s1) {
-      largest = std::max(largest, curvature_m_[i]);
-    }
-  }
-  return largest;
+  // The vertices with s0 <= arc <= s1 (arc_m_ increases).
+  const auto first = std::lower_bound(arc_m_.begin(), arc_m_.end(), s0) - arc_m_.begin();
+  const auto last = std::upper_bound(arc_m_.begin(), arc_m_.end(), s1) - arc_m_.begin();
+  return first < last ? *std::max_element(curvature_m_.begin() + first, curvature_m_.begin() + last)
+                      : 0.0;
 }
 
 std::vector<Eigen::Vector3d> EmbeddedPath::vertices(const Eigen::Matrix3Xd& x_gel) const {

@@ -26,15 +26,25 @@ InverseOptions inverse_options(const config::Scenario& scenario) {
   return options;
 }
 
+PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& options) {
+  PathGoal goal{c, c, 0.0};
+  if (options.weights.pursuit_m > 0.0) {
+    goal.c_pursuit = c + options.weights.pursuit_m / path.length_m();
+    goal.pursuit_weight = pursuit_weight(path.max_rest_curvature_per_m(c, goal.c_pursuit),
+                                         options.needle_yield_curvature_per_m);
+  }
+  return goal;
+}
+
 namespace {
 
 // The objective's inputs from a needle's tip and base nodes and the gel points' positions.
 template <class PointPosition>
 Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
-                         const BeamNodeState& tip, const EmbeddedPath& path, double c,
+                         const BeamNodeState& tip, const EmbeddedPath& path, const PathGoal& goal,
                          const PointPosition& position, double inserted_m,
                          const InverseOptions& options) {
-  const PathPoint target = path.at(c, position);
+  const PathPoint target = path.at(goal.c, position);
   ObjectiveInputs in;
   in.p_tip = tip.x;
   in.u_tip = tip.R * model.needle.elements.back().R0.col(0);
@@ -44,11 +54,9 @@ Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
   in.u_path = target.tangent_W;
   in.p_entry = position(path.points().front());
   in.inserted_depth_m = inserted_m;
-  if (inserted_m > 0.0 && options.weights.pursuit_m > 0.0) {  // in the gel only
-    const double c_pursuit = c + options.weights.pursuit_m / path.length_m();
-    in.p_pursuit = path.extended_at(c_pursuit, position);
-    in.pursuit_weight = pursuit_weight(path.max_rest_curvature_per_m(c, c_pursuit),
-                                       options.needle_yield_curvature_per_m);
+  if (inserted_m > 0.0 && goal.pursuit_weight > 0.0) {  // in the gel only
+    in.p_pursuit = path.extended_at(goal.c_pursuit, position);
+    in.pursuit_weight = goal.pursuit_weight;
   }
   return evaluate_objective(in, options.weights);
 }
@@ -61,15 +69,32 @@ bool path_at_rest(const InsertionData& data) { return data.phase != ContactPhase
 
 // The objective on the state the corrective motion of lambda would leave.
 Objective corrected_objective(const InsertionModel& model, const InsertionData& data,
-                              const EmbeddedPath& path, double c, const ConstraintVector& lambda,
-                              const InverseOptions& options) {
+                              const EmbeddedPath& path, const PathGoal& goal,
+                              const ConstraintVector& lambda, const InverseOptions& options) {
   const auto position = [&](const MaterialPoint& p) -> Eigen::Vector3d {
     return path_at_rest(data) ? anchor_position(model.gel.mesh, model.gel_rest_W, p)
                               : corrected_point(model, data, lambda, p);
   };
   return objective_from(model, corrected_node(data, lambda, 0),
-                        corrected_node(data, lambda, model.needle.node_count() - 1), path, c,
+                        corrected_node(data, lambda, model.needle.node_count() - 1), path, goal,
                         position, data.inserted_length_m, options);
+}
+
+// The objective for a rigid needle at joints q and the path at rest.
+Objective rigid_objective_at(const InsertionModel& model, const EmbeddedPath& path,
+                             const PathGoal& goal, const robot::JointVector& q,
+                             const InverseOptions& options) {
+  const Eigen::Isometry3d X_WB = model.needle_base(q);
+  const Eigen::Matrix3d R = X_WB.linear() * model.needle.X_WB_rest.linear().transpose();
+  const BeamNodeState base{X_WB.translation(), R};
+  const BeamNodeState tip{X_WB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m), R};
+  const auto position = [&](const MaterialPoint& p) {
+    return anchor_position(model.gel.mesh, model.gel_rest_W, p);
+  };
+  // Rigid: the shaft is inside once the tip has passed the entry point along the needle.
+  const Eigen::Vector3d p_entry = position(path.points().front());
+  const double inserted_m = std::max(0.0, (tip.x - p_entry).dot(X_WB.linear().col(2)));
+  return objective_from(model, base, tip, path, goal, position, inserted_m, options);
 }
 
 }  // namespace
@@ -79,8 +104,8 @@ Objective committed_objective(const InsertionModel& model, const InsertionData& 
   const auto position = [&](const MaterialPoint& p) {
     return anchor_position(model.gel.mesh, data.x_gel, p);
   };
-  return objective_from(model, data.needle.nodes.front(), data.needle.nodes.back(), path, c,
-                        position, data.inserted_length_m, options);
+  return objective_from(model, data.needle.nodes.front(), data.needle.nodes.back(), path,
+                        path_goal(path, c, options), position, data.inserted_length_m, options);
 }
 
 InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
@@ -93,13 +118,14 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   }
   // SC: the constraint solves of steps 2 to 5 and what they feed (objectives, the joint step).
   const auto solves_start = std::chrono::steady_clock::now();
+  const PathGoal goal = path_goal(path, c, options);
   // Steps 2 and 3: T at q and at q +- dq e_i, each from one constraint solve on the same H, W.
   const ConstraintVector lambda_q = [&] {  // constraint-space vectors are inline: no allocation
     ConstraintVector lambda = data.lambda;
     solve_for_robot(model, data, q, lambda);
     return lambda;
   }();
-  report.before = corrected_objective(model, data, path, c, lambda_q, options);
+  report.before = corrected_objective(model, data, path, goal, lambda_q, options);
   report.constraint_solves = 1;
   robot::JointVector dq = robot::JointVector::Zero();
   if (report.before.e.norm() > options.tolerance_m) {
@@ -108,7 +134,7 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
     ConstraintVector lambda = lambda_q;
     const auto rows_of = [&](const ConstraintVector& lambda_i) {
       Eigen::Matrix<double, 5, 1> rows;
-      rows << corrected_objective(model, data, path, c, lambda_i, options).T,
+      rows << corrected_objective(model, data, path, goal, lambda_i, options).T,
           corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;
       return rows;
     };
@@ -130,7 +156,7 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   data.lambda = lambda_q;
   report.step.nlcp = solve_for_robot(model, data, report.q_command, data.lambda);
   ++report.constraint_solves;
-  report.after = corrected_objective(model, data, path, c, data.lambda, options);
+  report.after = corrected_objective(model, data, path, goal, data.lambda, options);
   report.step.times.sc_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solves_start)
           .count();
@@ -140,28 +166,19 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
 
 Objective rigid_objective(const InsertionModel& model, const EmbeddedPath& path, double c,
                           const robot::JointVector& q, const InverseOptions& options) {
-  const Eigen::Isometry3d X_WB = model.needle_base(q);
-  const Eigen::Matrix3d R = X_WB.linear() * model.needle.X_WB_rest.linear().transpose();
-  const BeamNodeState base{X_WB.translation(), R};
-  const BeamNodeState tip{X_WB * Eigen::Vector3d(0.0, 0.0, model.needle.length_m), R};
-  const auto position = [&](const MaterialPoint& p) {
-    return anchor_position(model.gel.mesh, model.gel_rest_W, p);
-  };
-  // Rigid: the shaft is inside once the tip has passed the entry point along the needle.
-  const Eigen::Vector3d p_entry = position(path.points().front());
-  const double inserted_m = std::max(0.0, (tip.x - p_entry).dot(X_WB.linear().col(2)));
-  return objective_from(model, base, tip, path, c, position, inserted_m, options);
+  return rigid_objective_at(model, path, path_goal(path, c, options), q, options);
 }
 
 robot::JointVector rigid_inverse_step(const InsertionModel& model, const EmbeddedPath& path,
                                       double c, const robot::JointVector& q,
                                       const InverseOptions& options) {
-  const Objective at_q = rigid_objective(model, path, c, q, options);
+  const PathGoal goal = path_goal(path, c, options);
+  const Objective at_q = rigid_objective_at(model, path, goal, q, options);
   if (at_q.e.norm() <= options.tolerance_m) {
     return q;
   }
   const auto T_of = [&](const robot::JointVector& q_i) {
-    return rigid_objective(model, path, c, q_i, options).T;
+    return rigid_objective_at(model, path, goal, q_i, options).T;
   };
   const ObjectiveJacobian J =
       finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad, options.differences);

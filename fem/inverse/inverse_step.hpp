@@ -35,6 +35,17 @@ struct InverseOptions {
 /// From the scenario's [controller] and run.rate_Hz.
 InverseOptions inverse_options(const config::Scenario& scenario);
 
+/// What the objective reads of the path at progress c that no motion of the robot changes: c, the
+/// pursuit point's progress c + L_p / length, and the pursuit rows' weight w_p from the path's
+/// rest curvature between them (pursuit_weight; applied in the gel only). Once per step.
+struct PathGoal {
+  double c = 0.0;
+  double c_pursuit = 0.0;
+  double pursuit_weight = 0.0;
+};
+
+PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& options);
+
 struct InverseReport {
   StepReport step;   ///< the committed step (ok = false with the fault on failure)
   Objective before;  ///< at the start of the step, robot at q
