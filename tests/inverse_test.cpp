@@ -91,6 +91,13 @@ TEST_CASE("Objective: the pursuit rows and their weight, by hand", "[inverse]") 
     const fem::Objective o = fem::evaluate_objective(in, weights);
     CHECK((o.T.head<3>() - ((1.0 - w) * tangent_rows + w * pursuit_rows)).norm() < 1e-18);
     CHECK((o.e - Eigen::Vector3d(0.001, 0.0, 0.0)).norm() < 1e-18);  // e is still t - n
+    // Half-way through the blend depth (20 mm) the pursuit counts half.
+    in.inserted_depth_m = 0.01;
+    const fem::Objective shallow = fem::evaluate_objective(in, weights);
+    CHECK(shallow.wp == 0.5 * w);
+    CHECK((shallow.T.head<3>() - ((1.0 - 0.5 * w) * tangent_rows + 0.5 * w * pursuit_rows)).norm() <
+          1e-18);
+    in.inserted_depth_m = 0.03;
   }
   // Along the needle the pursuit rows read e, not p_pursuit: the bend's chord puts p_pursuit 2 mm
   // short of n + Lp u_tip, t lies 1 mm ahead of the tip.
@@ -225,11 +232,12 @@ TEST_CASE("Pursuit weight along a run: where the path ahead bends beyond the nee
              WithinAbs(before_bend + 0.025 / length_m, 1e-15));
   CHECK(fem::path_goal(complex.path, 0.9, options).pursuit_weight == 0.0);
 
-  // In the gel only: the rigid needle at the start pose (5 mm above the entry), then 20 mm in.
+  // In the gel only: the rigid needle at the start pose (5 mm above the entry), then 30 mm in
+  // (deeper than the 20 mm over which the pursuit comes in).
   const robot::JointVector q_out = complex.scenario.start.ik.q_rad;
   robot::IkTarget deeper;
   deeper.axis_only = true;
-  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.025);
+  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.035);
   const robot::IkResult in = robot::solve_ik(
       complex.scenario.robot.chain,
       config::tip_in_flange(complex.scenario.robot, complex.scenario.needle), deeper, q_out);

@@ -34,7 +34,7 @@ struct Objective {
   double theta1_rad = 0.0;
   double theta2_rad = 0.0;
   double w2 = 0.0;  ///< blend weight of theta2 (w1 = 1 - w2)
-  double wp = 0.0;  ///< weight of the pursuit rows in the tip rows (ObjectiveInputs)
+  double wp = 0.0;  ///< weight of the pursuit rows in the tip rows: pursuit_weight w2
 };
 
 /// Angle between two vectors, [0, pi], accurate near 0 (atan2 of |a x b| and a . b).
@@ -60,7 +60,8 @@ struct ObjectiveWeights {
   /// bends. Along the needle (u_tip) they are e's component, as in the tangent rows: p_pursuit
   /// lies less than L_p ahead along the chord of a bend, and the tip lagged t by up to 2 mm when
   /// the pursuit set the depth as well. The tip rows are (1 - w_p) (tangent rows) + w_p (pursuit
-  /// rows).
+  /// rows), w_p = ObjectiveInputs::pursuit_weight times w2: the pursuit comes in over the blend
+  /// depth d.
   double pursuit_m = 0.0;
 };
 
