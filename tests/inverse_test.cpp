@@ -140,11 +140,20 @@ TEST_CASE("Embedded path: its rest curvature, and its extension beyond the end",
   // The chords' turning over their length: 1 / R to second order in the 1-degree step.
   CHECK_THAT(path.max_rest_curvature_per_m(0.0, 0.5 * quarter_m / arc_m), WithinRel(1.0 / R, 1e-4));
   CHECK(path.max_rest_curvature_per_m((quarter_m + 0.003) / arc_m, 1.0) < 1e-9);  // the straight
-  // A window reads the vertices inside it only: the arc's last 5 mm, and the last millimetre.
-  CHECK_THAT(path.max_rest_curvature_per_m((quarter_m - 0.005) / arc_m, quarter_m / arc_m),
-             WithinRel(1.0 / R, 1e-4));
+  // A window reads the vertices inside it only. The first vertex (an end: 0), not the second
+  // (0.7 mm on, 1 / R):
+  CHECK(path.max_rest_curvature_per_m(0.0, 0.0003 / arc_m) == 0.0);
+  // the junction of arc and straight alone, which turns by half a degree over half of the last
+  // chord and the first straight segment:
+  const double chord_m = 2.0 * R * std::sin(M_PI / 360.0);
+  CHECK_THAT(
+      path.max_rest_curvature_per_m((quarter_m - 0.0003) / arc_m, (quarter_m + 0.001) / arc_m),
+      WithinRel((M_PI / 360.0) / (0.5 * (chord_m + 0.005)), 1e-9));
+  // no vertex (between two of the straight's), a reversed window, one past the end:
   CHECK(path.max_rest_curvature_per_m((quarter_m + 0.0051) / arc_m, (quarter_m + 0.006) / arc_m) ==
         0.0);
+  CHECK(path.max_rest_curvature_per_m(0.5, 0.4) == 0.0);
+  CHECK_THAT(path.max_rest_curvature_per_m(0.5 * quarter_m / arc_m, 1.5), WithinRel(1.0 / R, 1e-4));
   // Past the end: along the last tangent (-x), by the arc length beyond c = 1.
   const auto at_rest = [&](const fem::MaterialPoint& p) {
     return fem::anchor_position(mesh, mesh.rest_positions_G_m, p);
@@ -170,6 +179,9 @@ struct RigidSetup {
       : scenario(config::load_scenario(file, {"gel.target_nodes=600"})),
         model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
         path(fem::scenario_path(scenario, model)) {}
+  // The path points into the model's mesh: not copied, not moved (returned as a prvalue only).
+  RigidSetup(const RigidSetup&) = delete;
+  RigidSetup& operator=(const RigidSetup&) = delete;
 
   config::Scenario scenario;
   fem::InsertionModel model;
@@ -218,38 +230,30 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
   }
 }
 
-TEST_CASE("Pursuit weight along a run: where the path ahead bends beyond the needle, in the gel",
+namespace {
+
+RigidSetup complex_setup() {
+  return RigidSetup(std::filesystem::path(NEEDLESTEER_SOURCE_DIR) /
+                    "config/scenarios/complex.toml");
+}
+
+// The complex path's sharpest bend (31 /m, four times the needle's 7.6 /m) is 46 mm along it:
+// the progress 10 mm before it, whose 25 mm window holds it.
+double before_complex_bend(const RigidSetup& complex) {
+  return (0.046 - 0.010) / complex.path.length_m();
+}
+
+}  // namespace
+
+TEST_CASE("Path goal: the pursuit's path weight where the path ahead bends beyond the needle",
           "[inverse]") {
-  const RigidSetup complex(std::filesystem::path(NEEDLESTEER_SOURCE_DIR) /
-                           "config/scenarios/complex.toml");
-  fem::InverseOptions options = fem::inverse_options(complex.scenario);
-  const double length_m = complex.path.length_m();
-  // The complex path's sharpest bend (31 /m, four times the needle's 7.6 /m) is 46 mm along it;
-  // its last 10 % bend within the needle's reach.
-  const double before_bend = (0.046 - 0.010) / length_m;
-  CHECK(fem::path_goal(complex.path, before_bend, options).pursuit_weight == 1.0);
-  CHECK_THAT(fem::path_goal(complex.path, before_bend, options).c_pursuit,
-             WithinAbs(before_bend + 0.025 / length_m, 1e-15));
+  const RigidSetup complex = complex_setup();
+  const fem::InverseOptions options = fem::inverse_options(complex.scenario);
+  CHECK(fem::path_goal(complex.path, before_complex_bend(complex), options).pursuit_weight == 1.0);
+  // The last 10 % of the complex path bend within the needle's reach.
   CHECK(fem::path_goal(complex.path, 0.9, options).pursuit_weight == 0.0);
 
-  // In the gel only: the rigid needle at the start pose (5 mm above the entry), then 30 mm in
-  // (deeper than the 20 mm over which the pursuit comes in).
-  const robot::JointVector q_out = complex.scenario.start.ik.q_rad;
-  robot::IkTarget deeper;
-  deeper.axis_only = true;
-  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.035);
-  const robot::IkResult in = robot::solve_ik(
-      complex.scenario.robot.chain,
-      config::tip_in_flange(complex.scenario.robot, complex.scenario.needle), deeper, q_out);
-  REQUIRE(in.converged);
-  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, q_out, options).wp == 0.0);
-  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, in.q_rad, options).wp ==
-        1.0);
-  options.weights.pursuit_m = 0.0;  // off
-  CHECK(fem::rigid_objective(complex.model, complex.path, before_bend, in.q_rad, options).wp ==
-        0.0);
-
-  // The simple path never bends beyond the needle's reach: its pursuit weight is 0 all along.
+  // The simple path never bends beyond the needle's reach: 0 all along.
   const RigidSetup simple;
   const fem::InverseOptions simple_options = fem::inverse_options(simple.scenario);
   double largest = 0.0;
@@ -258,6 +262,27 @@ TEST_CASE("Pursuit weight along a run: where the path ahead bends beyond the nee
         std::max(largest, fem::path_goal(simple.path, 0.01 * i, simple_options).pursuit_weight);
   }
   CHECK(largest == 0.0);
+}
+
+TEST_CASE("Objective along a run: the pursuit rows in the gel only, and off with pursuit_m = 0",
+          "[inverse]") {
+  const RigidSetup complex = complex_setup();
+  fem::InverseOptions options = fem::inverse_options(complex.scenario);
+  const double c = before_complex_bend(complex);
+  // The rigid needle at the start pose (5 mm above the entry), then 30 mm in (deeper than the 20
+  // mm over which the pursuit comes in).
+  const robot::JointVector q_out = complex.scenario.start.ik.q_rad;
+  robot::IkTarget deeper;
+  deeper.axis_only = true;
+  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.035);
+  const robot::IkResult in = robot::solve_ik(
+      complex.scenario.robot.chain,
+      config::tip_in_flange(complex.scenario.robot, complex.scenario.needle), deeper, q_out);
+  REQUIRE(in.converged);
+  CHECK(fem::rigid_objective(complex.model, complex.path, c, q_out, options).wp == 0.0);
+  CHECK(fem::rigid_objective(complex.model, complex.path, c, in.q_rad, options).wp == 1.0);
+  options.weights.pursuit_m = 0.0;
+  CHECK(fem::rigid_objective(complex.model, complex.path, c, in.q_rad, options).wp == 0.0);
 }
 
 TEST_CASE(

@@ -56,6 +56,9 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
 double EmbeddedPath::max_rest_curvature_per_m(double c0, double c1) const {
   const double s0 = std::clamp(c0, 0.0, 1.0) * length_m();
   const double s1 = std::clamp(c1, 0.0, 1.0) * length_m();
+  if (!(s0 <= s1)) {  // an empty window, or a NaN
+    return 0.0;
+  }
   // The vertices with s0 <= arc <= s1 (arc_m_ increases).
   const auto first = std::lower_bound(arc_m_.begin(), arc_m_.end(), s0) - arc_m_.begin();
   const auto last = std::upper_bound(arc_m_.begin(), arc_m_.end(), s1) - arc_m_.begin();

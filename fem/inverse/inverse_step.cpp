@@ -54,7 +54,8 @@ Objective objective_from(const InsertionModel& model, const BeamNodeState& base,
   in.u_path = target.tangent_W;
   in.p_entry = position(path.points().front());
   in.inserted_depth_m = inserted_m;
-  if (inserted_m > 0.0 && goal.pursuit_weight > 0.0) {  // in the gel only
+  // Outside the gel w2 = 0 zeroes the pursuit rows anyway (evaluate_objective): skip their point.
+  if (inserted_m > 0.0 && goal.pursuit_weight > 0.0) {
     in.p_pursuit = path.extended_at(goal.c_pursuit, position);
     in.pursuit_weight = goal.pursuit_weight;
   }
@@ -138,7 +139,9 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
           corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;
       return rows;
     };
-    const Eigen::Matrix<double, 5, 1> at_q = rows_of(lambda_q);
+    Eigen::Matrix<double, 5, 1> at_q;
+    at_q << report.before.T,
+        corrected_bending_stress(model, data, lambda_q, data.needle_next).stress_Pa;
     const auto rows_at = [&](const robot::JointVector& q_i) {
       lambda = lambda_q;
       solve_for_robot(model, data, q_i, lambda);

@@ -36,8 +36,9 @@ struct InverseOptions {
 InverseOptions inverse_options(const config::Scenario& scenario);
 
 /// What the objective reads of the path at progress c that no motion of the robot changes: c, the
-/// pursuit point's progress c + L_p / length, and the pursuit rows' weight w_p from the path's
-/// rest curvature between them (pursuit_weight; applied in the gel only). Once per step.
+/// pursuit point's progress c + L_p / length, and the path's weight of the pursuit rows from its
+/// rest curvature between them (pursuit_weight(); the objective's w_p is it times w2, so 0
+/// outside the gel). Once per step.
 struct PathGoal {
   double c = 0.0;
   double c_pursuit = 0.0;

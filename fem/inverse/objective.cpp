@@ -28,7 +28,8 @@ Objective evaluate_objective(const ObjectiveInputs& in, const ObjectiveWeights& 
   out.wp = in.pursuit_weight * out.w2;
   const Eigen::Vector3d tangent_rows = out.e + weights.lookahead_m * (in.u_path - in.u_tip);
   // The pursuit steers: across the needle it aims the tip's line at p_pursuit; along the needle
-  // it reads e, as the tangent rows do (ObjectiveWeights::pursuit_m).
+  // it reads e, as the tangent rows do to second order in theta1 (theirs: u.e - L (1 - cos
+  // theta1)); ObjectiveWeights::pursuit_m.
   const Eigen::Vector3d ahead = in.p_pursuit - (in.p_tip + weights.pursuit_m * in.u_tip);
   const Eigen::Vector3d pursuit_rows = ahead + in.u_tip * in.u_tip.dot(out.e - ahead);
   out.T.head<3>() = (1.0 - out.wp) * tangent_rows + out.wp * pursuit_rows;

@@ -25,7 +25,9 @@ struct ObjectiveInputs {
   Eigen::Vector3d p_entry = Eigen::Vector3d::Zero();
   double inserted_depth_m = 0.0;                        ///< 0 before puncture
   Eigen::Vector3d p_pursuit = Eigen::Vector3d::Zero();  ///< the path's point L_p ahead of t
-  double pursuit_weight = 0.0;  ///< w_p in [0, 1], pursuit_weight(): 0 ignores p_pursuit
+  /// The path's weight of the pursuit rows, pursuit_weight() of its curvature ahead, in [0, 1]
+  /// (0 ignores p_pursuit); the objective's w_p is this times w2.
+  double pursuit_weight = 0.0;
 };
 
 struct Objective {
@@ -65,10 +67,10 @@ struct ObjectiveWeights {
   double pursuit_m = 0.0;
 };
 
-/// w_p: 0 while the path's curvature within L_p ahead stays within the needle's elastic curvature
-/// (sigma_y / (E r): the needle bends along the path without yielding, and the tangent rows track
-/// it exactly), rising linearly to 1 at twice it (the needle cannot follow the bend, so it is
-/// better anticipated than chased).
+/// The path's weight of the pursuit rows (w_p is it times w2): 0 while the path's curvature within
+/// L_p ahead stays within the needle's elastic curvature (sigma_y / (E r): the needle bends along
+/// the path without yielding, and the tangent rows track it exactly), rising linearly to 1 at
+/// twice it (the needle cannot follow the bend, so it is better anticipated than chased).
 double pursuit_weight(double path_curvature_per_m, double needle_yield_curvature_per_m);
 
 /// Real-time safe.
