@@ -36,7 +36,7 @@ struct Objective {
   double theta1_rad = 0.0;
   double theta2_rad = 0.0;
   double w2 = 0.0;  ///< blend weight of theta2 (w1 = 1 - w2)
-  double wp = 0.0;  ///< weight of the pursuit rows in the tip rows: pursuit_weight w2
+  double wp = 0.0;  ///< weight of the pursuit rows in the tip rows: pursuit_weight times w2
 };
 
 /// Angle between two vectors, [0, pi], accurate near 0 (atan2 of |a x b| and a . b).
