@@ -1,13 +1,11 @@
 #include "fem/inverse/embedded_path.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
-
 #include "config/scenario_geometry.hpp"
+#include "fem/inverse/objective.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
 namespace needlesteer::fem {
@@ -48,8 +46,7 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
   for (std::size_t i = 1; i + 1 < points_W.size(); ++i) {
     const Eigen::Vector3d before = points_W[i] - points_W[i - 1];
     const Eigen::Vector3d after = points_W[i + 1] - points_W[i];
-    const double turning_rad = std::atan2(before.cross(after).norm(), before.dot(after));
-    curvature_m_[i] = turning_rad / (0.5 * (before.norm() + after.norm()));
+    curvature_m_[i] = angle_between(before, after) / (0.5 * (before.norm() + after.norm()));
   }
 }
 
