@@ -119,9 +119,8 @@ TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle 
   // The complex path bends at up to 31 /m, four times the needle's yield curvature: chasing its
   // tangent, the tip falls 14 mm behind where the path turns back; aiming 25 mm ahead there, it
   // stays within 4.3 mm (measured at 600 nodes: 1.95 / 4.23 mm mean / max, pursuit off 3.23 /
-  // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3). The mean's bound fails the
-  // sixth session's pursuit rows, which also set the depth (2.30 mm at 600 nodes: the tip lagged t
-  // along the needle).
+  // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3). The mean's bound fails pursuit
+  // rows that also set the depth along the needle (2.30 mm at 600 nodes: the tip lagged t).
   const auto complex_run = [](const TemporaryFolder& out, const std::string& settings) {
     const auto result = run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
                                     "/config/scenarios/complex.toml --set gel.target_nodes=600" +
