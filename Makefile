@@ -32,7 +32,7 @@ build: configure
 demo: build
 	@PYTHON=$(PYTHON) bash scripts/demo $(BUILD_DIR)
 
-# The tables and figures of docs/EVALUATION.md (about 15 minutes on 2 cores).
+# The tables and figures of docs/EVALUATION.md (about 17 minutes on 2 cores).
 evaluation: build
 	@PYTHON=$(PYTHON) bash scripts/evaluate $(BUILD_DIR)
 
