@@ -1,16 +1,8 @@
 # Benchmarks: built with the project, run by hand (not part of ctest). See docs/benchmarks.md.
-add_executable(kinematics_bench kinematics_bench.cpp)
-target_link_libraries(kinematics_bench PRIVATE needlesteer_robot)
-needlesteer_target_defaults(kinematics_bench)
+needlesteer_program(kinematics_bench SOURCES kinematics_bench.cpp LIBS needlesteer_robot)
 
-add_executable(mechanics_bench mechanics_bench.cpp)
-target_link_libraries(mechanics_bench PRIVATE needlesteer_gel needlesteer_needle)
-needlesteer_target_defaults(mechanics_bench)
+needlesteer_program(mechanics_bench SOURCES mechanics_bench.cpp LIBS needlesteer_gel needlesteer_needle)
 
-add_executable(insertion_bench insertion_bench.cpp)
-target_link_libraries(insertion_bench PRIVATE needlesteer_sim)
-needlesteer_target_defaults(insertion_bench)
+needlesteer_program(insertion_bench SOURCES insertion_bench.cpp LIBS needlesteer_sim needlesteer_config)
 
-add_executable(daemon_latency_bench daemon_latency_bench.cpp)
-target_link_libraries(daemon_latency_bench PRIVATE needlesteer_ipc CLI11::CLI11 spdlog::spdlog)
-needlesteer_target_defaults(daemon_latency_bench)
+needlesteer_program(daemon_latency_bench SOURCES daemon_latency_bench.cpp LIBS needlesteer_ipc CLI11::CLI11 spdlog::spdlog)

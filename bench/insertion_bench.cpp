@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "bench/timing.hpp"
+#include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/straight_push.hpp"
 #include "fem/sim/insertion_step.hpp"
-#include "fem/sim/replay_trajectory.hpp"
-#include "fem/sim/scenario_models.hpp"
 
 namespace {
 
@@ -28,9 +28,9 @@ void row(int target_nodes, int steps) {
   const config::Scenario scenario =
       config::load_scenario(std::nullopt, {"gel.target_nodes=" + std::to_string(target_nodes)});
   const fem::InsertionModel model =
-      fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""));
+      config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""));
   fem::InsertionData data(model);
-  const robot::JointTrajectory push = fem::straight_push(scenario);
+  const robot::JointTrajectory push = config::straight_push(scenario);
   std::vector<double> fm, cd, cc, sc, total;
   int rows = 0;
   for (int k = 1; k <= steps; ++k) {

@@ -1,10 +1,46 @@
-# needlesteer_library(<name> SOURCES <files>... [PUBLIC <targets>...] [PRIVATE <targets>...])
-# One library per folder (ARCHITECTURE.md section 6): includes resolve from the repository root
-# ("robot/serial_chain.hpp"), and the project's warnings apply.
+# One library per folder (ARCHITECTURE.md section 6), whose headers are seen only by the targets
+# that link it: includes name the folder from the repository root ("fem/sim/insertion_step.hpp"),
+# but no target sees the repository root itself. Each library gets an include root of its own in
+# the build tree holding just its folder (a symbolic link), PUBLIC, so an include of a library a
+# target does not link fails to build: the layering that scripts/check_layers.py checks in
+# make lint is also what the build allows.
+
+# needlesteer_folder_root(<out-var> <name> [<subfolder>]): the include root of the current source
+# folder (or of its subfolder), for target <name>: <build>/include/<name>/<folder> links to it.
+function(needlesteer_folder_root out name)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARGC GREATER 2)
+    set(source ${source}/${ARGV2})
+  endif()
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${source})
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${source} ${root}/${folder} SYMBOLIC)
+  endif()
+  set(${out} ${root} PARENT_SCOPE)
+endfunction()
+
+# needlesteer_library(<name> [FOLDER <subfolder>] SOURCES <files>... [PUBLIC <targets>...]
+#                     [PRIVATE <targets>...]): FOLDER when the library is a subfolder's alone.
 function(needlesteer_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(ARG "" "FOLDER" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  needlesteer_folder_root(root ${name} ${ARG_FOLDER})
+  target_include_directories(${name} PUBLIC ${root})
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  needlesteer_target_defaults(${name})
+endfunction()
+
+# needlesteer_program(<name> [FOLDER <subfolder>] SOURCES <files>... [LIBS <targets>...]): an
+# executable of the current folder (or subfolder); it sees that folder's headers and those of the
+# libraries it links.
+function(needlesteer_program name)
+  cmake_parse_arguments(ARG "" "FOLDER" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  needlesteer_folder_root(root ${name} ${ARG_FOLDER})
+  target_include_directories(${name} PRIVATE ${root})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   needlesteer_target_defaults(${name})
 endfunction()

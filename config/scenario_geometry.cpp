@@ -10,15 +10,6 @@ bool box_contains(const Eigen::Vector3d& size_G_m, const Eigen::Vector3d& p_G_m)
          (p_G_m.array() <= size_G_m.array() + kGeometryTolerance_m).all();
 }
 
-double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                           const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length_squared = ab.squaredNorm();
-  const double t =
-      length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 Eigen::Vector3d first_tangent_G(const TrajectoryConfig& trajectory) {
   return (trajectory.path_G_m[1] - trajectory.path_G_m[0]).normalized();
 }

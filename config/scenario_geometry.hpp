@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "config/scenario.hpp"
+#include "fem/mesh/spatial_queries.hpp"
 
 namespace needlesteer::config {
 
@@ -12,9 +13,7 @@ inline constexpr double kGeometryTolerance_m = 1e-9;
 /// True when p_G lies in the closed box [0, size_G].
 bool box_contains(const Eigen::Vector3d& size_G_m, const Eigen::Vector3d& p_G_m);
 
-/// Distance from point p to the segment [a, b].
-double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                           const Eigen::Vector3d& b);
+using fem::distance_to_segment;  // fem/mesh/spatial_queries.hpp
 
 /// Unit direction of the path's first segment, in G.
 Eigen::Vector3d first_tangent_G(const TrajectoryConfig& trajectory);

@@ -13,6 +13,9 @@ namespace {
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000;
 
+const fem::FaultText kOverrunFault(
+    "the control step overran its period max_consecutive_overruns times in a row");
+
 std::int64_t period_ns(double rate_Hz) {
   return static_cast<std::int64_t>(static_cast<double>(kSecond_ns) / rate_Hz);
 }
@@ -92,11 +95,16 @@ void ControlLoop::adopt_offered_session() {
   }
   exchange_->take_rejection(rejection_);
   const State state = machine_.state();
-  if (state != State::idle && state != State::ready) {
+  if (state != State::idle && state != State::ready && !reset_pending_) {
     return;
   }
   if (InsertionSession* const next = exchange_->swap(session_)) {
     session_ = next;
+    if (reset_pending_) {  // the fresh session: DONE or FAULT -> READY
+      reset_pending_ = false;
+      machine_.handle(Event::reset);
+      fault_.clear();
+    }
     machine_.handle(Event::trajectory);
   }
 }
@@ -120,13 +128,22 @@ void ControlLoop::apply_actions() {
         }
         break;
       case ipc::Action::reset:
-        if (machine_.handle(Event::reset)) {
-          session_->reset();
-          fault_ = "";
-        }
+        request_reset();
         break;
     }
   }
+}
+
+// A reset from DONE or FAULT is a fresh session: the session loader builds it (allocating, and
+// linearising the gel at rest, which takes far longer than a period) and the cycle that swaps it
+// in enters READY. Until then the state and the held command stay.
+void ControlLoop::request_reset() {
+  const State state = machine_.state();
+  if (exchange_ == nullptr || (state != State::done && state != State::fault)) {
+    return;
+  }
+  exchange_->request_fresh_session();
+  reset_pending_ = true;
 }
 
 // HOLD while there is no setpoint or the newest is older than its allowed age.
@@ -145,9 +162,8 @@ void ControlLoop::check_overruns() {
   consecutive_overruns_ = overruns > overruns_seen_ ? consecutive_overruns_ + 1 : 0;
   overruns_seen_ = overruns;
   if (settings_.max_consecutive_overruns > 0 &&
-      consecutive_overruns_ >= settings_.max_consecutive_overruns &&
-      machine_.handle(Event::fault)) {
-    fault_ = "the control step overran its period max_consecutive_overruns times in a row";
+      consecutive_overruns_ >= settings_.max_consecutive_overruns) {
+    fault(kOverrunFault);
   }
 }
 
@@ -173,21 +189,25 @@ void ControlLoop::check_joint_state(std::int64_t now_ns) {
   Eigen::Index joint = 0;
   const double deviation_rad = error_rad.cwiseAbs().maxCoeff(&joint);
   if (age_s > settings_.joint_state_max_age_s) {
-    std::snprintf(fault_text_.data(), fault_text_.size(),
-                  "the measured joint state is %.3f s old (daemon.joint_state_max_age_s = %.3f "
-                  "s): the robot driver stopped",
-                  age_s, settings_.joint_state_max_age_s);
+    fault_text_.format(
+        "the measured joint state is %.3f s old (daemon.joint_state_max_age_s = %.3f s): the "
+        "robot driver stopped",
+        age_s, settings_.joint_state_max_age_s);
   } else if (deviation_rad > settings_.max_joint_deviation_rad) {
-    std::snprintf(fault_text_.data(), fault_text_.size(),
-                  "measured joint %d is %.4f rad from the command "
-                  "(daemon.max_joint_deviation_rad = %.4f): the robot does not follow",
-                  static_cast<int>(joint) + 1, deviation_rad, settings_.max_joint_deviation_rad);
+    fault_text_.format(
+        "measured joint %d is %.4f rad from the command (daemon.max_joint_deviation_rad = %.4f): "
+        "the robot does not follow",
+        static_cast<int>(joint) + 1, deviation_rad, settings_.max_joint_deviation_rad);
   } else {
     session_->set_robot_joints(session_->q_rad() + error_rad);
     return;
   }
+  fault(fault_text_);
+}
+
+void ControlLoop::fault(const fem::FaultText& reason) {
   if (machine_.handle(Event::fault)) {
-    fault_ = fault_text_.data();
+    fault_ = reason;
   }
 }
 
@@ -199,10 +219,9 @@ CycleResult ControlLoop::advance() {
   if (settings_.test_step_delay_s > 0.0) {  // a slow step, injected by the deadline tests
     sleep_until(monotonic_ns() + static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
-  CycleResult result = session_->step(c);
-  if (!result.ok) {
-    machine_.handle(Event::fault);
-    fault_ = result.fault;
+  CycleResult result = session_->cycle(c);
+  if (!result.ok()) {
+    fault(result.step.fault);
     return result;
   }
   if (result.in_gel) {
@@ -255,7 +274,8 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.stamp = wall_stamp();
   status.state = static_cast<std::uint8_t>(machine_.state());
   status_state_ = machine_.state();
-  std::strncpy(status.fault_reason, fault_, sizeof status.fault_reason - 1);
+  static_assert(sizeof status.fault_reason == fem::FaultText::kCapacity + 1);
+  std::memcpy(status.fault_reason, fault_.c_str(), sizeof status.fault_reason);
   const auto steps = step_times_.summary();
   status.step_time_p50_s = steps.p50_s;
   status.step_time_p99_s = steps.p99_s;
@@ -268,7 +288,7 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.overruns = static_cast<std::uint32_t>(clock_.counts().overruns);
   status.skipped_cycles = static_cast<std::uint32_t>(clock_.counts().skipped);
   status.linearization_age_s = result.linearization.age_s;  // 0 in sync: linearised in the step
-  status.constraint_count = static_cast<std::uint32_t>(result.constraint_rows);
+  status.constraint_count = static_cast<std::uint32_t>(result.step.constraint_rows);
   status.path_length_m = session_->path_length_m();
   status.trajectory_sequence_number = session_->trajectory_sequence_number();
   status.trajectory_rejected_sequence_number = rejection_.sequence_number;

@@ -10,14 +10,17 @@
 
 #include "daemon/cycle_clock.hpp"
 #include "daemon/daemon_state.hpp"
-#include "daemon/insertion_session.hpp"
 #include "daemon/recent_times.hpp"
 #include "daemon/session_exchange.hpp"
-#include "ipc/latest_value.hpp"
-#include "ipc/spsc_queue.hpp"
 #include "ipc/topics.hpp"
+#include "runtime/insertion_session.hpp"
+#include "runtime/latest_value.hpp"
+#include "runtime/spsc_queue.hpp"
 
 namespace needlesteer::daemon {
+
+using runtime::CycleResult;
+using runtime::InsertionSession;
 
 /// A setpoint as the control thread sees it: c and when it arrived (CLOCK_MONOTONIC).
 struct TimedSetpoint {
@@ -35,9 +38,9 @@ struct TimedJointState {
 
 /// What the DDS input thread hands to the control thread.
 struct ControlInputs {
-  ipc::LatestValue<TimedSetpoint> setpoint;
-  ipc::LatestValue<TimedJointState> joint_state;
-  ipc::SpscQueue<ipc::Action, 16> actions;
+  runtime::LatestValue<TimedSetpoint> setpoint;
+  runtime::LatestValue<TimedJointState> joint_state;
+  runtime::SpscQueue<ipc::Action, 16> actions;
 };
 
 /// One cycle's samples for the publisher thread.
@@ -47,8 +50,8 @@ struct CycleSamples {
 };
 
 struct ControlOutputs {
-  ipc::SpscQueue<CycleSamples, 64> cycles;
-  ipc::LatestValue<ipc::Status> status;       ///< the newest status, published at its own rate
+  runtime::SpscQueue<CycleSamples, 64> cycles;
+  runtime::LatestValue<ipc::Status> status;   ///< the newest status, published at its own rate
   std::atomic<std::int64_t> heartbeat_ns{0};  ///< end of the last cycle: the watchdog's evidence
   std::atomic<State> state{State::idle};      ///< after the last cycle
   std::atomic<std::uint64_t> dropped{0};      ///< cycles the publisher fell behind on
@@ -72,7 +75,8 @@ std::int64_t monotonic_ns();
 class ControlLoop {
  public:
   /// Runs `session`; with an exchange, swaps in the sessions of new trajectories it offers while
-  /// not inserting (IDLE or READY).
+  /// not inserting (IDLE or READY), and the fresh session a reset asks for (without an exchange
+  /// a reset is refused).
   ControlLoop(InsertionSession& session, const LoopSettings& settings, ControlInputs& inputs,
               ControlOutputs& outputs, SessionExchange* exchange = nullptr);
 
@@ -88,10 +92,13 @@ class ControlLoop {
  private:
   void adopt_offered_session();
   void apply_actions();
+  void request_reset();
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
   void check_joint_state(std::int64_t now_ns);
   CycleResult advance();
+  /// FAULT with this reason, unless already in FAULT (the first reason stays).
+  void fault(const fem::FaultText& reason);
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
 
@@ -103,7 +110,7 @@ class ControlLoop {
   SessionExchange* exchange_;
   ControlInputs& inputs_;
   ControlOutputs& outputs_;
-  const char* fault_ = "";
+  fem::FaultText fault_;  ///< the published reason of the FAULT (or abort)
   std::uint64_t overruns_seen_ = 0;
   TimedSetpoint setpoint_;
   CycleClock clock_;
@@ -111,13 +118,14 @@ class ControlLoop {
   RecentTimes<512> step_times_;      ///< the inverse steps' durations
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
   TrajectoryRejection rejection_;
-  std::array<char, 200> fault_text_{};  ///< a fault's reason with numbers in it
+  fem::FaultText fault_text_;  ///< scratch: a fault's reason with numbers in it
   StateMachine machine_;
   int consecutive_overruns_ = 0;
   std::uint32_t sequence_ = 1;        ///< 0 is "not known" in JointState_
   State status_state_ = State::idle;  ///< the state of the last status made
   bool have_setpoint_ = false;
   bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
+  bool reset_pending_ = false;     ///< a reset asked for the fresh session it waits for
 };
 
 }  // namespace needlesteer::daemon

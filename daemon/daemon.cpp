@@ -60,7 +60,7 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
 Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with)
     : sessions_(std::make_unique<InsertionSession>(scenario)),
       scenario_(scenario),
-      loader_(std::move(scenario_with), sessions_),
+      loader_(std::move(scenario_with), sessions_, scenario),
       participant_(dds_settings(scenario.daemon)),
       dds_inputs_(participant_, inputs_, loader_),
       publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz),

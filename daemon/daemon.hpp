@@ -8,10 +8,10 @@
 #include "config/scenario.hpp"
 #include "daemon/control_loop.hpp"
 #include "daemon/dds_bridge.hpp"
-#include "daemon/insertion_session.hpp"
 #include "daemon/session_exchange.hpp"
 #include "daemon/session_loader.hpp"
 #include "ipc/participant.hpp"
+#include "runtime/insertion_session.hpp"
 
 namespace needlesteer::daemon {
 

@@ -4,12 +4,6 @@
 
 namespace needlesteer::daemon {
 
-std::string_view to_string(State state) {
-  static constexpr std::array<std::string_view, 7> kNames = {
-      "IDLE", "READY", "APPROACH", "INSERTING", "HOLD", "DONE", "FAULT"};
-  return kNames.at(static_cast<std::size_t>(state));
-}
-
 std::string_view to_string(Event event) {
   static constexpr std::array<std::string_view, 11> kNames = {
       "trajectory",     "start",          "pause",       "resume",      "abort", "reset",

@@ -12,18 +12,12 @@
 #include <cstdint>
 #include <string_view>
 
+#include "ipc/state.hpp"
+
 namespace needlesteer::daemon {
 
-/// The values are those of the DDS Status and JointCommand samples (idl/needlesteer_msgs.idl).
-enum class State : std::uint8_t {
-  idle = 0,
-  ready = 1,
-  approach = 2,
-  inserting = 3,
-  hold = 4,
-  done = 5,
-  fault = 6
-};
+/// The states are the wire encoding of ipc/state.hpp.
+using ipc::State;
 
 enum class Event : std::uint8_t {
   trajectory,      ///< a valid trajectory was received
@@ -39,7 +33,7 @@ enum class Event : std::uint8_t {
   fault            ///< the controller's step failed (the reason travels separately)
 };
 
-std::string_view to_string(State state);
+using ipc::to_string;
 std::string_view to_string(Event event);
 
 class StateMachine {

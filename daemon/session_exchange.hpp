@@ -10,11 +10,14 @@
 #include <string_view>
 #include <vector>
 
-#include "daemon/insertion_session.hpp"
-#include "ipc/latest_value.hpp"
-#include "ipc/spsc_queue.hpp"
+#include "runtime/insertion_session.hpp"
+#include "runtime/latest_value.hpp"
+#include "runtime/spsc_queue.hpp"
 
 namespace needlesteer::daemon {
+
+using runtime::CycleResult;
+using runtime::InsertionSession;
 
 /// A trajectory the loader refused, and why.
 struct TrajectoryRejection {
@@ -38,6 +41,10 @@ class SessionExchange {
   void reject(std::uint32_t sequence_number, std::string_view reason);
   /// Frees the sessions the control thread has let go.
   void free_retired();
+  /// Whether the control thread asked for a fresh session (a reset) since the last call.
+  bool take_fresh_session_request() { return fresh_requested_.exchange(false); }
+  /// Whether a session is offered and not taken yet.
+  [[nodiscard]] bool has_offer() const { return offered_.load() != nullptr; }
 
   // The control thread (real-time safe).
   /// The session offered, now the caller's to run in place of `running` (which is handed back);
@@ -45,16 +52,20 @@ class SessionExchange {
   InsertionSession* swap(InsertionSession* running);
   /// The newest rejection, when there is a new one.
   bool take_rejection(TrajectoryRejection& rejection);
+  /// Asks the loader for a fresh session of the newest trajectory (a reset): offered, then
+  /// taken by swap like a new trajectory's.
+  void request_fresh_session() { fresh_requested_.store(true); }
 
  private:
   void free(InsertionSession* session);
 
   static constexpr std::size_t kRetiredCapacity = 8;
-  ipc::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;  // first: cache-line aligned
+  runtime::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;  // first: cache-line aligned
   InsertionSession* first_;
   std::atomic<InsertionSession*> offered_{nullptr};
+  std::atomic<bool> fresh_requested_{false};
   std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
-  ipc::LatestValue<TrajectoryRejection> rejection_;
+  runtime::LatestValue<TrajectoryRejection> rejection_;
 };
 
 }  // namespace needlesteer::daemon

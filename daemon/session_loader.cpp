@@ -25,35 +25,66 @@ std::string trajectory_layer(const ipc::Trajectory& sample) {
   return layer + "]\n";
 }
 
-SessionLoader::SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange)
-    : scenario_with_(std::move(scenario_with)), exchange_(exchange) {}
+SessionLoader::SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange,
+                             const config::Scenario& first)
+    : scenario_with_(std::move(scenario_with)), exchange_(exchange), newest_(first) {}
 
 void SessionLoader::submit(const ipc::Trajectory& sample) { samples_.publish(sample); }
 
 void SessionLoader::run(const std::atomic<bool>& stop) {
-  ipc::Trajectory sample{};
   while (!stop.load(std::memory_order_relaxed)) {
-    exchange_.free_retired();
-    if (samples_.read_new(sample)) {
-      load(sample);
-    } else {
+    bool worked = false;
+    try {
+      worked = work();
+    } catch (const std::exception& error) {  // the fault boundary of the loader thread
+      spdlog::error("session loader: {}", error.what());
+    }
+    if (!worked) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
   exchange_.free_retired();
 }
 
+bool SessionLoader::work() {
+  exchange_.free_retired();
+  ipc::Trajectory sample{};
+  if (samples_.read_new(sample)) {
+    load(sample);
+    return true;
+  }
+  if (exchange_.take_fresh_session_request()) {
+    // A session offered and not taken yet is as fresh as a new one: the reset takes it.
+    if (!exchange_.has_offer()) {
+      build_fresh();
+    }
+    return true;
+  }
+  return false;
+}
+
+void SessionLoader::build_fresh() {
+  const auto start = std::chrono::steady_clock::now();
+  auto session = std::make_unique<InsertionSession>(newest_);
+  session->set_trajectory_sequence_number(newest_sequence_);
+  spdlog::info("reset: a fresh session built in {:.2f} s",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  exchange_.offer(std::move(session));
+}
+
 void SessionLoader::load(const ipc::Trajectory& sample) {
   const std::string source = fmt::format("trajectory sample {}", sample.sequence_number);
   try {
     const auto start = std::chrono::steady_clock::now();
-    auto session =
-        std::make_unique<InsertionSession>(scenario_with_(trajectory_layer(sample), source));
+    config::Scenario scenario = scenario_with_(trajectory_layer(sample), source);
+    auto session = std::make_unique<InsertionSession>(scenario);
     session->set_trajectory_sequence_number(sample.sequence_number);
     spdlog::info("{}: {} points, path {:.1f} mm, session built in {:.1f} s", source,
                  sample.point_count, session->path_length_m() * 1e3,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     exchange_.offer(std::move(session));
+    newest_ = std::move(scenario);
+    newest_sequence_ = sample.sequence_number;
   } catch (const config::ConfigError& error) {  // names the sample, the key and the value
     spdlog::warn("refused: {}", error.what());
     exchange_.reject(sample.sequence_number, error.what());

@@ -4,15 +4,17 @@
 // clear of the obstacles, a reachable start pose: the same messages), and a new insertion session
 // built for it, all in the loader thread (it allocates and takes seconds), then offered to the
 // control thread, which swaps it in when it is not inserting. A refused trajectory is reported in
-// the status with its reason; the session in use stays.
+// the status with its reason; the session in use stays. A reset is a fresh session of the newest
+// trajectory, built here too, so the control thread never waits for one.
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 
 #include "config/scenario.hpp"
 #include "daemon/session_exchange.hpp"
-#include "ipc/latest_value.hpp"
 #include "ipc/topics.hpp"
+#include "runtime/latest_value.hpp"
 
 namespace needlesteer::daemon {
 
@@ -26,19 +28,27 @@ std::string trajectory_layer(const ipc::Trajectory& sample);
 
 class SessionLoader {
  public:
-  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange);
+  /// `first` is the scenario of the session the daemon starts with.
+  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange,
+                const config::Scenario& first);
 
   /// The DDS input thread: a new sample (wait-free; the newest wins).
   void submit(const ipc::Trajectory& sample);
-  /// The thread's body: builds a session for each new sample, frees retired ones, until `stop`.
+  /// The thread's body: builds a session for each new sample and each reset, frees retired ones,
+  /// until `stop`. A fault boundary: what throws is logged and the thread goes on.
   void run(const std::atomic<bool>& stop);
 
  private:
+  /// One round of the thread's work; false when there was nothing to do.
+  bool work();
   void load(const ipc::Trajectory& sample);
+  void build_fresh();
 
   ScenarioWithLayer scenario_with_;
   SessionExchange& exchange_;
-  ipc::LatestValue<ipc::Trajectory> samples_;
+  runtime::LatestValue<ipc::Trajectory> samples_;
+  config::Scenario newest_;  ///< the scenario of the newest session offered (or the first)
+  std::uint32_t newest_sequence_ = 0;
 };
 
 }  // namespace needlesteer::daemon

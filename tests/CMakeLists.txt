@@ -56,13 +56,18 @@ needlesteer_test(constraint_tests
   LIBS needlesteer_constraint needlesteer_gel)
 
 needlesteer_test(insertion_tests
-  SOURCES insertion_test.cpp compliance_source_test.cpp
-  LIBS needlesteer_sim needlesteer_compliance)
+  SOURCES insertion_test.cpp
+  LIBS needlesteer_sim needlesteer_config)
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(runtime_tests
+  SOURCES compliance_source_test.cpp lockfree_test.cpp
+  LIBS needlesteer_runtime)
+target_compile_definitions(runtime_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(inverse_tests
   SOURCES inverse_test.cpp
-  LIBS needlesteer_inverse)
+  LIBS needlesteer_inverse needlesteer_config)
 target_compile_definitions(inverse_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(ipc_tests
@@ -92,3 +97,8 @@ add_dependencies(daemon_e2e_tests needlesteerd needlectl needlesteer)
 # The installed systemd units verify without warnings (needs the programs built: ctest after make).
 add_test(NAME "systemd: the installed units pass systemd-analyze verify"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${PROJECT_BINARY_DIR})
+
+# The layering (ARCHITECTURE.md section 6): the repository's includes climb no layer, and the
+# checker refuses a tree with deliberate violations (scripts/check_layers.py).
+add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})

@@ -8,11 +8,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
-#include "daemon/compliance_source.hpp"
+#include "config/straight_push.hpp"
 #include "fem/sim/insertion_step.hpp"
-#include "fem/sim/replay_trajectory.hpp"
-#include "fem/sim/scenario_models.hpp"
+#include "runtime/compliance_source.hpp"
 
 using namespace needlesteer;
 
@@ -27,14 +27,14 @@ config::Scenario push_scenario() {
        "replay.push=[[0.0, 0.0], [4.0, 0.03]]"});
 }
 
-double now_s() { return daemon::compliance_clock_s(); }
+double now_s() { return runtime::compliance_clock_s(); }
 
 struct Push {
   Push(config::Scenario s, const config::ComplianceConfig& compliance)
       : scenario(std::move(s)),
-        model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
+        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
         data(model),
-        push(fem::straight_push(scenario)),
+        push(config::straight_push(scenario)),
         source(model, compliance) {
     source.start(data, now_s());
   }
@@ -52,7 +52,7 @@ struct Push {
   fem::InsertionModel model;
   fem::InsertionData data;
   robot::JointTrajectory push;
-  daemon::ComplianceSource source;
+  runtime::ComplianceSource source;
 };
 
 constexpr config::ComplianceConfig kSync{config::ComplianceMode::sync, 0, 0.2};
@@ -129,7 +129,7 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
     max_age_steps = std::max(max_age_steps, async.source.status(async.data, now_s()).age_steps);
     std::this_thread::sleep_for(std::chrono::milliseconds(25));  // the control period
   }
-  const daemon::LinearizationStatus status = async.source.status(async.data, now_s());
+  const runtime::LinearizationStatus status = async.source.status(async.data, now_s());
   INFO("linearisation " << status.version << ", largest age " << max_age_steps << " steps");
   CHECK(status.version > 10);  // a refresh at least every 8 steps
   CHECK(status.compute_s > 0.0);

@@ -5,12 +5,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/straight_push.hpp"
 #include "fem/gel/gel_statics.hpp"
 #include "fem/needle/needle_statics.hpp"
 #include "fem/sim/insertion_step.hpp"
-#include "fem/sim/replay_trajectory.hpp"
-#include "fem/sim/scenario_models.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::WithinAbs;
@@ -28,9 +28,9 @@ config::Scenario straight_scenario(std::vector<std::string> overrides) {
 struct Insertion {
   explicit Insertion(const std::vector<std::string>& overrides)
       : scenario(straight_scenario(overrides)),
-        model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
+        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
         data(model),
-        push(fem::straight_push(scenario)) {}
+        push(config::straight_push(scenario)) {}
 
   [[nodiscard]] robot::JointVector q_at_step(int k) const {
     return push.at(k / scenario.run.rate_Hz);
@@ -266,7 +266,7 @@ TEST_CASE("A thin needle pressed on the surface buckles at Euler's load: a fault
     forces.push_back(report.contact_force_N);
   }
   REQUIRE_FALSE(report.ok);
-  CHECK_THAT(report.fault, Catch::Matchers::Contains("buckles"));
+  CHECK_THAT(std::string(report.fault.c_str()), Catch::Matchers::Contains("buckles"));
   // The step that faults starts from the needle loaded by the last force; the one before was
   // still stable: Euler's load lies between them (1 % for the ghost clamp and the imperfection).
   CHECK(forces.back() >= 0.99 * euler_N);
@@ -277,7 +277,7 @@ TEST_CASE("A needle that would hold more anchors than a step has room for is ref
           "[insertion]") {
   const config::Scenario scenario = straight_scenario({"interaction.anchor_spacing_m=0.002"});
   CHECK_THROWS_WITH(
-      fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, "")),
+      config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, "")),
       Catch::Matchers::StartsWith("interaction.anchor_spacing_m = 0.002: the needle "
                                   "(needle.length_m = ") &&
           Catch::Matchers::Contains("a step holds at most 39 (allowed: anchor_spacing_m >= "

@@ -9,13 +9,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
 #include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/inverse_step.hpp"
-#include "fem/inverse/scenario_path.hpp"
 #include "fem/mesh/box_mesh.hpp"
-#include "fem/sim/scenario_models.hpp"
 #include "robot/inverse_kinematics.hpp"
 
 using namespace needlesteer;
@@ -177,8 +176,8 @@ robot::JointLimits unit_limits() {
 struct RigidSetup {
   explicit RigidSetup(const std::optional<std::filesystem::path>& file = std::nullopt)
       : scenario(config::load_scenario(file, {"gel.target_nodes=600"})),
-        model(fem::make_insertion_model(scenario, fem::make_gel_mesh(scenario.gel, ""))),
-        path(fem::scenario_path(scenario, model)) {}
+        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
+        path(config::scenario_path(scenario, model)) {}
   // The path points into the model's mesh: not copied, not moved (returned as a prvalue only).
   RigidSetup(const RigidSetup&) = delete;
   RigidSetup& operator=(const RigidSetup&) = delete;
@@ -206,7 +205,7 @@ Eigen::Matrix<double, 3, 6> analytic_tip_rows(const fem::InsertionModel& model,
 TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot's Jacobian",
           "[inverse]") {
   const RigidSetup setup;
-  fem::InverseOptions options = fem::inverse_options(setup.scenario);
+  fem::InverseOptions options = config::inverse_options(setup.scenario);
   robot::JointVector q = setup.scenario.start.ik.q_rad;
   q += (robot::JointVector() << 0.05, -0.03, 0.04, 0.1, -0.05, 0.2).finished();
   const auto T_of = [&](const robot::JointVector& q_i) {
@@ -221,10 +220,10 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
     for (const double dq : {1e-7, setup.scenario.controller.dq_rad, 0.1}) {
       CAPTURE(dq);
       const fem::ObjectiveJacobian forward =
-          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, config::FiniteDifferences::forward);
+          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, fem::FiniteDifferences::forward);
       CHECK((forward.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.3 * dq + 1e-7);
       const fem::ObjectiveJacobian central =
-          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, config::FiniteDifferences::central);
+          fem::finite_difference_jacobian(T_of, q, T_of(q), dq, fem::FiniteDifferences::central);
       CHECK((central.topRows<3>() - analytic).cwiseAbs().maxCoeff() < 0.1 * dq * dq + 1e-7);
     }
   }
@@ -248,14 +247,14 @@ double before_complex_bend(const RigidSetup& complex) {
 TEST_CASE("Path goal: the pursuit's path weight where the path ahead bends beyond the needle",
           "[inverse]") {
   const RigidSetup complex = complex_setup();
-  const fem::InverseOptions options = fem::inverse_options(complex.scenario);
+  const fem::InverseOptions options = config::inverse_options(complex.scenario);
   CHECK(fem::path_goal(complex.path, before_complex_bend(complex), options).pursuit_weight == 1.0);
   // The last 10 % of the complex path bend within the needle's reach.
   CHECK(fem::path_goal(complex.path, 0.9, options).pursuit_weight == 0.0);
 
   // The simple path never bends beyond the needle's reach: 0 all along.
   const RigidSetup simple;
-  const fem::InverseOptions simple_options = fem::inverse_options(simple.scenario);
+  const fem::InverseOptions simple_options = config::inverse_options(simple.scenario);
   double largest = 0.0;
   for (int i = 0; i <= 100; ++i) {
     largest =
@@ -267,7 +266,7 @@ TEST_CASE("Path goal: the pursuit's path weight where the path ahead bends beyon
 TEST_CASE("Objective along a run: the pursuit rows in the gel only, and off with pursuit_m = 0",
           "[inverse]") {
   const RigidSetup complex = complex_setup();
-  fem::InverseOptions options = fem::inverse_options(complex.scenario);
+  fem::InverseOptions options = config::inverse_options(complex.scenario);
   const double c = before_complex_bend(complex);
   // The rigid needle at the start pose (5 mm above the entry), then 30 mm in (deeper than the 20
   // mm over which the pursuit comes in).
@@ -297,7 +296,7 @@ TEST_CASE(
   J(3, 5) = 1.0;
   const Eigen::Vector4d T(0.001, 0.002, 0.004, -0.003);
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
   // The minimum-norm solution of J dq = -T.
   const robot::JointVector expected =
       (robot::JointVector() << -0.001, -0.001, -0.001, -0.002, 0.0, 0.003).finished();
@@ -307,12 +306,13 @@ TEST_CASE(
   // At the upper limit of joint 5: it stays there.
   robot::JointVector q = robot::JointVector::Zero();
   q[5] = 1.0;
-  dq = fem::joint_step(J, T, q, limits, step);
+  dq = fem::joint_step(J, T, q, limits, step).value();
   CHECK(dq[5] == 0.0);
   CHECK_THAT(dq[3], WithinAbs(expected[3], 1e-15));
 
   step.damping = 1e-3;  // damping shortens the step
-  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).norm() < expected.norm());
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().norm() <
+        expected.norm());
 }
 
 TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak directions first",
@@ -325,7 +325,7 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   J(3, 3) = 1.0;
   const Eigen::Vector4d T(0.001, 0.001, 0.0, 0.0);
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
   // Scaling the whole step (0.1 rad down to 0.002) would leave the strong joint 2 % of its
   // step; the Levenberg-Marquardt step keeps almost all of it, the weak joint at the limit.
   CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
@@ -340,14 +340,14 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   // towards the gradient (here by about 30 degrees).
   J(1, 1) = 0.5;
   const Eigen::Vector4d far(0.01, 0.01, 0.0, 0.0);
-  dq = fem::joint_step(J, far, robot::JointVector::Zero(), limits, step);
+  dq = fem::joint_step(J, far, robot::JointVector::Zero(), limits, step).value();
   CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
   CHECK(fem::angle_between((J * dq).head<3>(), -far.head<3>()) < 0.03);
   J(1, 1) = 0.01;
 
   step.max_step_rad = 1.0;  // the speed limit binds the same way: 0.08 rad/s over 25 ms
   limits.speed_max_rad_s.setConstant(0.08);
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
   CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
   CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
 }
@@ -362,24 +362,26 @@ TEST_CASE("Joint step: a stress bound moves along J's null space first, then giv
   J(3, 3) = 1.0;
   const Eigen::Vector4d T(-0.001, 0.0, 0.0, 0.0);  // asks for dq0 = +0.001
   const fem::JointStepLimits step{.damping = 1e-6, .max_step_rad = 1.0, .period_s = 0.025};
-  const robot::JointVector free = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step);
+  const robot::JointVector free =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
 
   // The stress rises with q0 and with q4 (1 GPa/rad each): the step of T alone would add 1 MPa,
   // 0.6 MPa over the bound. Backing q4 off by 0.6 mrad meets it without touching T.
   fem::StressBound stress{.stress_Pa = 800e6, .limit_Pa = 800.4e6};
   stress.gradient_Pa_per_rad << 1e9, 0.0, 0.0, 0.0, 1e9, 0.0;
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress);
+  robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value();
   CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
   CHECK_THAT(dq[4], WithinAbs(-0.6e-3, 1e-8));  // the damping shortens the free step by 1e-6
   CHECK((J * (dq - free)).norm() < 1e-9);
 
   // Only q0 raises the stress: the bound costs T, q0 stops where the stress reaches it.
   stress.gradient_Pa_per_rad[4] = 0.0;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress);
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value();
   CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
   CHECK_THAT(dq[0], WithinAbs(0.4e-3, 1e-9));
 
   // Below the bound the step is the free one.
   stress.limit_Pa = 802e6;
-  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress) == free);
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value() == free);
 }

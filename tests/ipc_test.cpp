@@ -1,5 +1,5 @@
 // The DDS layer (ipc/): ROS 2 names, each topic's QoS at work, the fixed-size samples' round trip
-// on loopback, a bad configuration's message, and the lock-free queue of the publication path.
+// on loopback, and a bad configuration's message.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -8,8 +8,6 @@
 
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
-#include "ipc/latest_value.hpp"
-#include "ipc/spsc_queue.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::Contains;
@@ -128,85 +126,4 @@ TEST_CASE("A configuration Cyclone DDS rejects is reported with the configuratio
       "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"no-such-nic0\"/>"
       "</Interfaces></General></Domain></CycloneDDS>";
   CHECK_THROWS_WITH(ipc::Participant(settings), Contains("DDS domain") && Contains("no-such-nic0"));
-}
-
-TEST_CASE("SpscQueue: first in, first out, and full and empty refuse", "[ipc]") {
-  ipc::SpscQueue<int, 4> queue;
-  int value = 0;
-  CHECK_FALSE(queue.pop(value));
-  for (int i = 0; i < 4; ++i) {
-    CHECK(queue.push(i));
-  }
-  CHECK_FALSE(queue.push(4));
-  CHECK(queue.size() == 4);
-  for (int i = 0; i < 4; ++i) {
-    REQUIRE(queue.pop(value));
-    CHECK(value == i);
-  }
-  CHECK_FALSE(queue.pop(value));
-}
-
-TEST_CASE("SpscQueue: two threads, every value once and in order", "[ipc]") {
-  ipc::SpscQueue<long, 64> queue;
-  constexpr long kCount = 200000;
-  std::thread producer([&] {
-    for (long i = 0; i < kCount;) {
-      i += queue.push(i) ? 1 : 0;
-    }
-  });
-  long expected = 0;
-  long value = 0;
-  bool in_order = true;
-  while (expected < kCount) {
-    if (queue.pop(value)) {
-      in_order = in_order && value == expected;
-      ++expected;
-    }
-  }
-  producer.join();
-  CHECK(in_order);
-  CHECK(queue.size() == 0);
-}
-
-TEST_CASE("LatestValue: the consumer reads the newest value, once", "[ipc]") {
-  ipc::LatestValue<int> latest;
-  int value = -1;
-  CHECK_FALSE(latest.read_new(value));
-  CHECK(value == -1);
-  latest.publish(1);
-  latest.publish(2);
-  CHECK(latest.read_new(value));
-  CHECK(value == 2);
-  CHECK_FALSE(latest.read_new(value));
-  latest.publish(3);
-  CHECK(latest.read_new(value));
-  CHECK(value == 3);
-}
-
-TEST_CASE("LatestValue: two threads, whole values only and never older ones", "[ipc]") {
-  struct Pair {
-    long a = 0;
-    long b = 0;  // always -a when whole
-  };
-  ipc::LatestValue<Pair> latest;
-  constexpr long kCount = 200000;
-  std::thread producer([&] {
-    for (long i = 1; i <= kCount; ++i) {
-      latest.publish({i, -i});
-    }
-  });
-  Pair value;
-  long last = 0;
-  bool whole = true;
-  bool increasing = true;
-  while (last < kCount) {
-    if (latest.read_new(value)) {
-      whole = whole && value.b == -value.a;
-      increasing = increasing && value.a > last;
-      last = value.a;
-    }
-  }
-  producer.join();
-  CHECK(whole);
-  CHECK(increasing);
 }

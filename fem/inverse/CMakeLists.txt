@@ -1,3 +1,3 @@
 needlesteer_library(needlesteer_inverse
-  SOURCES embedded_path.cpp objective.cpp joint_step.cpp inverse_step.cpp scenario_path.cpp
-  PUBLIC needlesteer_sim needlesteer_robot needlesteer_config)
+  SOURCES embedded_path.cpp objective.cpp joint_step.cpp inverse_step.cpp
+  PUBLIC needlesteer_sim needlesteer_robot)

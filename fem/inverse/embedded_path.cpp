@@ -4,8 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "config/scenario_geometry.hpp"
 #include "fem/inverse/objective.hpp"
+#include "fem/mesh/spatial_queries.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
 namespace needlesteer::fem {
@@ -89,7 +89,7 @@ double EmbeddedPath::distance(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& 
   const std::vector<Eigen::Vector3d> v = vertices(x_gel);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < v.size(); ++i) {
-    best = std::min(best, config::distance_to_segment(p, v[i], v[i + 1]));
+    best = std::min(best, distance_to_segment(p, v[i], v[i + 1]));
   }
   return best;
 }

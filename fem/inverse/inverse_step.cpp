@@ -1,30 +1,12 @@
 #include "fem/inverse/inverse_step.hpp"
 
+#include <array>
 #include <chrono>
+#include <cstdio>
 
 #include "fem/inverse/finite_difference.hpp"
 
 namespace needlesteer::fem {
-
-InverseOptions inverse_options(const config::Scenario& scenario) {
-  InverseOptions options;
-  options.dq_rad = scenario.controller.dq_rad;
-  options.differences = scenario.controller.differences;
-  options.tolerance_m = scenario.controller.tolerance_m;
-  options.weights.blend_depth_m = scenario.controller.blend_depth_m;
-  options.weights.angle_weight_m = scenario.controller.angle_weight_m;
-  options.weights.lookahead_m = scenario.controller.lookahead_m;
-  options.weights.pursuit_m = scenario.controller.pursuit_m;
-  options.limits.damping = scenario.controller.damping;
-  options.limits.max_step_rad = scenario.controller.max_joint_step_rad;
-  options.limits.period_s = 1.0 / scenario.run.rate_Hz;
-  options.max_needle_stress_Pa =
-      scenario.controller.max_needle_stress_ratio * scenario.needle.yield_stress_Pa;
-  options.needle_yield_curvature_per_m =
-      scenario.needle.yield_stress_Pa /
-      (scenario.needle.young_modulus_Pa * scenario.needle.outer_radius_m);
-  return options;
-}
 
 PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& options) {
   PathGoal goal{c, c, 0.0};
@@ -37,6 +19,52 @@ PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& opt
 }
 
 namespace {
+
+// The constraint solves of the Jacobian (eq. 14): the first that did not converge, or gave a
+// non-finite multiplier, makes the step a fault (a Jacobian from it would steer blind).
+class JacobianSolves {
+ public:
+  void check(const NlcpResult& result, const ConstraintVector& lambda, int joint) {
+    if (ok() && (!result.converged || !lambda.allFinite())) {
+      failed_joint_ = joint;
+      failed_ = result;
+      finite_ = lambda.allFinite();
+    }
+  }
+  [[nodiscard]] bool ok() const { return failed_joint_ < 0; }
+  /// Why not ok, into fault.
+  void describe(FaultText& fault) const {
+    std::array<char, 32> solve{};
+    if (failed_joint_ == 0) {
+      std::snprintf(solve.data(), solve.size(), "at the robot's joints");
+    } else {
+      std::snprintf(solve.data(), solve.size(), "with joint %d moved", failed_joint_);
+    }
+    if (!finite_) {
+      fault.format("the Jacobian's constraint solve %s gave a non-finite force", solve.data());
+    } else {
+      fault.format(
+          "the Jacobian's constraint solve %s did not converge (%d iterations, violation "
+          "%.3g m)",
+          solve.data(), failed_.iterations, failed_.violation_m);
+    }
+  }
+
+ private:
+  int failed_joint_ = -1;  ///< 0: the solve at q; i: joint i perturbed
+  NlcpResult failed_;
+  bool finite_ = true;
+};
+
+InverseReport& failed(InverseReport& report, const JacobianSolves& solves, bool J_finite) {
+  report.step.ok = false;
+  if (!solves.ok()) {
+    solves.describe(report.step.fault);
+  } else if (!J_finite) {
+    report.step.fault = "the Jacobian of the objective is not finite";
+  }
+  return report;
+}
 
 // The objective's inputs from a needle's tip and base nodes and the gel points' positions.
 template <class PointPosition>
@@ -121,9 +149,10 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   const auto solves_start = std::chrono::steady_clock::now();
   const PathGoal goal = path_goal(path, c, options);
   // Steps 2 and 3: T at q and at q +- dq e_i, each from one constraint solve on the same H, W.
+  JacobianSolves solves;
   const ConstraintVector lambda_q = [&] {  // constraint-space vectors are inline: no allocation
     ConstraintVector lambda = data.lambda;
-    solve_for_robot(model, data, q, lambda);
+    solves.check(solve_for_robot(model, data, q, lambda), lambda, 0);
     return lambda;
   }();
   report.before = corrected_objective(model, data, path, goal, lambda_q, options);
@@ -144,15 +173,29 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
         corrected_bending_stress(model, data, lambda_q, data.needle_next).stress_Pa;
     const auto rows_at = [&](const robot::JointVector& q_i) {
       lambda = lambda_q;
-      solve_for_robot(model, data, q_i, lambda);
+      Eigen::Index joint = 0;
+      (q_i - q).cwiseAbs().maxCoeff(&joint);
+      solves.check(solve_for_robot(model, data, q_i, lambda), lambda, static_cast<int>(joint) + 1);
       ++report.constraint_solves;
       return rows_of(lambda);
     };
     const Eigen::Matrix<double, 5, 6> J =
         finite_difference_jacobian(rows_at, q, at_q, options.dq_rad, options.differences);
     report.J = J.topRows<4>();
+    if (!solves.ok() || !J.allFinite()) {
+      return failed(report, solves, J.allFinite());
+    }
     const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
-    dq = joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
+    const std::optional<robot::JointVector> step =
+        joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
+    if (!step) {
+      report.step.ok = false;
+      report.step.fault = "the joint step of the inverse controller is not finite";
+      return report;
+    }
+    dq = *step;
+  } else if (!solves.ok()) {
+    return failed(report, solves, true);
   }
   // Steps 4 and 5: move the robot, solve once more, commit.
   report.q_command = q + dq;
@@ -172,9 +215,10 @@ Objective rigid_objective(const InsertionModel& model, const EmbeddedPath& path,
   return rigid_objective_at(model, path, path_goal(path, c, options), q, options);
 }
 
-robot::JointVector rigid_inverse_step(const InsertionModel& model, const EmbeddedPath& path,
-                                      double c, const robot::JointVector& q,
-                                      const InverseOptions& options) {
+std::optional<robot::JointVector> rigid_inverse_step(const InsertionModel& model,
+                                                     const EmbeddedPath& path, double c,
+                                                     const robot::JointVector& q,
+                                                     const InverseOptions& options) {
   const PathGoal goal = path_goal(path, c, options);
   const Objective at_q = rigid_objective_at(model, path, goal, q, options);
   if (at_q.e.norm() <= options.tolerance_m) {
@@ -185,7 +229,12 @@ robot::JointVector rigid_inverse_step(const InsertionModel& model, const Embedde
   };
   const ObjectiveJacobian J =
       finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad, options.differences);
-  return q + joint_step(J, at_q.T, q, model.chain.limits(), options.limits);
+  const std::optional<robot::JointVector> dq =
+      joint_step(J, at_q.T, q, model.chain.limits(), options.limits);
+  if (!dq) {
+    return std::nullopt;
+  }
+  return robot::JointVector(q + *dq);
 }
 
 }  // namespace needlesteer::fem

@@ -12,18 +12,20 @@
 // The rigid ("naive") baseline runs the same loop on pure kinematics: a rigid needle on the robot
 // and a rigid gel (the path at rest).
 #include <limits>
+#include <optional>
 
-#include "config/scenario.hpp"
 #include "fem/inverse/embedded_path.hpp"
+#include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/joint_step.hpp"
 #include "fem/inverse/objective.hpp"
 #include "fem/sim/insertion_step.hpp"
 
 namespace needlesteer::fem {
 
+/// The controller's parameters (config::inverse_options makes them from a scenario).
 struct InverseOptions {
   double dq_rad = 0.01;
-  config::FiniteDifferences differences = config::FiniteDifferences::central;
+  FiniteDifferences differences = FiniteDifferences::central;
   double tolerance_m = 0.0;  ///< tip errors below it are not corrected
   ObjectiveWeights weights;
   JointStepLimits limits;
@@ -31,9 +33,6 @@ struct InverseOptions {
   /// sigma_y / (E r_outer): the curvature at which the needle starts to yield (pursuit_weight).
   double needle_yield_curvature_per_m = std::numeric_limits<double>::infinity();
 };
-
-/// From the scenario's [controller] and run.rate_Hz.
-InverseOptions inverse_options(const config::Scenario& scenario);
 
 /// What the objective reads of the path at progress c that no motion of the robot changes: c, the
 /// pursuit point's progress c + L_p / length, and the path's weight of the pursuit rows from its
@@ -56,7 +55,9 @@ struct InverseReport {
   int constraint_solves = 0;
 };
 
-/// One inverse step towards t(c) from joints q.
+/// One inverse step towards t(c) from joints q. A constraint solve of the Jacobian that does not
+/// converge or gives a non-finite force, a non-finite Jacobian and a non-finite joint step are
+/// faults (report.step.ok = false, q_command = q): never a silent zero step. Real-time safe.
 InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
                            const EmbeddedPath& path, double c, const robot::JointVector& q,
                            const InverseOptions& options);
@@ -69,9 +70,10 @@ Objective committed_objective(const InsertionModel& model, const InsertionData& 
 Objective rigid_objective(const InsertionModel& model, const EmbeddedPath& path, double c,
                           const robot::JointVector& q, const InverseOptions& options);
 
-/// One step of the rigid baseline: the joints it commands next.
-robot::JointVector rigid_inverse_step(const InsertionModel& model, const EmbeddedPath& path,
-                                      double c, const robot::JointVector& q,
-                                      const InverseOptions& options);
+/// One step of the rigid baseline: the joints it commands next (none when its step is not finite).
+std::optional<robot::JointVector> rigid_inverse_step(const InsertionModel& model,
+                                                     const EmbeddedPath& path, double c,
+                                                     const robot::JointVector& q,
+                                                     const InverseOptions& options);
 
 }  // namespace needlesteer::fem

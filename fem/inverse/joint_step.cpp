@@ -46,13 +46,15 @@ robot::JointVector bounded_step(const ObjectiveJacobian& J, const robot::JointVe
 
 }  // namespace
 
-robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
-                              const robot::JointVector& q, const robot::JointLimits& limits,
-                              const JointStepLimits& step, const StressBound& stress) {
+std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
+                                             const robot::JointVector& q,
+                                             const robot::JointLimits& limits,
+                                             const JointStepLimits& step,
+                                             const StressBound& stress) {
   double damping = step.damping;
   robot::JointVector dq = damped_step(J, T, damping);
-  if (!dq.allFinite()) {
-    return robot::JointVector::Zero();
+  if (!dq.allFinite() || !stress.gradient_Pa_per_rad.allFinite() || std::isnan(stress.stress_Pa)) {
+    return std::nullopt;
   }
   if (overshoot(dq, limits, step) > 1.0) {
     // Levenberg-Marquardt: raise the damping until the step fits, which sheds the weak directions
@@ -79,8 +81,11 @@ robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d&
   }
   dq = bounded_step(J, dq, damping, stress);
   dq /= std::max(1.0, overshoot(dq, limits, step));
+  if (!dq.allFinite()) {
+    return std::nullopt;
+  }
   // Position limits: a joint at its limit stops there, the others keep their step.
-  return limits.clamp(q + dq) - q;
+  return robot::JointVector(limits.clamp(q + dq) - q);
 }
 
 }  // namespace needlesteer::fem

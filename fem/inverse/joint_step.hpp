@@ -8,6 +8,7 @@
 // well-conditioned ones keep their progress, where scaling the whole step would slow them all.
 // What still does not fit is scaled as a whole. Last, the position limits clamp each joint.
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -36,9 +37,12 @@ struct StressBound {
   double limit_Pa = std::numeric_limits<double>::infinity();
 };
 
-/// Real-time safe.
-robot::JointVector joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
-                              const robot::JointVector& q, const robot::JointLimits& limits,
-                              const JointStepLimits& step, const StressBound& stress = {});
+/// None when the step is not finite (J or T holds a NaN or an infinity): a fault for the caller to
+/// report, never a silent zero step. Real-time safe.
+std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
+                                             const robot::JointVector& q,
+                                             const robot::JointLimits& limits,
+                                             const JointStepLimits& step,
+                                             const StressBound& stress = {});
 
 }  // namespace needlesteer::fem

@@ -7,6 +7,15 @@
 
 namespace needlesteer::fem {
 
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length_squared = ab.squaredNorm();
+  const double t =
+      length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 namespace {
 
 Eigen::AlignedBox3d tet_box(const TetMesh& mesh, const Eigen::Matrix3Xd& x, std::size_t e) {

@@ -15,6 +15,10 @@ struct TetLocation {
 };
 
 /// Barycentric coordinates of p in tetrahedron (a, b, c, d) (non-degenerate).
+/// Distance from point p to the segment [a, b].
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b);
+
 Eigen::Vector4d tet_barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                 const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                                 const Eigen::Vector3d& p);

@@ -69,13 +69,6 @@ std::optional<Anchor> entry_point(const InsertionModel& model) {
   return Anchor{-1, at->tet, at->barycentric};
 }
 
-void set_fault(GelLinearization& out, const std::string& fault) {
-  out.ok = false;
-  const std::size_t n = std::min(fault.size(), out.fault.size() - 1);
-  std::copy_n(fault.begin(), n, out.fault.begin());
-  out.fault[n] = '\0';
-}
-
 }  // namespace
 
 LinearizationRequest::LinearizationRequest(const InsertionModel& model)
@@ -111,9 +104,9 @@ void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequ
   out.source_step = request.step;
   out.source_time_s = request.time_s;
   out.ok = true;
-  std::string fault;
-  if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_, fault)) {
-    set_fault(out, fault);
+  if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_,
+                          out.fault)) {
+    out.ok = false;
     return;
   }
   out.x_free.resize(model.gel.free_count);

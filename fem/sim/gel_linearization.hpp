@@ -49,8 +49,8 @@ struct GelLinearization {
   double source_time_s = 0.0;
   double compute_s = 0.0;  ///< how long the worker took
   bool ok = false;
-  std::array<char, 256> fault{};  ///< why not ok
-  Eigen::VectorXd x_free;         ///< over the free dofs
+  FaultText fault;         ///< why not ok
+  Eigen::VectorXd x_free;  ///< over the free dofs
   std::vector<Anchor> points;
   std::vector<Eigen::Vector3d> points_rest_W;  ///< their rest positions (matching rows to them)
   Eigen::MatrixXd columns;                     ///< free dofs x 3 per point: G_p

@@ -9,7 +9,7 @@ GelTangent::GelTangent(const GelModel& gel) : assembly(gel), K(assembly.pattern(
 }
 
 bool GelTangent::linearize(const GelModel& gel, const Eigen::Matrix3Xd& x, Tangent tangent,
-                           Eigen::VectorXd& dx_free, std::string& fault) {
+                           Eigen::VectorXd& dx_free, FaultText& fault) {
   assembly.assemble(gel, x, tangent, K, f_int);
   FactorStatus status = factor.factorize(K);
   if (!status.ok && tangent == Tangent::consistent) {
@@ -17,7 +17,7 @@ bool GelTangent::linearize(const GelModel& gel, const Eigen::Matrix3Xd& x, Tange
     status = factor.factorize(K);
   }
   if (!status.ok) {
-    fault = "gel tangent is not positive definite: " + status.message;
+    fault.format("gel tangent is not positive definite: %s", status.message.c_str());
     return false;
   }
   for (std::size_t dof = 0; dof < gel.free_index.size(); ++dof) {

@@ -3,7 +3,7 @@
 // side): K_v(x) assembled and factorised by CHOLMOD (symbolic analysis once, at construction),
 // dx_free = K_v^-1 (-f_int(x)) over the free dofs. The sync step computes it every step; in the
 // async mode the compliance worker does (fem/sim/gel_linearization.hpp).
-#include <string>
+#include "fem/sim/fault_text.hpp"
 
 #include "fem/gel/gel_model.hpp"
 #include "fem/solve/sparse_cholesky.hpp"
@@ -17,7 +17,7 @@ struct GelTangent {
   /// positive definite), factorised, and the free motion into dx_free. False with the fault when
   /// the tangent cannot be factorised.
   bool linearize(const GelModel& gel, const Eigen::Matrix3Xd& x, Tangent tangent,
-                 Eigen::VectorXd& dx_free, std::string& fault);
+                 Eigen::VectorXd& dx_free, FaultText& fault);
 
   GelAssembly assembly;
   SymmetricLower K;

@@ -1,11 +1,9 @@
 #include "fem/sim/insertion_model.hpp"
 
 #include <algorithm>
-#include <sstream>
+#include <stdexcept>
 
-#include "config/config_error.hpp"
 #include "fem/mesh/boundary.hpp"
-#include "fem/sim/scenario_models.hpp"
 
 namespace needlesteer::fem {
 
@@ -34,24 +32,9 @@ BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
 
 }  // namespace
 
-namespace {
-
-// The shaft holds an anchor every anchor spacing: as many as the constraint space has room for.
-void require_anchor_room(const config::Scenario& scenario) {
-  const double length_m = scenario.needle.length_m;
-  const double spacing_m = scenario.interaction.anchor_spacing_m;
-  if (length_m / spacing_m + 1.0 > kMaxAnchors) {
-    std::ostringstream message;
-    message << "interaction.anchor_spacing_m = " << spacing_m
-            << ": the needle (needle.length_m = " << length_m << ") would hold "
-            << static_cast<int>(length_m / spacing_m) + 1 << " anchors; a step holds at most "
-            << kMaxAnchors << " (allowed: anchor_spacing_m >= needle.length_m / " << kMaxAnchors - 1
-            << " = " << length_m / (kMaxAnchors - 1) << ")";
-    throw config::ConfigError(message.str());
-  }
+int anchors_needed(double needle_length_m, double anchor_spacing_m) {
+  return static_cast<int>(needle_length_m / anchor_spacing_m) + 1;
 }
-
-}  // namespace
 
 Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id) {
   Anchor anchor;
@@ -66,21 +49,24 @@ Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, in
   return anchor;
 }
 
-InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
+InsertionModel make_insertion_model(const InsertionParameters& parameters, TetMesh mesh,
                                     const InsertionOptions& options) {
-  require_anchor_room(scenario);
+  if (anchors_needed(parameters.needle.length_m, parameters.interaction.anchor_spacing_m) >
+      kMaxAnchors) {
+    throw std::invalid_argument("the needle would hold more anchors than a step has room for");
+  }
   InsertionModel model;
-  model.gel = make_gel_model(scenario.gel, std::move(mesh));
+  model.gel = make_gel_model(parameters.gel, std::move(mesh));
   model.surface = extract_boundary(model.gel.mesh);
-  model.gel_rest_W = scenario.gel.X_WG * model.gel.mesh.rest_positions_G_m;
-  model.chain = scenario.robot.chain;
-  model.X_WR = scenario.robot.X_WR;
-  model.X_EB = scenario.robot.X_EB;
-  model.needle = make_needle_model(scenario.needle, model.needle_base(scenario.start.ik.q_rad));
-  model.interaction = scenario.interaction;
-  model.needle_yield_stress_Pa = scenario.needle.yield_stress_Pa;
-  model.p_WEntry = scenario.start.p_WEntry;
-  model.u_WPath = scenario.start.u_WPath;
+  model.gel_rest_W = parameters.gel.X_WG * model.gel.mesh.rest_positions_G_m;
+  model.chain = parameters.chain;
+  model.X_WR = parameters.X_WR;
+  model.X_EB = parameters.X_EB;
+  model.needle = make_needle_model(parameters.needle, model.needle_base(parameters.q_start_rad));
+  model.interaction = parameters.interaction;
+  model.needle_yield_stress_Pa = parameters.needle.yield_stress_Pa;
+  model.p_WEntry = parameters.p_WEntry;
+  model.u_WPath = parameters.u_WPath;
   model.base_stiffness = first_beam_base_block(model.needle);
   model.options = options;
   return model;

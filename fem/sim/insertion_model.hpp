@@ -8,7 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include "config/scenario.hpp"
 #include "fem/constraint/constraint_rows.hpp"
 #include "fem/constraint/sliding_anchor.hpp"
 #include "fem/constraint/tip_contact.hpp"
@@ -16,6 +15,7 @@
 #include "fem/needle/block_tridiagonal.hpp"
 #include "fem/needle/needle_model.hpp"
 #include "fem/sim/gel_tangent.hpp"
+#include "fem/sim/insertion_parameters.hpp"
 #include "robot/serial_chain.hpp"
 
 namespace needlesteer::fem {
@@ -41,7 +41,7 @@ struct InsertionModel {
   robot::SerialChain chain = robot::SerialChain::rv1a();
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_EB = Eigen::Isometry3d::Identity();
-  config::InteractionConfig interaction;
+  InteractionParameters interaction;
   double needle_yield_stress_Pa = 0.0;
   Eigen::Vector3d p_WEntry = Eigen::Vector3d::Zero();  ///< entry point at rest
   Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< path's first tangent
@@ -60,9 +60,13 @@ struct InsertionModel {
 /// triangle's barycentric weights on its nodes (the entry anchor at the puncture).
 Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id);
 
-/// Builds the model from a validated scenario and its gel mesh (in G), the needle placed at the
-/// scenario's start pose.
-InsertionModel make_insertion_model(const config::Scenario& scenario, TetMesh mesh,
+/// The most anchors a needle of this length holds at this anchor spacing; make_insertion_model
+/// needs it at most kMaxAnchors (what the constraint space has room for).
+int anchors_needed(double needle_length_m, double anchor_spacing_m);
+
+/// Builds the model from its parameters and the gel mesh (in G), the needle placed at the start
+/// pose. Throws std::invalid_argument when the needle would hold more anchors than kMaxAnchors.
+InsertionModel make_insertion_model(const InsertionParameters& parameters, TetMesh mesh,
                                     const InsertionOptions& options = {});
 
 enum class ContactPhase {

@@ -28,7 +28,7 @@ constexpr int kBaseId = 0;
 constexpr int kTipContactId = 1;
 
 // FM, needle: x_free = K^-1 (-g) with the base node free (chi holds it) and regularised.
-bool needle_free_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
+bool needle_free_motion(const InsertionModel& model, InsertionData& data, FaultText& fault) {
   assemble_needle_tangent(model.needle, data.needle, data.K_needle, data.g_needle);
   data.K_needle.diagonal(0) += model.base_stiffness;
   data.K_needle.symmetrize();  // drops the spin-consistent skew part (-1/2 [m]x): W symmetric
@@ -45,10 +45,10 @@ bool needle_free_motion(const InsertionModel& model, InsertionData& data, std::s
 
 // FM, gel: x_free = K^-1 (-f_int) over the free dofs, from the step's own tangent (sync) or the
 // worker's linearisation (async).
-bool gel_free_motion(const InsertionModel& model, InsertionData& data, std::string& fault) {
+bool gel_free_motion(const InsertionModel& model, InsertionData& data, FaultText& fault) {
   if (data.gel_linearization != nullptr) {
     if (!data.gel_linearization->ok) {
-      fault = data.gel_linearization->fault.data();
+      fault = data.gel_linearization->fault;
       return false;
     }
     gel_free_motion_from(model, *data.gel_linearization, data.x_gel, data.dx_gel_free);
@@ -158,12 +158,12 @@ void compute_free_violation(const InsertionModel& model, InsertionData& data) {
   data.delta_free.noalias() += data.rows.H_gel() * data.dx_gel_all;
 }
 
-std::string yield_fault(const InsertionModel& model, const BendingStress& bending) {
-  const auto mpa = [](double pa) { return std::to_string(std::lround(pa * 1e-6)); };
-  return "the needle would yield: bending stress " + mpa(bending.stress_Pa) + " MPa in element " +
-         std::to_string(bending.element) +
-         " (0 at the base) exceeds needle.yield_stress_Pa = " + mpa(model.needle_yield_stress_Pa) +
-         " MPa";
+void set_yield_fault(const InsertionModel& model, const BendingStress& bending, FaultText& fault) {
+  fault.format(
+      "the needle would yield: bending stress %ld MPa in element %d (0 at the base) exceeds "
+      "needle.yield_stress_Pa = %ld MPa",
+      std::lround(bending.stress_Pa * 1e-6), bending.element,
+      std::lround(model.needle_yield_stress_Pa * 1e-6));
 }
 
 // The corrective motion of data.lambda applied to the state: p = x_free + K^-1 H^T lambda. The
@@ -187,7 +187,7 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& 
   // controller asking for it is asking too much of the needle.
   const BendingStress bending = needle_max_bending_stress(model.needle, data.needle_next);
   if (bending.stress_Pa > model.needle_yield_stress_Pa) {
-    report.fault = yield_fault(model, bending);
+    set_yield_fault(model, bending, report.fault);
     return false;
   }
   report.needle_max_stress_Pa = bending.stress_Pa;

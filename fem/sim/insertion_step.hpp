@@ -10,8 +10,7 @@
 // then the puncture switch: when phi's normal force reaches p_f the tip punctures and the entry
 // point becomes the first anchor. Repeating the step with the robot still converges to the
 // fully converged equilibrium of the same constrained problem (the paper's footnote 1).
-#include <string>
-
+#include "fem/sim/fault_text.hpp"
 #include "fem/sim/insertion_model.hpp"
 
 namespace needlesteer::fem {
@@ -26,7 +25,7 @@ struct PhaseTimes {
 
 struct StepReport {
   bool ok = true;
-  std::string fault;  ///< why the step failed (the state is then left as it was)
+  FaultText fault;  ///< why the step failed (the state is then left as it was)
   PhaseTimes times;
   NlcpResult nlcp;
   int constraint_rows = 0;

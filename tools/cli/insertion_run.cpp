@@ -7,40 +7,27 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "config/fem_adapter.hpp"
 #include "config/knots.hpp"
 #include "config/layers.hpp"
 #include "config/scenario_geometry.hpp"
-#include "daemon/compliance_source.hpp"
+#include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
-#include "fem/inverse/scenario_path.hpp"
-#include "fem/sim/replay_trajectory.hpp"
-#include "fem/sim/scenario_models.hpp"
+#include "runtime/insertion_session.hpp"
 #include "tools/cli/insertion_trace.hpp"
 #include "tools/cli/json_pose.hpp"
 #include "tools/cli/vtk_writer.hpp"
 
 namespace needlesteer::cli {
 
-const char* controller_name(Controller controller) {
-  switch (controller) {
-    case Controller::inverse:
-      return "inverse";
-    case Controller::rigid:
-      return "rigid";
-    case Controller::replay:
-      return "replay";
-  }
-  return "?";
-}
-
-void add_controller_option(CLI::App& command, Controller& controller) {
+void add_controller_option(CLI::App& command, runtime::Controller& controller) {
   command
       .add_option_function<std::string>(
           "--controller",
           [&controller](const std::string& name) {
-            controller = name == "rigid"    ? Controller::rigid
-                         : name == "replay" ? Controller::replay
-                                            : Controller::inverse;
+            controller = name == "rigid"    ? runtime::Controller::rigid
+                         : name == "replay" ? runtime::Controller::replay
+                                            : runtime::Controller::inverse;
           },
           "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
           "deformable simulation; replay: --joints FILE.csv or the scenario's push")
@@ -50,23 +37,19 @@ void add_controller_option(CLI::App& command, Controller& controller) {
 
 namespace {
 
-// The run keeps going this long after the setpoint reaches 1, so the tip can settle.
-constexpr double kSettle_s = 0.5;
-
 struct EmbeddedObstacle {
   fem::MaterialPoint center;
   double radius_m = 0.0;
 };
 
-// Everything a run needs besides the simulation's own model and data.
+// What a run measures besides the session's own errors: the path at rest and the obstacles.
 struct Scene {
-  fem::EmbeddedPath path;
   std::vector<Eigen::Vector3d> path_rest_W;
   std::vector<EmbeddedObstacle> obstacles;
 };
 
 Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
-  Scene scene{fem::scenario_path(scenario, model), fem::scenario_path_W(scenario), {}};
+  Scene scene{config::scenario_path_W(scenario), {}};
   for (const config::Obstacle& obstacle : scenario.obstacles) {
     scene.obstacles.push_back({fem::embed_point(model.gel.mesh, model.gel_rest_W,
                                                 scenario.gel.X_WG * obstacle.center_G_m),
@@ -75,23 +58,9 @@ Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& m
   return scene;
 }
 
-Tracking measure(const fem::InverseOptions& options, const fem::InsertionModel& model,
-                 const fem::InsertionData& data, const Scene& scene, double c) {
-  Tracking k;
-  k.c = c;
-  const fem::Objective objective = fem::committed_objective(model, data, scene.path, c, options);
-  k.p_WTarget = data.needle.tip() + objective.e;
-  k.target_error_m = objective.e.norm();
-  k.theta1_rad = objective.theta1_rad;
-  k.theta2_rad = objective.theta2_rad;
-  k.w2 = objective.w2;
-  k.wp = objective.wp;
-  k.path_error_m = scene.path.distance(data.needle.tip(), data.x_gel);
-  const std::vector<Eigen::Vector3d> vertices = scene.path.vertices(data.x_gel);
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    k.path_max_displacement_m =
-        std::max(k.path_max_displacement_m, (vertices[i] - scene.path_rest_W[i]).norm());
-  }
+// The needle's clearance from the obstacles, and which it penetrates.
+void measure_obstacles(const fem::InsertionModel& model, const fem::InsertionData& data,
+                       const Scene& scene, Tracking& k) {
   k.obstacle_clearance_m = 1e9;
   for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
     const Eigen::Vector3d center =
@@ -107,30 +76,28 @@ Tracking measure(const fem::InverseOptions& options, const fem::InsertionModel& 
       k.obstacles_hit_mask |= 1U << o;
     }
   }
-  return k;
 }
 
-// One control step of the chosen controller; q is the robot's command, updated.
-fem::StepReport control_step(const RunRequest& request, const fem::InverseOptions& options,
-                             const fem::InsertionModel& model, fem::InsertionData& data,
-                             const Scene& scene, const robot::JointTrajectory* joints, double t,
-                             double c, robot::JointVector& q, int& solves) {
-  switch (request.controller) {
-    case Controller::inverse: {
-      const fem::InverseReport report = fem::inverse_step(model, data, scene.path, c, q, options);
-      solves = report.constraint_solves;
-      q = report.q_command;
-      return report.step;
-    }
-    case Controller::rigid:
-      q = fem::rigid_inverse_step(model, scene.path, c, q, options);
-      break;
-    case Controller::replay:
-      q = joints->at(t);
-      break;
+Tracking measure(const runtime::InsertionSession& session, const Scene& scene,
+                 const runtime::CycleResult& result, double c) {
+  const fem::InsertionData& data = session.data();
+  Tracking k;
+  k.c = c;
+  k.p_WTarget = result.p_WTarget;
+  k.target_error_m = result.objective.e.norm();
+  k.theta1_rad = result.objective.theta1_rad;
+  k.theta2_rad = result.objective.theta2_rad;
+  k.w2 = result.objective.w2;
+  k.wp = result.objective.wp;
+  k.path_error_m = session.path().distance(data.needle.tip(), data.x_gel);
+  const std::vector<Eigen::Vector3d> vertices = session.path().vertices(data.x_gel);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    k.path_max_displacement_m =
+        std::max(k.path_max_displacement_m, (vertices[i] - scene.path_rest_W[i]).norm());
   }
-  solves = 1;
-  return fem::step(model, data, q);
+  measure_obstacles(session.model(), data, scene, k);
+  k.constraint_solves = result.constraint_solves;
+  return k;
 }
 
 void write_frame(const std::filesystem::path& dir, int step, const fem::InsertionModel& model,
@@ -143,8 +110,9 @@ void write_frame(const std::filesystem::path& dir, int step, const fem::Insertio
 
 // The deformed scene at the end, for the plot script: needle, path, obstacles, and the gel's
 // boundary nodes near the path's plane.
-nlohmann::json scene_json(const fem::InsertionModel& model, const fem::InsertionData& data,
-                          const Scene& scene) {
+nlohmann::json scene_json(const runtime::InsertionSession& session, const Scene& scene) {
+  const fem::InsertionModel& model = session.model();
+  const fem::InsertionData& data = session.data();
   nlohmann::json needle = nlohmann::json::array();
   for (const fem::BeamNodeState& node : data.needle.nodes) {
     needle.push_back(to_json(node.x));
@@ -154,7 +122,7 @@ nlohmann::json scene_json(const fem::InsertionModel& model, const fem::Insertion
     path_rest.push_back(to_json(p));
   }
   nlohmann::json path = nlohmann::json::array();
-  for (const Eigen::Vector3d& p : scene.path.vertices(data.x_gel)) {
+  for (const Eigen::Vector3d& p : session.path().vertices(data.x_gel)) {
     path.push_back(to_json(p));
   }
   nlohmann::json obstacles = nlohmann::json::array();
@@ -187,83 +155,65 @@ void print_progress(int k, int steps, const StepRecord& record) {
 }
 
 int step_count(const RunRequest& request, const robot::JointTrajectory* joints) {
-  const double duration_s = request.controller == Controller::replay
-                                ? joints->duration_s()
-                                : config::setpoint_end_s(request.scenario.run) + kSettle_s;
+  const double duration_s =
+      request.controller == runtime::Controller::replay
+          ? joints->duration_s()
+          : config::setpoint_end_s(request.scenario.run) + runtime::InsertionSession::kSettle_s;
   return static_cast<int>(std::ceil(duration_s * request.scenario.run.rate_Hz - 1e-9));
 }
 
-// The simulation of one run and what it writes as it goes.
+// The session of one run and what the run measures beside it.
 struct Run {
   const RunRequest& request;
-  fem::InverseOptions options;  // derived from the scenario once, used every step
   std::optional<robot::JointTrajectory> push;
   const robot::JointTrajectory* joints = nullptr;
-  fem::TetMesh mesh;
-  fem::InsertionModel model;
-  fem::InsertionData data;
+  runtime::InsertionSession session;
   fem::NeedleState needle_rest;
   Scene scene;
-  daemon::ComplianceSource compliance;
 
   explicit Run(const RunRequest& r)
       : request(r),
-        options(fem::inverse_options(r.scenario)),
-        push(r.controller == Controller::replay && !r.joints
-                 ? std::optional<robot::JointTrajectory>(fem::straight_push(r.scenario))
+        push(r.controller == runtime::Controller::replay && !r.joints
+                 ? std::optional<robot::JointTrajectory>(config::straight_push(r.scenario))
                  : std::nullopt),
         joints(r.joints ? &*r.joints : (push ? &*push : nullptr)),
-        mesh(fem::make_gel_mesh(
-            r.scenario.gel,
-            r.scenario.gel.is_box()
-                ? std::string()
-                : config::read_text_file(r.scenario.gel.mesh_file, "gel mesh file"))),
-        model(fem::make_insertion_model(r.scenario, mesh)),
-        data(model),
-        needle_rest(data.needle),
-        scene(embed_scene(r.scenario, model)),
-        compliance(model, r.scenario.compliance) {
-    // The analyzer, which does not see InsertionData's constructor (another library), reports the
-    // fields of `data` as uninitialised here; every one it lists has a default member initialiser.
-    // NOLINTNEXTLINE(clang-analyzer-optin.cplusplus.UninitializedObject)
-    compliance.start(data, daemon::compliance_clock_s());
-  }
+        session(r.scenario, r.controller),
+        needle_rest(session.data().needle),
+        scene(embed_scene(r.scenario, session.model())) {}
 
   // One control step and its measurement; false (with the fault) when the step failed.
-  bool advance(int k, robot::JointVector& q, StepRecord& record, std::string& fault) {
+  bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
     record.t_s = k / request.scenario.run.rate_Hz;
     const double c = config::setpoint_at(request.scenario.run, record.t_s);
-    int solves = 1;
-    if (!compliance.prepare(data, daemon::compliance_clock_s())) {
-      fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, compliance.fault());
+    const runtime::CycleResult result =
+        session.cycle(c, joints != nullptr ? joints->at(record.t_s) : robot::JointVector::Zero());
+    record.linearization = result.linearization;
+    record.report = result.step;
+    if (!result.ok()) {
+      fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, result.step.fault.c_str());
       return false;
     }
-    record.linearization = compliance.status(data, daemon::compliance_clock_s());
-    record.report =
-        control_step(request, options, model, data, scene, joints, record.t_s, c, q, solves);
-    if (!record.report.ok) {
-      fault = fmt::format("step {} (t = {:.3f} s): {}", k, record.t_s, record.report.fault);
-      return false;
-    }
-    compliance.committed(data, daemon::compliance_clock_s());
-    record.q_rad = q;
-    record.tracking = measure(options, model, data, scene, c);
-    record.tracking.constraint_solves = solves;
+    record.q_rad = result.q_rad;
+    record.counted = result.counted;
+    record.tracking = measure(session, scene, result, c);
     return true;
   }
 };
 
 void complete_summary(const RunRequest& request, const Run& run, RunResult& result) {
   nlohmann::json& s = result.summary;
+  const runtime::ErrorStatistics& errors = run.session.report();
+  s["target_error_mean_mm"] = errors.mean_m() * 1e3;
+  s["target_error_max_mm"] = errors.max_m() * 1e3;
   s["completed"] = result.fault.empty();
   s["reached_target"] = result.fault.empty() && s["final_target_error_mm"].get<double>() <= 1.0;
   s["scenario"] = request.scenario.source;
-  s["controller"] = controller_name(request.controller);
+  s["controller"] = runtime::controller_name(request.controller);
   s["mode"] = request.scenario.compliance.mode == config::ComplianceMode::sync ? "sync" : "async";
   s["refresh_every_steps"] = request.scenario.compliance.refresh_every_steps;
-  s["nodes"] = run.mesh.node_count();
-  s["tets"] = run.mesh.tet_count();
+  s["nodes"] = run.session.mesh().node_count();
+  s["tets"] = run.session.mesh().tet_count();
   s["puncture_force_N"] = request.scenario.interaction.puncture_force_N;
   s["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
 }
@@ -280,20 +230,21 @@ RunResult run_insertion(const RunRequest& request) {
   ConstraintTraceWriter constraints(request.out_dir / "constraints.csv");
   RunStatistics statistics;
   const int steps = step_count(request, run.joints);
-  spdlog::info("{} controller, {} nodes, {} tets; {} steps", controller_name(request.controller),
-               run.mesh.node_count(), run.mesh.tet_count(), steps);
+  spdlog::info("{} controller, {} nodes, {} tets; {} steps",
+               runtime::controller_name(request.controller), run.session.mesh().node_count(),
+               run.session.mesh().tet_count(), steps);
   RunResult result;
-  robot::JointVector q = request.scenario.start.ik.q_rad;
   for (int k = 1; k <= steps; ++k) {
     StepRecord record;
-    if (!run.advance(k, q, record, result.fault)) {
+    if (!run.advance(k, record, result.fault)) {
       break;
     }
     trace.write(record);
-    constraints.write(k, run.data);
+    constraints.write(k, run.session.data());
     statistics.add(record);
     if (request.vtk && (k % request.vtk_every == 0 || k == steps)) {
-      write_frame(request.out_dir / "vtk", k, run.model, run.data, run.needle_rest);
+      write_frame(request.out_dir / "vtk", k, run.session.model(), run.session.data(),
+                  run.needle_rest);
     }
     if (request.progress) {
       print_progress(k, steps, record);
@@ -303,7 +254,7 @@ RunResult run_insertion(const RunRequest& request) {
   complete_summary(request, run, result);
   std::ofstream(request.out_dir / "summary.json") << result.summary.dump(2) << '\n';
   std::ofstream(request.out_dir / "scene.json")
-      << scene_json(run.model, run.data, run.scene).dump() << '\n';
+      << scene_json(run.session, run.scene).dump() << '\n';
   return result;
 }
 

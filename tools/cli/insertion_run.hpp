@@ -13,19 +13,16 @@
 
 #include "config/scenario.hpp"
 #include "robot/joint_trajectory.hpp"
+#include "runtime/insertion_session.hpp"
 
 namespace needlesteer::cli {
 
-enum class Controller { inverse, rigid, replay };
-
-const char* controller_name(Controller controller);
-
 /// Registers --controller inverse|rigid|replay (default inverse) on a command.
-void add_controller_option(CLI::App& command, Controller& controller);
+void add_controller_option(CLI::App& command, runtime::Controller& controller);
 
 struct RunRequest {
   config::Scenario scenario;
-  Controller controller = Controller::inverse;
+  runtime::Controller controller = runtime::Controller::inverse;
   std::optional<robot::JointTrajectory> joints;  ///< replay: the motion (else the scenario's push)
   std::filesystem::path out_dir;
   bool vtk = false;

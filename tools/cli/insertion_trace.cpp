@@ -56,7 +56,7 @@ void TraceWriter::write(const StepRecord& record) {
                       r.constraint_rows, k.constraint_solves, r.nlcp.iterations, r.nlcp.violation_m,
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
                       r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
-  const daemon::LinearizationStatus& l = record.linearization;
+  const runtime::LinearizationStatus& l = record.linearization;
   out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f}\n", l.version, l.age_steps, l.age_s * 1e3,
                       l.compute_s * 1e3, r.compliance_proxy_m * 1e3);
 }
@@ -98,12 +98,7 @@ void RunStatistics::add(const StepRecord& record) {
   nlcp_iterations_max_ = std::max(nlcp_iterations_max_, report.nlcp.iterations);
   nlcp_violation_max_m_ = std::max(nlcp_violation_max_m_, report.nlcp.violation_m);
   nlcp_unconverged_ += report.nlcp.converged ? 0 : 1;
-  // Errors count from the entry on: from the first step solved with the tip in the gel. The step
-  // that punctures was solved with the tip pressed on the surface (the switch comes at its end),
-  // and the gel it leaves is still the indented one: the target beneath the tip is carried
-  // millimetres deep until the next solve lets the surface relax.
-  if (report.phase == fem::ContactPhase::punctured && !report.punctured_now) {
-    target_errors_m_.push_back(record.tracking.target_error_m);
+  if (record.counted) {
     path_errors_m_.push_back(record.tracking.path_error_m);
   }
   obstacle_min_clearance_m_ =
@@ -165,8 +160,6 @@ nlohmann::json RunStatistics::to_json() const {
           {"anchors_final", last_.report.anchors},
           {"insertion_depth_mm", last_.report.inserted_length_m * 1e3},
           {"tip_depth_mm", last_.report.tip_depth_m * 1e3},
-          {"target_error_mean_mm", mean(target_errors_m_) * 1e3},
-          {"target_error_max_mm", largest(target_errors_m_) * 1e3},
           {"path_error_mean_mm", mean(path_errors_m_) * 1e3},
           {"path_error_max_mm", largest(path_errors_m_) * 1e3},
           {"final_target_error_mm", last_.tracking.target_error_m * 1e3},

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "daemon/compliance_source.hpp"
 #include "fem/sim/insertion_step.hpp"
+#include "runtime/compliance_source.hpp"
 
 namespace needlesteer::cli {
 
@@ -38,7 +38,8 @@ struct StepRecord {
   robot::JointVector q_rad = robot::JointVector::Zero();
   fem::StepReport report;
   Tracking tracking;
-  daemon::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
+  runtime::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
+  bool counted = false;                        ///< its errors count (runtime/error_statistics.hpp)
 };
 
 class TraceWriter {
@@ -67,14 +68,14 @@ class ConstraintTraceWriter {
 class RunStatistics {
  public:
   void add(const StepRecord& record);
-  /// The summary keys of issues 4 and 5, in the units their names say.
+  /// The summary keys of issues 4 and 5, in the units their names say (the target error's mean
+  /// and largest are the session's: runtime::ErrorStatistics).
   [[nodiscard]] nlohmann::json to_json() const;
 
  private:
   StepRecord last_;
   std::vector<fem::PhaseTimes> times_;
-  std::vector<double> target_errors_m_;  ///< from the puncture on
-  std::vector<double> path_errors_m_;
+  std::vector<double> path_errors_m_;  ///< of the counted steps
   double puncture_tip_depth_m_ = 0.0;
   double max_contact_force_N_ = 0.0;
   double gel_max_displacement_m_ = 0.0;

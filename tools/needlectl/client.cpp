@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "daemon/daemon_state.hpp"
+#include "ipc/state.hpp"
 
 namespace needlesteer::needlectl {
 
@@ -23,7 +23,7 @@ builtin_interfaces_msg_dds__Time_ now_stamp() {
 }  // namespace
 
 std::string state_name(std::uint8_t state) {
-  return state <= 6 ? std::string(daemon::to_string(static_cast<daemon::State>(state)))
+  return state <= 6 ? std::string(ipc::to_string(static_cast<ipc::State>(state)))
                     : "state " + std::to_string(state);
 }
 

@@ -8,14 +8,14 @@
 #include <spdlog/fmt/fmt.h>
 #include <nlohmann/json.hpp>
 
-#include "daemon/daemon_state.hpp"
+#include "ipc/state.hpp"
 
 namespace needlesteer::needlectl {
 
 namespace {
 
 using namespace std::chrono_literals;
-using daemon::State;
+using ipc::State;
 using Clock = std::chrono::steady_clock;
 
 // How long the daemon may take to settle at c = 1 before the client gives up.
@@ -48,7 +48,7 @@ void draw(double c, const ErrorStatistics& errors, State state) {
   std::cerr << fmt::format("\r[{}{}] {:3.0f}%  {:9}  depth {:5.1f} mm  error {:.3f} mm",
                            std::string(static_cast<std::size_t>(filled), '#'),
                            std::string(static_cast<std::size_t>(kWidth - filled), ' '), 100.0 * c,
-                           daemon::to_string(state), errors.last_depth_m * 1e3, errors.last_m * 1e3)
+                           ipc::to_string(state), errors.last_depth_m * 1e3, errors.last_m * 1e3)
             << std::flush;
 }
 
@@ -60,7 +60,7 @@ std::string not_ready(const ipc::Status& status) {
     return {};
   }
   return fmt::format("the daemon is {}{}: it inserts from READY (needlectl reset)",
-                     daemon::to_string(state_of(status)),
+                     ipc::to_string(state_of(status)),
                      status.fault_reason[0] != '\0' ? std::string(" (") + status.fault_reason + ")"
                                                     : std::string());
 }

@@ -1,26 +1,26 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
-#include "tools/cli/run_cli.hpp"
+#include "app/run_cli.hpp"
 
 namespace needlesteer::tools {
 
 /// `needlesteer kinematics [SCENARIO] [--set k=v]... --q-deg a,b,c,d,e,f | --q-rad ...`
-cli::Command add_kinematics_command(CLI::App& app);
+app::Command add_kinematics_command(CLI::App& app);
 
 /// `needlesteer start-pose [SCENARIO] [--set k=v]... [--json]`
-cli::Command add_start_pose_command(CLI::App& app);
+app::Command add_start_pose_command(CLI::App& app);
 
 /// `needlesteer equilibrium [SCENARIO] [--set k=v]... [--out DIR] [--vtk]`
-cli::Command add_equilibrium_command(CLI::App& app);
+app::Command add_equilibrium_command(CLI::App& app);
 
 /// `needlesteer run [SCENARIO] [--set k=v]... [--controller inverse|rigid|replay] [--joints
 /// FILE.csv]
 /// [--out DIR] [--vtk]`
-cli::Command add_run_command(CLI::App& app);
+app::Command add_run_command(CLI::App& app);
 
 /// `needlesteer sweep [SCENARIO] [--set k=v]... --param KEY --values a,b,c [--controller ...]
 /// [--out DIR]`
-cli::Command add_sweep_command(CLI::App& app);
+app::Command add_sweep_command(CLI::App& app);
 
 }  // namespace needlesteer::tools

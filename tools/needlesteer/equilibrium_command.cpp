@@ -10,11 +10,10 @@
 
 #include "config/config_error.hpp"
 
+#include "app/scenario_options.hpp"
+#include "config/fem_adapter.hpp"
 #include "config/layers.hpp"
-#include "fem/sim/equilibrium.hpp"
-#include "fem/sim/scenario_models.hpp"
 #include "tools/cli/json_pose.hpp"
-#include "tools/cli/scenario_options.hpp"
 #include "tools/cli/vtk_writer.hpp"
 #include "tools/needlesteer/commands.hpp"
 
@@ -23,7 +22,7 @@ namespace needlesteer::tools {
 namespace {
 
 struct EquilibriumOptions {
-  cli::ScenarioOptions scenario;
+  app::ScenarioOptions scenario;
   std::string out_dir;
   bool vtk = false;
 };
@@ -113,12 +112,10 @@ void run(const EquilibriumOptions& options) {
   const Eigen::Isometry3d X_WB = scenario.robot.X_WR * scenario.start.X_RB;
   std::optional<fem::TetMesh> mesh;
   if (scenario.equilibrium.bodies != config::Bodies::needle) {
-    mesh = fem::make_gel_mesh(
-        scenario.gel, scenario.gel.is_box()
-                          ? std::string()
-                          : config::read_text_file(scenario.gel.mesh_file, "gel mesh file"));
+    mesh = config::read_gel_mesh(scenario.gel);
   }
-  const fem::Equilibrium result = fem::solve_equilibrium(scenario, X_WB, std::move(mesh));
+  const fem::Equilibrium result =
+      fem::solve_equilibrium(config::equilibrium_problem(scenario, X_WB, std::move(mesh)));
   nlohmann::json summary{
       {"scenario", scenario.source}, {"needle_base", cli::pose_to_json(X_WB)}, {"frame", "world"}};
   bool ok = true;
@@ -146,9 +143,9 @@ void run(const EquilibriumOptions& options) {
 
 }  // namespace
 
-cli::Command add_equilibrium_command(CLI::App& app) {
+app::Command add_equilibrium_command(CLI::App& app) {
   auto options = std::make_shared<EquilibriumOptions>();
-  CLI::App* command = cli::add_scenario_command(
+  CLI::App* command = app::add_scenario_command(
       app, "equilibrium",
       "Static equilibrium of the needle (clamped at the start pose) and the gel under the "
       "scenario's [load]; writes DIR/summary.json",

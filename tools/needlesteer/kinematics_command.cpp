@@ -6,10 +6,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include "app/scenario_options.hpp"
 #include "config/config_error.hpp"
 #include "config/start_pose.hpp"
 #include "tools/cli/json_pose.hpp"
-#include "tools/cli/scenario_options.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -17,7 +17,7 @@ namespace needlesteer::tools {
 namespace {
 
 struct KinematicsOptions {
-  cli::ScenarioOptions scenario;
+  app::ScenarioOptions scenario;
   std::vector<double> q_deg;
   std::vector<double> q_rad;
 };
@@ -56,9 +56,9 @@ void run(const KinematicsOptions& options) {
 
 }  // namespace
 
-cli::Command add_kinematics_command(CLI::App& app) {
+app::Command add_kinematics_command(CLI::App& app) {
   auto options = std::make_shared<KinematicsOptions>();
-  CLI::App* command = cli::add_scenario_command(
+  CLI::App* command = app::add_scenario_command(
       app, "kinematics",
       "Print the flange, needle base and needle tip poses (JSON, robot base frame) "
       "for given joint positions",

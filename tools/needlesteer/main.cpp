@@ -3,8 +3,8 @@
 // invalid configuration.
 #include <string>
 
-#include "tools/cli/logging.hpp"
-#include "tools/cli/run_cli.hpp"
+#include "app/logging.hpp"
+#include "app/run_cli.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -13,11 +13,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --log-level may follow the subcommand too
   std::string log_level = "warn";
-  cli::add_log_level_option(app, log_level);
-  const std::vector<cli::Command> commands{
+  app::add_log_level_option(app, log_level);
+  const std::vector<app::Command> commands{
       tools::add_kinematics_command(app),  tools::add_start_pose_command(app),
       tools::add_equilibrium_command(app), tools::add_run_command(app),
       tools::add_sweep_command(app),
   };
-  return cli::run_cli(app, commands, argc, argv, [&] { cli::setup_logging(log_level); });
+  return app::run_cli(app, commands, argc, argv, [&] { app::setup_logging(log_level); });
 }

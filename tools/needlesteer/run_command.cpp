@@ -10,9 +10,9 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "app/scenario_options.hpp"
 #include "tools/cli/insertion_run.hpp"
 #include "tools/cli/joints_csv.hpp"
-#include "tools/cli/scenario_options.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -20,8 +20,8 @@ namespace needlesteer::tools {
 namespace {
 
 struct RunOptions {
-  cli::ScenarioOptions scenario;
-  cli::Controller controller = cli::Controller::inverse;
+  app::ScenarioOptions scenario;
+  runtime::Controller controller = runtime::Controller::inverse;
   std::string joints_file;
   std::string out_dir;
   bool vtk = false;
@@ -30,7 +30,7 @@ struct RunOptions {
 
 std::optional<robot::JointTrajectory> replay_joints(const RunOptions& options,
                                                     const config::Scenario& scenario) {
-  if (options.controller != cli::Controller::replay) {
+  if (options.controller != runtime::Controller::replay) {
     return std::nullopt;
   }
   if (!options.joints_file.empty()) {
@@ -78,7 +78,7 @@ void run(const RunOptions& options) {
   request.progress = ::isatty(STDERR_FILENO) == 1;
   const cli::RunResult result = cli::run_insertion(request);
   print_insertion(result.summary);
-  if (request.controller != cli::Controller::replay) {  // a replay does not follow the path
+  if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
     print_tracking(result.summary);
   }
   spdlog::info("wrote {}/trace.csv, summary.json and scene.json", request.out_dir.string());
@@ -89,9 +89,9 @@ void run(const RunOptions& options) {
 
 }  // namespace
 
-cli::Command add_run_command(CLI::App& app) {
+app::Command add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* command = cli::add_scenario_command(
+  CLI::App* command = app::add_scenario_command(
       app, "run",
       "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
       "DIR/trace.csv, DIR/summary.json and DIR/scene.json",

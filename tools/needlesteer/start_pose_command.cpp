@@ -8,9 +8,9 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "app/scenario_options.hpp"
 #include "config/scenario.hpp"
 #include "tools/cli/json_pose.hpp"
-#include "tools/cli/scenario_options.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -18,7 +18,7 @@ namespace needlesteer::tools {
 namespace {
 
 struct StartPoseOptions {
-  cli::ScenarioOptions scenario;
+  app::ScenarioOptions scenario;
   bool json = false;
 };
 
@@ -84,9 +84,9 @@ void run(const StartPoseOptions& options) {
 
 }  // namespace
 
-cli::Command add_start_pose_command(CLI::App& app) {
+app::Command add_start_pose_command(CLI::App& app) {
   auto options = std::make_shared<StartPoseOptions>();
-  CLI::App* command = cli::add_scenario_command(
+  CLI::App* command = app::add_scenario_command(
       app, "start-pose",
       "Validate the scenario and place the robot at its start pose: needle tip in "
       "front of the gel entry point, along the path",

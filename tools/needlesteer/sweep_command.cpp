@@ -10,8 +10,8 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "app/scenario_options.hpp"
 #include "tools/cli/insertion_run.hpp"
-#include "tools/cli/scenario_options.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -19,8 +19,8 @@ namespace needlesteer::tools {
 namespace {
 
 struct SweepOptions {
-  cli::ScenarioOptions scenario;
-  cli::Controller controller = cli::Controller::inverse;
+  app::ScenarioOptions scenario;
+  runtime::Controller controller = runtime::Controller::inverse;
   std::string key;
   std::vector<std::string> values;
   std::string out_dir = "results/sweep";
@@ -79,7 +79,7 @@ void run(const SweepOptions& options) {
   std::filesystem::create_directories(dir);
   std::vector<std::pair<std::string, nlohmann::json>> rows;
   for (const std::string& value : options.values) {
-    cli::ScenarioOptions scenario = options.scenario;
+    app::ScenarioOptions scenario = options.scenario;
     scenario.overrides.push_back(options.key + "=" + value);
     cli::RunRequest request;
     request.scenario = scenario.load();
@@ -101,9 +101,9 @@ void run(const SweepOptions& options) {
 
 }  // namespace
 
-cli::Command add_sweep_command(CLI::App& app) {
+app::Command add_sweep_command(CLI::App& app) {
   auto options = std::make_shared<SweepOptions>();
-  CLI::App* command = cli::add_scenario_command(
+  CLI::App* command = app::add_scenario_command(
       app, "sweep",
       "One run per value of a scenario key; writes DIR/KEY=VALUE/ per run and DIR/sweep.csv, "
       "DIR/sweep.md",

@@ -17,9 +17,9 @@
 
 #include "config/scenario.hpp"
 #include "fem/sim/gel_linearization.hpp"
-#include "ipc/latest_value.hpp"
+#include "runtime/latest_value.hpp"
 
-namespace needlesteer::daemon {
+namespace needlesteer::runtime {
 
 struct LinearizationStatus {
   std::uint64_t version = 0;  ///< 0 in sync mode
@@ -67,11 +67,11 @@ class ComplianceSource {
   /// When the last steps were committed, by step number modulo the size.
   std::array<double, 64> commit_times_s_{};
   // Free-running: requests to the worker, linearisations back, each the newest only.
-  std::unique_ptr<ipc::LatestValue<fem::LinearizationRequest>> requests_;
-  std::unique_ptr<ipc::LatestValue<fem::GelLinearization>> results_;
+  std::unique_ptr<runtime::LatestValue<fem::LinearizationRequest>> requests_;
+  std::unique_ptr<runtime::LatestValue<fem::GelLinearization>> results_;
   std::atomic<bool> stop_{false};
   std::thread worker_;
   std::array<char, 160> fault_{};
 };
 
-}  // namespace needlesteer::daemon
+}  // namespace needlesteer::runtime

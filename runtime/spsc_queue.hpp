@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <new>
 
-namespace needlesteer::ipc {
+namespace needlesteer::runtime {
 
 template <class T, std::size_t Capacity>
 class SpscQueue {
@@ -59,4 +59,4 @@ class SpscQueue {
   alignas(kLine) std::array<T, Capacity> ring_{};
 };
 
-}  // namespace needlesteer::ipc
+}  // namespace needlesteer::runtime

@@ -1,10 +1,10 @@
-#include "daemon/compliance_source.hpp"
+#include "runtime/compliance_source.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
-namespace needlesteer::daemon {
+namespace needlesteer::runtime {
 
 namespace {
 
@@ -26,9 +26,9 @@ ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
                                    const config::ComplianceConfig& config)
     : model_(model), config_(config), request_(model), linearizer_(model) {
   if (free_running(config_)) {
-    requests_ = std::make_unique<ipc::LatestValue<fem::LinearizationRequest>>(
+    requests_ = std::make_unique<runtime::LatestValue<fem::LinearizationRequest>>(
         [&model] { return fem::LinearizationRequest(model); });
-    results_ = std::make_unique<ipc::LatestValue<fem::GelLinearization>>();
+    results_ = std::make_unique<runtime::LatestValue<fem::GelLinearization>>();
   }
 }
 
@@ -126,4 +126,4 @@ LinearizationStatus ComplianceSource::status(const fem::InsertionData& data, dou
   return {linearization.version, age_steps, age_s, linearization.compute_s};
 }
 
-}  // namespace needlesteer::daemon
+}  // namespace needlesteer::runtime

@@ -5,10 +5,10 @@
 #include "config/scenario.hpp"
 #include "robot/joint_trajectory.hpp"
 
-namespace needlesteer::fem {
+namespace needlesteer::config {
 
 /// Samples the push at run.rate_Hz from t = 0 to its last knot, each IK seeded with the previous
-/// joints. Throws config::ConfigError when the push leaves the robot's reach or joint limits.
-robot::JointTrajectory straight_push(const config::Scenario& scenario);
+/// joints. Throws ConfigError when the push leaves the robot's reach or joint limits.
+robot::JointTrajectory straight_push(const Scenario& scenario);
 
-}  // namespace needlesteer::fem
+}  // namespace needlesteer::config

@@ -1,10 +1,10 @@
-#include "tools/cli/scenario_options.hpp"
+#include "app/scenario_options.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include "config/scenario_loader.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 void ScenarioOptions::add_to(CLI::App& command) {
   command.add_option("scenario", file,
@@ -42,4 +42,4 @@ CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
   return command;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

@@ -7,7 +7,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace needlesteer::ipc {
+namespace needlesteer::runtime {
 
 template <class T>
 class LatestValue {
@@ -62,4 +62,4 @@ class LatestValue {
   std::uint8_t read_ = 2;                ///< the consumer's slot
 };
 
-}  // namespace needlesteer::ipc
+}  // namespace needlesteer::runtime

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
@@ -22,4 +22,4 @@ struct Command {
 int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv,
             const std::function<void()>& after_parse);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

@@ -9,7 +9,7 @@
 
 #include "config/scenario.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 struct ScenarioOptions {
   std::string file;  ///< "" = built-in default
@@ -30,4 +30,4 @@ struct ScenarioOptions {
 CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
                                const std::string& description, ScenarioOptions& options);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

@@ -1,9 +1,9 @@
-#include "tools/cli/logging.hpp"
+#include "app/logging.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 void add_log_level_option(CLI::App& app, std::string& level_name) {
   app.add_option("--log-level", level_name, "Log level on stderr")
@@ -18,4 +18,4 @@ void setup_logging(const std::string& level_name) {
   spdlog::set_default_logger(logger);
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 /// Adds --log-level to app (inherited by its subcommands) writing into level_name.
 void add_log_level_option(CLI::App& app, std::string& level_name);
@@ -12,4 +12,4 @@ void add_log_level_option(CLI::App& app, std::string& level_name);
 /// so that stdout carries only the program's results.
 void setup_logging(const std::string& level_name);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

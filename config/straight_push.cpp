@@ -1,4 +1,4 @@
-#include "fem/sim/replay_trajectory.hpp"
+#include "config/straight_push.hpp"
 
 #include <cmath>
 
@@ -6,10 +6,10 @@
 #include "config/knots.hpp"
 #include "config/range.hpp"
 
-namespace needlesteer::fem {
+namespace needlesteer::config {
 
 robot::JointTrajectory straight_push(const config::Scenario& scenario) {
-  const std::vector<config::Knot>& push = scenario.replay.push;
+  const std::vector<Knot>& push = scenario.replay.push;
   const double dt = 1.0 / scenario.run.rate_Hz;
   const auto steps = static_cast<int>(std::ceil(push.back().t_s / dt - 1e-9));
   robot::IkTarget target;
@@ -20,13 +20,12 @@ robot::JointTrajectory straight_push(const config::Scenario& scenario) {
   for (int k = 0; k <= steps; ++k) {
     const double t = k * dt;
     target.X_RT = scenario.start.X_RB;
-    target.X_RT.translation() += config::interpolate(push, t) * scenario.start.X_RB.linear().col(2);
+    target.X_RT.translation() += interpolate(push, t) * scenario.start.X_RB.linear().col(2);
     const robot::IkResult ik =
         robot::solve_ik(scenario.robot.chain, scenario.robot.X_EB, target, q, options);
     if (!ik.converged) {
-      throw config::ConfigError(scenario.source +
-                                ": replay.push: at t = " + config::format_rounded(t, 3) +
-                                " s the needle base is " + robot::describe(ik));
+      throw ConfigError(scenario.source + ": replay.push: at t = " + format_rounded(t, 3) +
+                        " s the needle base is " + robot::describe(ik));
     }
     q = ik.q_rad;
     trajectory.add(t, q);
@@ -34,4 +33,4 @@ robot::JointTrajectory straight_push(const config::Scenario& scenario) {
   return trajectory;
 }
 
-}  // namespace needlesteer::fem
+}  // namespace needlesteer::config

@@ -1,11 +1,11 @@
-#include "tools/cli/run_cli.hpp"
+#include "app/run_cli.hpp"
 
 #include <iostream>
 
 #include "config/config_error.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::app {
 
 int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv,
             const std::function<void()>& after_parse) {
@@ -32,4 +32,4 @@ int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char*
   }
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::app

@@ -1,0 +1,7 @@
+# What owns threads and lock-free hand-overs (ARCHITECTURE.md section 6): the compliance source of
+# the async mode and its worker thread, the in-process queue and mailbox, and the insertion
+# session every program runs (needlesteer run, needlesteerd). Below ipc/: no DDS here.
+needlesteer_library(needlesteer_runtime
+  SOURCES compliance_source.cpp insertion_session.cpp
+  PUBLIC needlesteer_inverse needlesteer_sim needlesteer_config
+  PRIVATE Threads::Threads)

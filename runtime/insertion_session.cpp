@@ -1,0 +1,115 @@
+#include "runtime/insertion_session.hpp"
+
+#include "config/fem_adapter.hpp"
+
+namespace needlesteer::runtime {
+
+const char* controller_name(Controller controller) {
+  switch (controller) {
+    case Controller::inverse:
+      return "inverse";
+    case Controller::rigid:
+      return "rigid";
+    case Controller::replay:
+      return "replay";
+  }
+  return "?";
+}
+
+InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller)
+    : scenario_(scenario),
+      controller_(controller),
+      model_(config::make_insertion_model(scenario, config::read_gel_mesh(scenario.gel))),
+      data_(model_),
+      compliance_(model_, scenario.compliance),
+      path_(config::scenario_path(scenario, model_)),
+      options_(config::inverse_options(scenario)),
+      q_rad_(scenario.start.ik.q_rad) {
+  compliance_.start(data_, compliance_clock_s());
+}
+
+bool InsertionSession::prepare(CycleResult& result) {
+  result.q_rad = q_rad_;
+  if (!compliance_.prepare(data_, compliance_clock_s())) {
+    result.step.ok = false;
+    result.step.fault = compliance_.fault();
+    return false;
+  }
+  result.linearization = compliance_.status(data_, compliance_clock_s());  // as the step uses it
+  return true;
+}
+
+bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, CycleResult& result) {
+  result.constraint_solves = 1;
+  switch (controller_) {
+    case Controller::inverse: {
+      const fem::InverseReport report =
+          fem::inverse_step(model_, data_, path_, c, q_rad_, options_);
+      result.step = report.step;
+      result.constraint_solves = report.constraint_solves;
+      result.q_rad = report.q_command;
+      return result.step.ok;
+    }
+    case Controller::rigid: {
+      const std::optional<robot::JointVector> q =
+          fem::rigid_inverse_step(model_, path_, c, q_rad_, options_);
+      if (!q) {
+        result.step.ok = false;
+        result.step.fault = "the rigid baseline's joint step is not finite";
+        return false;
+      }
+      result.q_rad = *q;
+      break;
+    }
+    case Controller::replay:
+      result.q_rad = q_replay_rad;
+      break;
+  }
+  result.step = fem::step(model_, data_, result.q_rad);
+  return result.step.ok;
+}
+
+void InsertionSession::commit(double c, CycleResult& result) {
+  compliance_.committed(data_, compliance_clock_s());
+  result.qdot_rad_s = (result.q_rad - q_rad_) * scenario_.run.rate_Hz;
+  q_rad_ = result.q_rad;
+  result.stepped = true;
+  measure(c, result);
+  result.counted = counts_toward_errors(result.step);
+  errors_.add(result.counted, result.objective.e.norm());
+  cycles_at_end_ = c >= 1.0 ? cycles_at_end_ + 1 : 0;
+  result.reached_end =
+      c >= 1.0 && (result.objective.e.norm() <= options_.tolerance_m ||
+                   cycles_at_end_ >= static_cast<int>(kSettle_s * scenario_.run.rate_Hz));
+}
+
+CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay_rad) {
+  CycleResult result;
+  if (prepare(result) && step(c, q_replay_rad, result)) {
+    commit(c, result);
+    return result;
+  }
+  // The failed step left the state as it was: the command holds, with the reason.
+  result.q_rad = q_rad_;
+  result.qdot_rad_s.setZero();
+  measure(c, result);
+  return result;
+}
+
+CycleResult InsertionSession::hold(double c) const {
+  CycleResult result;
+  result.q_rad = q_rad_;
+  measure(c, result);
+  result.linearization = compliance_.status(data_, compliance_clock_s());
+  return result;
+}
+
+void InsertionSession::measure(double c, CycleResult& result) const {
+  result.objective = fem::committed_objective(model_, data_, path_, c, options_);
+  result.p_WTip = data_.needle.tip();
+  result.p_WTarget = result.p_WTip + result.objective.e;
+  result.in_gel = data_.phase == fem::ContactPhase::punctured;
+  result.inserted_length_m = data_.inserted_length_m;
+}
+
+}  // namespace needlesteer::runtime

@@ -1,0 +1,118 @@
+#pragma once
+// One insertion, the one way every program runs it (needlesteer run, needlesteerd, the plant):
+// built from a scenario (where allocating is allowed), it owns the gel mesh, the model, its data,
+// the compliance source (ARCHITECTURE.md section 2), the embedded path and the controller's
+// options, and takes one step per control cycle towards the desired point t(c) of the setpoint
+// c, in three parts:
+//   prepare  the gel linearisation for the step (async: the newest; too old is a fault);
+//   step     the controller's joints (the inverse step of Algorithm 1, the rigid baseline, or given
+//            joints) and the forward step they drive, committed in the model's state;
+//   commit   the compliance source told of the new state, the step's errors counted
+//            (error_statistics.hpp), the end of the insertion judged (settle_s).
+// cycle() does the three; hold() reports the state without a step. Once built, every call is
+// real-time safe (no allocation, no lock, no logging), reset aside: a reset is a new session.
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "config/scenario.hpp"
+#include "fem/inverse/embedded_path.hpp"
+#include "fem/inverse/inverse_step.hpp"
+#include "fem/mesh/tet_mesh.hpp"
+#include "fem/sim/insertion_model.hpp"
+#include "runtime/compliance_source.hpp"
+#include "runtime/error_statistics.hpp"
+
+namespace needlesteer::runtime {
+
+/// How a step chooses the robot's joints.
+enum class Controller {
+  inverse,  ///< the inverse FE step (paper section IV)
+  rigid,    ///< the rigid-model baseline (pure kinematics), driving the deformable model
+  replay,   ///< joints given by the caller at each step
+};
+
+const char* controller_name(Controller controller);
+
+/// One cycle's outcome: the committed step (or the state held) and what it did to the tracking.
+struct CycleResult {
+  fem::StepReport step;      ///< step.ok = false with step.fault when the cycle failed
+  bool stepped = false;      ///< a step was committed (false: held, or failed)
+  bool in_gel = false;       ///< punctured: the tip is in the gel
+  bool counted = false;      ///< its error counts in the statistics
+  bool reached_end = false;  ///< c = 1 and the tip at t(1), or settled there
+  robot::JointVector q_rad = robot::JointVector::Zero();       ///< the command
+  robot::JointVector qdot_rad_s = robot::JointVector::Zero();  ///< its change over the period
+  fem::Objective objective;                                    ///< on the committed state
+  Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
+  double inserted_length_m = 0.0;
+  int constraint_solves = 0;
+  LinearizationStatus linearization;  ///< async: the one the step used
+  [[nodiscard]] bool ok() const { return step.ok; }
+};
+
+class InsertionSession {
+ public:
+  /// Reads the scenario's mesh file, builds the models, takes the first linearisation. Throws
+  /// config::ConfigError (and fem::MeshError) for what the scenario asks that cannot be built.
+  explicit InsertionSession(const config::Scenario& scenario,
+                            Controller controller = Controller::inverse);
+  InsertionSession(const InsertionSession&) = delete;
+  InsertionSession& operator=(const InsertionSession&) = delete;
+
+  /// How long a run keeps stepping at c = 1 for the tip to settle (and the daemon waits for the
+  /// tip to reach t(1) before it calls the end reached).
+  static constexpr double kSettle_s = 0.5;
+
+  // The parts of a cycle, in this order (each real-time safe).
+  /// False, with the reason in the result, when the step cannot have a linearisation.
+  bool prepare(CycleResult& result);
+  /// The controller's step toward t(c); replay: to q_replay_rad. False when it failed (the
+  /// state and the command are then as before).
+  bool step(double c, const robot::JointVector& q_replay_rad, CycleResult& result);
+  void commit(double c, CycleResult& result);
+
+  /// prepare, step and commit; on a failure the command holds (result.step.ok = false).
+  CycleResult cycle(double c, const robot::JointVector& q_replay_rad = robot::JointVector::Zero());
+  /// The command as it is (a held robot: zero joint speed), with the current errors.
+  [[nodiscard]] CycleResult hold(double c) const;
+
+  /// The counted errors so far.
+  [[nodiscard]] const ErrorStatistics& report() const { return errors_; }
+
+  [[nodiscard]] const robot::JointVector& q_rad() const { return q_rad_; }
+  /// The robot's joints as a driver measured them: the next step starts from them (without a
+  /// driver the robot is virtual, and the command is where it is).
+  void set_robot_joints(const robot::JointVector& q_rad) { q_rad_ = q_rad; }
+
+  [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] Controller controller() const { return controller_; }
+  [[nodiscard]] const fem::TetMesh& mesh() const { return model_.gel.mesh; }
+  [[nodiscard]] const fem::InsertionModel& model() const { return model_; }
+  [[nodiscard]] const fem::InsertionData& data() const { return data_; }
+  [[nodiscard]] const fem::EmbeddedPath& path() const { return path_; }
+  [[nodiscard]] const fem::InverseOptions& options() const { return options_; }
+  [[nodiscard]] double path_length_m() const { return path_.length_m(); }
+  /// The trajectory sample it was built for (0: the scenario's own path).
+  [[nodiscard]] std::uint32_t trajectory_sequence_number() const { return trajectory_sequence_; }
+  void set_trajectory_sequence_number(std::uint32_t n) { trajectory_sequence_ = n; }
+
+ private:
+  void measure(double c, CycleResult& result) const;
+
+  const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone
+  const Controller controller_;
+  fem::InsertionModel model_;
+  fem::InsertionData data_;
+  ComplianceSource compliance_;
+  fem::EmbeddedPath path_;
+  fem::InverseOptions options_;
+  robot::JointVector q_rad_;
+  ErrorStatistics errors_;
+  int cycles_at_end_ = 0;
+  std::uint32_t trajectory_sequence_ = 0;
+};
+
+}  // namespace needlesteer::runtime
