@@ -165,18 +165,27 @@ struct StartPose {
   Eigen::Isometry3d X_RTip = Eigen::Isometry3d::Identity();  ///< needle tip (straight needle)
 };
 
+/// A fault the tests inject to see the fault boundaries at work (docs/DAEMON.md); never in use.
+enum class TestFault {
+  none,
+  step_throws,    ///< the session's step throws (as a CHOLMOD wrapper or bad_alloc would)
+  worker_throws,  ///< the compliance worker thread throws
+  jacobian_nan,   ///< from the third step, the Jacobian's perturbation is NaN: J is not finite
+};
+
 /// needlesteerd, the real-time daemon (docs/DAEMON.md). Its rate is run.rate_Hz.
 struct DaemonConfig {
   double setpoint_max_age_s = 0.0;  ///< HOLD while the newest setpoint is older than this
   /// Once a robot driver publishes joint states: a FAULT while inserting when the newest is older.
   double joint_state_max_age_s = 0.0;
-  double max_joint_deviation_rad = 0.0;  ///< FAULT when a measured joint is this far from command
-  double status_rate_Hz = 0.0;           ///< rate of the status topic
-  int max_consecutive_overruns = 0;      ///< FAULT after this many overruns in a row; 0: never
-  double test_step_delay_s = 0.0;        ///< tests only: every control step made this much slower
-  int realtime_priority = 0;             ///< SCHED_FIFO priority of the control thread; 0: ordinary
-  int cpu = -1;                          ///< CPU the control thread is pinned to; -1: any
-  bool lock_memory = false;              ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
+  double max_joint_deviation_rad = 0.0;    ///< FAULT when a measured joint is this far from command
+  double status_rate_Hz = 0.0;             ///< rate of the status topic
+  int max_consecutive_overruns = 0;        ///< FAULT after this many overruns in a row; 0: never
+  double test_step_delay_s = 0.0;          ///< tests only: every control step made this much slower
+  TestFault test_fault = TestFault::none;  ///< tests only
+  int realtime_priority = 0;  ///< SCHED_FIFO priority of the control thread; 0: ordinary
+  int cpu = -1;               ///< CPU the control thread is pinned to; -1: any
+  bool lock_memory = false;   ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
   int dds_domain = 0;
   /// Cyclone DDS configuration file; empty: the built-in loopback one (config/dds/loopback.xml).
   std::filesystem::path dds_config_file;

@@ -329,6 +329,11 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.max_consecutive_overruns =
       table.integer("max_consecutive_overruns", Range::closed(0, 1000000));
   daemon.test_step_delay_s = table.number("test_step_delay_s", Range::closed(0.0, 60.0));
+  daemon.test_fault =
+      table.choice<TestFault>("test_fault", {{"none", TestFault::none},
+                                             {"step_throws", TestFault::step_throws},
+                                             {"worker_throws", TestFault::worker_throws},
+                                             {"jacobian_nan", TestFault::jacobian_nan}});
   daemon.realtime_priority = table.integer("realtime_priority", Range::closed(0, 99));
   daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
   daemon.lock_memory = table.boolean("lock_memory");

@@ -77,8 +77,9 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   check_setpoint(now_ns);
   check_overruns();
   check_joint_state(now_ns);
+  check_thread_faults();
   const std::int64_t start_ns = monotonic_ns();
-  const CycleResult result = advance();
+  const CycleResult result = guarded_advance();
   const std::int64_t end_ns = monotonic_ns();
   const double step_s = static_cast<double>(end_ns - start_ns) * 1e-9;
   publish(result, step_s);
@@ -211,6 +212,40 @@ void ControlLoop::fault(const fem::FaultText& reason) {
   }
 }
 
+// The control thread's fault boundary (ARCHITECTURE.md section 5c): an exception from the step (a
+// solver wrapper's, bad_alloc, invalid_argument from the path) is a FAULT with its reason, and the
+// command holds. Copying the reason allocates nothing (fixed-size text).
+CycleResult ControlLoop::guarded_advance() {
+  try {
+    return advance();
+  } catch (const std::exception& error) {
+    fault_text_.format("the control step failed: %s", error.what());
+  } catch (...) {
+    fault_text_ = "the control step failed: an exception of unknown type";
+  }
+  fault(fault_text_);
+  return held();
+}
+
+// The command as it is; the last resort (without the errors) should even that throw.
+CycleResult ControlLoop::held() const {
+  try {
+    return session_->hold(std::clamp(setpoint_.progress, 0.0, 1.0));
+  } catch (...) {
+    CycleResult result;
+    result.q_rad = session_->q_rad();
+    return result;
+  }
+}
+
+// Faults the DDS threads caught in their own bodies.
+void ControlLoop::check_thread_faults() {
+  if (inputs_.input_thread_fault.read_new(fault_text_) ||
+      inputs_.publisher_thread_fault.read_new(fault_text_)) {
+    fault(fault_text_);
+  }
+}
+
 CycleResult ControlLoop::advance() {
   const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
   if (!machine_.stepping()) {
@@ -290,6 +325,11 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.linearization_age_s = result.linearization.age_s;  // 0 in sync: linearised in the step
   status.constraint_count = static_cast<std::uint32_t>(result.step.constraint_rows);
   status.path_length_m = session_->path_length_m();
+  const runtime::ErrorStatistics& errors = session_->report();
+  status.tracked_cycles = static_cast<std::uint32_t>(errors.count());
+  status.target_error_mean_m = errors.mean_m();
+  status.target_error_max_m = errors.max_m();
+  status.target_error_final_m = errors.final_m();
   status.trajectory_sequence_number = session_->trajectory_sequence_number();
   status.trajectory_rejected_sequence_number = rejection_.sequence_number;
   static_assert(sizeof status.trajectory_error == sizeof rejection_.reason);

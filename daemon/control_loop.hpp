@@ -41,6 +41,9 @@ struct ControlInputs {
   runtime::LatestValue<TimedSetpoint> setpoint;
   runtime::LatestValue<TimedJointState> joint_state;
   runtime::SpscQueue<ipc::Action, 16> actions;
+  /// What the DDS input and publisher threads caught in their bodies: a FAULT with that reason.
+  runtime::LatestValue<fem::FaultText> input_thread_fault;
+  runtime::LatestValue<fem::FaultText> publisher_thread_fault;
 };
 
 /// One cycle's samples for the publisher thread.
@@ -96,7 +99,10 @@ class ControlLoop {
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
   void check_joint_state(std::int64_t now_ns);
+  CycleResult guarded_advance();
   CycleResult advance();
+  [[nodiscard]] CycleResult held() const;
+  void check_thread_faults();
   /// FAULT with this reason, unless already in FAULT (the first reason stays).
   void fault(const fem::FaultText& reason);
   void publish(const CycleResult& result, double step_s);

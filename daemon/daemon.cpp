@@ -63,7 +63,8 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
       loader_(std::move(scenario_with), sessions_, scenario),
       participant_(dds_settings(scenario.daemon)),
       dds_inputs_(participant_, inputs_, loader_),
-      publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz),
+      publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz,
+                 inputs_.publisher_thread_fault),
       loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {}
 
 // Alive: a cycle ended within the last four periods, or half a second when a period is shorter

@@ -4,6 +4,8 @@
 // lock-free mailboxes (trajectories go to the session loader); the publisher thread drains the
 // control thread's queue into the writers and publishes the status at its own rate.
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
@@ -14,10 +16,13 @@ namespace needlesteer::daemon {
 class DdsInputs {
  public:
   DdsInputs(const ipc::Participant& participant, ControlInputs& inputs, SessionLoader& loader);
-  /// The thread's body: until `stop` (wakes at least every 100 ms to look).
+  /// The thread's body: until `stop` (wakes at least every 100 ms to look). A fault boundary:
+  /// what a round throws is logged and handed to the control loop (FAULT), and the thread goes on.
   void run(const std::atomic<bool>& stop);
 
  private:
+  void take_samples();
+
   ControlInputs& inputs_;
   SessionLoader& loader_;
   ipc::Reader<ipc::Trajectory> trajectory_;
@@ -29,16 +34,23 @@ class DdsInputs {
 
 class DdsPublisher {
  public:
-  DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs, double status_rate_Hz);
+  /// Faults it catches go to `faults` (the control loop's FAULT).
+  DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs, double status_rate_Hz,
+               runtime::LatestValue<fem::FaultText>& faults);
   /// Whether the per-cycle samples go out through shared memory (iceoryx).
   [[nodiscard]] bool shared_memory() const;
-  /// The thread's body: until `stop`, then drains what is left.
+  /// The thread's body: until `stop`, then drains what is left. A fault boundary, as DdsInputs's.
   void run(const std::atomic<bool>& stop);
 
  private:
   void drain();
+  /// Publishes the status on schedule, and logs a FAULT's reason once (off the control thread).
+  void publish_status(const ipc::Status& status);
 
   ControlOutputs& outputs_;
+  runtime::LatestValue<fem::FaultText>& faults_;
+  std::chrono::steady_clock::time_point next_status_;
+  std::uint8_t logged_state_ = 0;
   double status_period_s_;
   ipc::Writer<ipc::JointCommand> command_;
   ipc::Writer<ipc::TipError> tip_;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+#include <stdexcept>
 
 namespace needlesteer::runtime {
 
@@ -51,6 +51,7 @@ void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
   results_->publish_written();
   results_->take_new();
   stop_.store(false);
+  worker_failed_.store(false);
   worker_ = std::thread([this] { run_worker(); });
 }
 
@@ -62,13 +63,21 @@ void ComplianceSource::stop_worker() {
 }
 
 void ComplianceSource::run_worker() {
-  while (!stop_.load(std::memory_order_relaxed)) {
-    if (!requests_->take_new()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      continue;
+  try {
+    while (!stop_.load(std::memory_order_relaxed)) {
+      if (!requests_->take_new()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
+      }
+      if (inject_worker_fault_.load()) {
+        throw std::runtime_error("injected fault (daemon.test_fault = worker_throws)");
+      }
+      linearizer_.compute(model_, requests_->current(), results_->write_slot());
+      results_->publish_written();
     }
-    linearizer_.compute(model_, requests_->current(), results_->write_slot());
-    results_->publish_written();
+  } catch (const std::exception& error) {  // the worker thread's fault boundary
+    worker_fault_.format("the compliance worker failed: %s", error.what());
+    worker_failed_.store(true, std::memory_order_release);
   }
 }
 
@@ -82,11 +91,14 @@ bool ComplianceSource::prepare(fem::InsertionData& data, double now_s) {
     return true;
   }
   if (free_running(config_)) {
+    if (worker_failed_.load(std::memory_order_acquire)) {
+      fault_ = worker_fault_;
+      return false;
+    }
     results_->take_new();
     const double age_s = status(data, now_s).age_s;
     if (age_s > config_.max_age_s) {
-      std::snprintf(fault_.data(), fault_.size(),
-                    "stale linearisation: %.3f s old, compliance.max_age_s = %.3f s", age_s,
+      fault_.format("stale linearisation: %.3f s old, compliance.max_age_s = %.3f s", age_s,
                     config_.max_age_s);
       return false;
     }

@@ -8,7 +8,9 @@
 //    state as fast as it can; each step takes the newest linearisation (a triple buffer, no locks,
 //    no copies on the step's side). A linearisation older than max_age_s is a fault.
 // The step's side (prepare, committed) allocates nothing and never blocks. The worker is the
-// compliance worker thread of ARCHITECTURE.md section 3: daemon/ owns the thread, fem/ computes.
+// compliance worker thread of ARCHITECTURE.md section 3: runtime/ owns the thread, fem/ computes.
+// The worker's body is a fault boundary: what it throws ends its work, and the next prepare()
+// is a fault with that reason.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include <thread>
 
 #include "config/scenario.hpp"
+#include "fem/sim/fault_text.hpp"
 #include "fem/sim/gel_linearization.hpp"
 #include "runtime/latest_value.hpp"
 
@@ -50,8 +53,10 @@ class ComplianceSource {
   void committed(const fem::InsertionData& data, double now_s);
 
   [[nodiscard]] LinearizationStatus status(const fem::InsertionData& data, double now_s) const;
-  [[nodiscard]] const char* fault() const { return fault_.data(); }
+  [[nodiscard]] const char* fault() const { return fault_.c_str(); }
   [[nodiscard]] bool sync() const { return config_.mode == config::ComplianceMode::sync; }
+  /// Tests only: the worker throws in its next linearisation (the fault boundary's test).
+  void inject_worker_fault() { inject_worker_fault_.store(true); }
 
  private:
   void stop_worker();
@@ -70,8 +75,12 @@ class ComplianceSource {
   std::unique_ptr<runtime::LatestValue<fem::LinearizationRequest>> requests_;
   std::unique_ptr<runtime::LatestValue<fem::GelLinearization>> results_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> inject_worker_fault_{false};
+  /// The worker's fault boundary: what it threw (written before worker_failed_ is set).
+  fem::FaultText worker_fault_;
+  std::atomic<bool> worker_failed_{false};
   std::thread worker_;
-  std::array<char, 160> fault_{};
+  fem::FaultText fault_;
 };
 
 }  // namespace needlesteer::runtime

@@ -1,5 +1,8 @@
 #include "runtime/insertion_session.hpp"
 
+#include <limits>
+#include <stdexcept>
+
 #include "config/fem_adapter.hpp"
 
 namespace needlesteer::runtime {
@@ -26,6 +29,20 @@ InsertionSession::InsertionSession(const config::Scenario& scenario, Controller 
       options_(config::inverse_options(scenario)),
       q_rad_(scenario.start.ik.q_rad) {
   compliance_.start(data_, compliance_clock_s());
+  inject_test_fault();
+}
+
+// Tests only (daemon.test_fault): the faults the fault boundaries must turn into FAULT.
+void InsertionSession::inject_test_fault() {
+  switch (scenario_.daemon.test_fault) {
+    case config::TestFault::none:
+    case config::TestFault::step_throws:   // in step()
+    case config::TestFault::jacobian_nan:  // in step(), after warm-up steps
+      break;
+    case config::TestFault::worker_throws:
+      compliance_.inject_worker_fault();
+      break;
+  }
 }
 
 bool InsertionSession::prepare(CycleResult& result) {
@@ -40,6 +57,12 @@ bool InsertionSession::prepare(CycleResult& result) {
 }
 
 bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, CycleResult& result) {
+  if (scenario_.daemon.test_fault == config::TestFault::step_throws) {
+    throw std::runtime_error("injected fault (daemon.test_fault = step_throws)");
+  }
+  if (scenario_.daemon.test_fault == config::TestFault::jacobian_nan && data_.steps >= 2) {
+    options_.dq_rad = std::numeric_limits<double>::quiet_NaN();
+  }
   result.constraint_solves = 1;
   switch (controller_) {
     case Controller::inverse: {

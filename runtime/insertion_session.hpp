@@ -101,6 +101,7 @@ class InsertionSession {
 
  private:
   void measure(double c, CycleResult& result) const;
+  void inject_test_fault();
 
   const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone
   const Controller controller_;
@@ -108,7 +109,7 @@ class InsertionSession {
   fem::InsertionData data_;
   ComplianceSource compliance_;
   fem::EmbeddedPath path_;
-  fem::InverseOptions options_;
+  fem::InverseOptions options_;  ///< not const: a test fault may change it
   robot::JointVector q_rad_;
   ErrorStatistics errors_;
   int cycles_at_end_ = 0;

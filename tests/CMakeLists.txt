@@ -83,6 +83,12 @@ needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp
   LIBS needlesteer_daemon)
 
+# The fault boundaries and the reset, on whole control cycles (SERIAL: the reset's cycles are
+# timed against the period).
+needlesteer_test(fault_boundary_tests SERIAL
+  SOURCES fault_boundary_test.cpp allocation_counter.cpp
+  LIBS needlesteer_daemon)
+
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp
   LIBS needlesteer_ipc nlohmann_json::nlohmann_json)

@@ -200,13 +200,16 @@ TEST_CASE("needlesteerd: a trajectory is validated like a scenario's, refused wi
   CHECK(daemon.process.terminate() == 0);
 }
 
-TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT holds the command",
-          "[daemon][deadline]") {
-  const TemporaryFolder folder;
-  // Each step takes 60 ms more than it would (about 80 ms in all against the 25 ms period).
-  RunningDaemon daemon(folder,
-                       {"daemon.test_step_delay_s=0.06", "daemon.max_consecutive_overruns=5"});
-  REQUIRE(daemon.wait_for("READY=1", 60s));
+namespace {
+
+// What a client sees of an insertion started on a daemon that goes to FAULT: every joint command
+// for 3 s after the start, and the newest status.
+struct FaultedRun {
+  std::vector<ipc::JointCommand> received;
+  ipc::Status last{};
+};
+
+FaultedRun start_until_fault(const RunningDaemon& daemon) {
   const ipc::Participant participant(client_settings(daemon.domain));
   ipc::Writer<ipc::Setpoint> setpoint(participant);
   ipc::Writer<ipc::Command> command(participant);
@@ -223,21 +226,18 @@ TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT
   ipc::Command start{};
   start.action = static_cast<std::uint8_t>(ipc::Action::start);
   command.write(start);
-
-  // Collect the joint commands until the FAULT has lasted a while.
-  std::vector<ipc::JointCommand> received;
+  FaultedRun run;
   const auto stop = std::chrono::steady_clock::now() + 3s;
   while (std::chrono::steady_clock::now() < stop) {
-    commands.take_each([&](const ipc::JointCommand& sample) { received.push_back(sample); });
+    commands.take_each([&](const ipc::JointCommand& sample) { run.received.push_back(sample); });
     std::this_thread::sleep_for(10ms);
   }
-  ipc::Status last{};
-  REQUIRE(status.wait_newest(last, 2s) == 1);
-  CHECK(last.state == 6);  // FAULT
-  CHECK(std::string(last.fault_reason).find("max_consecutive_overruns") != std::string::npos);
-  CHECK(last.overruns >= 5);
-  CHECK(last.skipped_cycles >= 10);  // every 80 ms step skips two or three 25 ms deadlines
-  // Once in FAULT, every command is the last safe one: the same joints, at rest.
+  REQUIRE(status.wait_newest(run.last, 2s) == 1);
+  return run;
+}
+
+// Once in FAULT, every command is the last safe one: the same joints, at rest.
+void check_held_after_fault(const std::vector<ipc::JointCommand>& received) {
   const auto first_fault = std::find_if(received.begin(), received.end(),
                                         [](const ipc::JointCommand& s) { return s.state == 6; });
   REQUIRE(first_fault != received.end());
@@ -251,7 +251,42 @@ TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT
     }
   }
   CHECK(held > 20);
+}
+
+}  // namespace
+
+TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT holds the command",
+          "[daemon][deadline]") {
+  const TemporaryFolder folder;
+  // Each step takes 60 ms more than it would (about 80 ms in all against the 25 ms period).
+  RunningDaemon daemon(folder,
+                       {"daemon.test_step_delay_s=0.06", "daemon.max_consecutive_overruns=5"});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const FaultedRun run = start_until_fault(daemon);
+  CHECK(run.last.state == 6);  // FAULT
+  CHECK(std::string(run.last.fault_reason).find("max_consecutive_overruns") != std::string::npos);
+  CHECK(run.last.overruns >= 5);
+  CHECK(run.last.skipped_cycles >= 10);  // every 80 ms step skips two or three 25 ms deadlines
+  check_held_after_fault(run.received);
   CHECK(daemon.process.terminate() == 0);
+}
+
+TEST_CASE(
+    "needlesteerd: a compliance worker that throws is a FAULT on the status topic, the "
+    "command held, the daemon alive",
+    "[daemon][fault]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {"daemon.test_fault=worker_throws"});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const FaultedRun run = start_until_fault(daemon);
+  CHECK(run.last.state == 6);  // FAULT
+  CHECK_THAT(std::string(run.last.fault_reason),
+             Catch::Matchers::Contains("the compliance worker failed: injected fault"));
+  check_held_after_fault(run.received);
+  CHECK(daemon.process.terminate() == 0);  // it did not die of it: a clean stop
+  // Logged off the control thread (by the publisher thread).
+  CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log",
+                               "FAULT: the compliance worker failed", 1s));
 }
 
 namespace {

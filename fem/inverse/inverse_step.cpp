@@ -20,12 +20,20 @@ PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& opt
 
 namespace {
 
-// The constraint solves of the Jacobian (eq. 14): the first that did not converge, or gave a
-// non-finite multiplier, makes the step a fault (a Jacobian from it would steer blind).
+// A solve of the Jacobian that stops at its iteration cap this close to its laws still gives a
+// usable column: the async daemon's perturbed solves stop there now and then at 1-2 nm, against
+// the 1 nm tolerance (NlcpOptions), a thousandth of what would move the tip measurably.
+constexpr double kJacobianSolveFault_m = 1e-6;
+
+// The constraint solves of the Jacobian (eq. 14): the first that gave a non-finite multiplier, or
+// stopped unconverged further than kJacobianSolveFault_m from its laws, makes the step a fault (a
+// Jacobian from it would steer blind).
 class JacobianSolves {
  public:
   void check(const NlcpResult& result, const ConstraintVector& lambda, int joint) {
-    if (ok() && (!result.converged || !lambda.allFinite())) {
+    const bool unconverged =
+        !result.converged && !(result.violation_m <= kJacobianSolveFault_m);  // NaN: unconverged
+    if (ok() && (unconverged || !lambda.allFinite())) {
       failed_joint_ = joint;
       failed_ = result;
       finite_ = lambda.allFinite();
@@ -45,8 +53,8 @@ class JacobianSolves {
     } else {
       fault.format(
           "the Jacobian's constraint solve %s did not converge (%d iterations, violation "
-          "%.3g m)",
-          solve.data(), failed_.iterations, failed_.violation_m);
+          "%.3g m, allowed %.0e m)",
+          solve.data(), failed_.iterations, failed_.violation_m, kJacobianSolveFault_m);
     }
   }
 

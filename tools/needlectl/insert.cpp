@@ -21,34 +21,24 @@ using Clock = std::chrono::steady_clock;
 // How long the daemon may take to settle at c = 1 before the client gives up.
 constexpr auto kSettleTimeout = 60s;
 
-struct ErrorStatistics {
-  int samples = 0;
-  double sum_m = 0.0;
-  double max_m = 0.0;
-  double last_m = 0.0;
-  double last_depth_m = 0.0;
-  int punctured = 0;
+// The live figures of the progress bar (the summary's are the daemon's own, from its status).
+struct LiveTip {
+  double error_m = 0.0;
+  double depth_m = 0.0;
 
   void add(const ipc::TipError& tip) {
-    last_m = tip.error_norm_m;
-    last_depth_m = tip.insertion_depth_m;
-    // Counted from the first cycle after the puncture, as `needlesteer run` counts them: the
-    // puncture cycle's state is still the indented one (docs/controller.md).
-    if (tip.insertion_depth_m > 0.0 && punctured++ > 0) {
-      ++samples;
-      sum_m += tip.error_norm_m;
-      max_m = std::max(max_m, tip.error_norm_m);
-    }
+    error_m = tip.error_norm_m;
+    depth_m = tip.insertion_depth_m;
   }
 };
 
-void draw(double c, const ErrorStatistics& errors, State state) {
+void draw(double c, const LiveTip& errors, State state) {
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(c * kWidth);
   std::cerr << fmt::format("\r[{}{}] {:3.0f}%  {:9}  depth {:5.1f} mm  error {:.3f} mm",
                            std::string(static_cast<std::size_t>(filled), '#'),
                            std::string(static_cast<std::size_t>(kWidth - filled), ' '), 100.0 * c,
-                           ipc::to_string(state), errors.last_depth_m * 1e3, errors.last_m * 1e3)
+                           ipc::to_string(state), errors.depth_m * 1e3, errors.error_m * 1e3)
             << std::flush;
 }
 
@@ -66,7 +56,7 @@ std::string not_ready(const ipc::Status& status) {
 }
 
 // The ramp: c from 0 to 1 at rate_per_s, until the daemon reports DONE or FAULT.
-void ramp(Client& client, double rate_per_s, bool progress_bar, ErrorStatistics& errors,
+void ramp(Client& client, double rate_per_s, bool progress_bar, LiveTip& errors,
           InsertSummary& summary) {
   const auto collect = [&](const ipc::TipError& tip) {
     errors.add(tip);
@@ -118,7 +108,7 @@ InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm
     summary.reason = "the daemon's setpoint and command readers did not match within 5 s";
     return summary;
   }
-  ErrorStatistics errors;
+  LiveTip errors;
   summary.status = initial;
   client.send_setpoint(0.0);
   client.send(ipc::Action::start);
@@ -127,10 +117,12 @@ InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm
   if (progress_bar) {
     std::cerr << '\n';
   }
-  summary.samples = errors.samples;
-  summary.error_mean_m = errors.samples > 0 ? errors.sum_m / errors.samples : 0.0;
-  summary.error_max_m = errors.max_m;
-  summary.final_error_m = errors.last_m;
+  // The daemon's session counted them, by the rule every program uses
+  // (runtime/error_statistics.hpp).
+  summary.samples = static_cast<int>(summary.status.tracked_cycles);
+  summary.error_mean_m = summary.status.target_error_mean_m;
+  summary.error_max_m = summary.status.target_error_max_m;
+  summary.final_error_m = summary.status.target_error_final_m;
   summary.duration_s = std::chrono::duration<double>(Clock::now() - start).count();
   summary.shared_memory = client.shared_memory();
   return summary;

@@ -14,7 +14,7 @@ struct InsertSummary {
   bool done = false;           ///< the daemon reached DONE
   bool shared_memory = false;  ///< the samples came through shared memory
   std::string reason;          ///< why not
-  int samples = 0;             ///< tip errors received with the tip in the gel
+  int samples = 0;             ///< the cycles the daemon counted (Status::tracked_cycles)
   double error_mean_m = 0.0;
   double error_max_m = 0.0;
   double final_error_m = 0.0;
