@@ -11,6 +11,7 @@
 #include "bench/timing.hpp"
 #include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/sim/insertion_step.hpp"
 
@@ -27,10 +28,11 @@ double median(std::vector<double> values) {
 void row(int target_nodes, int steps) {
   const config::Scenario scenario =
       config::load_scenario(std::nullopt, {"gel.target_nodes=" + std::to_string(target_nodes)});
-  const fem::InsertionModel model =
-      config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""));
+  const fem::InsertionModel model = config::make_insertion_model(
+      scenario, config::require_reachable_start(scenario), config::make_gel_mesh(scenario.gel, ""));
   fem::InsertionData data(model);
-  const robot::JointTrajectory push = config::straight_push(scenario);
+  const robot::JointTrajectory push =
+      config::straight_push(scenario, config::require_reachable_start(scenario));
   std::vector<double> fm, cd, cc, sc, total;
   int rows = 0;
   for (int k = 1; k <= steps; ++k) {

@@ -56,7 +56,7 @@ void require_anchor_room(const Scenario& scenario) {
 
 }  // namespace
 
-fem::InsertionParameters insertion_parameters(const Scenario& scenario) {
+fem::InsertionParameters insertion_parameters(const Scenario& scenario, const StartPose& start) {
   require_anchor_room(scenario);
   const InteractionConfig& interaction = scenario.interaction;
   return {.gel = gel_parameters(scenario.gel),
@@ -66,13 +66,14 @@ fem::InsertionParameters insertion_parameters(const Scenario& scenario) {
           .X_EB = scenario.robot.X_EB,
           .interaction = {interaction.puncture_force_N, interaction.tip_friction_coefficient,
                           interaction.shaft_friction_N, interaction.anchor_spacing_m},
-          .q_start_rad = scenario.start.ik.q_rad,
-          .p_WEntry = scenario.start.p_WEntry,
-          .u_WPath = scenario.start.u_WPath};
+          .q_start_rad = start.ik.q_rad,
+          .p_WEntry = start.p_WEntry,
+          .u_WPath = start.u_WPath};
 }
 
-fem::InsertionModel make_insertion_model(const Scenario& scenario, fem::TetMesh mesh) {
-  return fem::make_insertion_model(insertion_parameters(scenario), std::move(mesh));
+fem::InsertionModel make_insertion_model(const Scenario& scenario, const StartPose& start,
+                                         fem::TetMesh mesh) {
+  return fem::make_insertion_model(insertion_parameters(scenario, start), std::move(mesh));
 }
 
 fem::InverseOptions inverse_options(const Scenario& scenario) {

@@ -26,12 +26,13 @@ fem::TetMesh read_gel_mesh(const GelConfig& gel);
 fem::GelParameters gel_parameters(const GelConfig& gel);
 fem::NeedleParameters needle_parameters(const NeedleConfig& needle);
 
-/// Everything the insertion model is built from, the needle at the scenario's start pose. Throws
-/// ConfigError when the needle would hold more anchors than a step has room for.
-fem::InsertionParameters insertion_parameters(const Scenario& scenario);
+/// Everything the insertion model is built from, the needle at the start pose (require_reachable_
+/// start). Throws ConfigError when the needle would hold more anchors than a step has room for.
+fem::InsertionParameters insertion_parameters(const Scenario& scenario, const StartPose& start);
 
-/// fem::make_insertion_model of insertion_parameters(scenario).
-fem::InsertionModel make_insertion_model(const Scenario& scenario, fem::TetMesh mesh);
+/// fem::make_insertion_model of insertion_parameters(scenario, start).
+fem::InsertionModel make_insertion_model(const Scenario& scenario, const StartPose& start,
+                                         fem::TetMesh mesh);
 
 /// From the scenario's [controller], the needle's strength and run.rate_Hz.
 fem::InverseOptions inverse_options(const Scenario& scenario);

@@ -85,6 +85,8 @@ struct TrajectoryConfig {
   /// The path the programs follow: the spline through the waypoints sampled every
   /// kPathSampleSpacing_m (config/path_spline.hpp), in G. Made once, when the scenario is read.
   std::vector<Eigen::Vector3d> path_G_m;
+  /// Where points_m came from (file:line, or the built-in default), for the start pose's message.
+  std::string source;
 };
 
 /// A rigid spherical obstacle (an inclusion to avoid), carried by the gel.
@@ -154,7 +156,8 @@ struct EquilibriumConfig {
 };
 
 /// The robot's start configuration (config/start_pose.hpp): the needle tip a standoff in front
-/// of the entry point, along the path's first tangent.
+/// of the entry point, along the path's first tangent. Not part of the scenario: solved by inverse
+/// kinematics where an insertion is set up (require_reachable_start).
 struct StartPose {
   Eigen::Vector3d p_WEntry = Eigen::Vector3d::Zero();  ///< entry point on the gel surface
   Eigen::Vector3d u_WPath = Eigen::Vector3d::UnitZ();  ///< first tangent of the path
@@ -206,7 +209,6 @@ struct Scenario {
   LoadConfig load;
   EquilibriumConfig equilibrium;
   DaemonConfig daemon;
-  StartPose start;  ///< solved and checked reachable by the loader
 };
 
 }  // namespace needlesteer::config

@@ -6,7 +6,6 @@
 #include "config/config_error.hpp"
 #include "config/layers.hpp"
 #include "config/scenario_reader.hpp"
-#include "config/start_pose.hpp"
 #include "config/toml_reader.hpp"
 
 namespace needlesteer::config {
@@ -45,7 +44,7 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   }
   Scenario scenario = read_scenario(document, base_dir);
   scenario.source = file ? file->string() : std::string(kDefaultSourceName);
-  scenario.start = require_reachable_start(scenario, trajectory_location(document));
+  scenario.trajectory.source = trajectory_location(document);
   return scenario;
 }
 

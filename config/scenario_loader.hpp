@@ -15,7 +15,8 @@ namespace needlesteer::config {
 std::string_view default_scenario_text();
 
 /// Loads file (or only the default when file is empty), applies overrides ("section.key=value"),
-/// validates everything including that the robot reaches the start pose. Throws ConfigError.
+/// validates every value (the start pose's inverse kinematics is not the loader's: see
+/// config/start_pose.hpp). Throws ConfigError.
 /// program_defaults ("section.key=value") are a program's own defaults, layered between the
 /// built-in default and the file (needlesteerd runs the async compliance mode unless told).
 /// top_layer, when not empty, is TOML text (named top_layer_source in messages) over everything

@@ -37,13 +37,13 @@ StartPose plan_start_pose(const Scenario& scenario) {
   return start;
 }
 
-StartPose require_reachable_start(const Scenario& scenario, std::string_view where) {
+StartPose require_reachable_start(const Scenario& scenario) {
   StartPose start = plan_start_pose(scenario);
   if (!start.ik.converged) {
     std::ostringstream out;
-    out << where << ": start pose (needle tip at " << format_vector(start.p_RTipTarget)
-        << " m in the robot base frame, pointing along " << format_vector(start.u_WPath)
-        << " in the world) is " << robot::describe(start.ik)
+    out << scenario.trajectory.source << ": start pose (needle tip at "
+        << format_vector(start.p_RTipTarget) << " m in the robot base frame, pointing along "
+        << format_vector(start.u_WPath) << " in the world) is " << robot::describe(start.ik)
         << "; move the gel (gel.position_m), the robot (robot.base_position_m) or the path "
            "(trajectory.points_m)";
     throw ConfigError(out.str());

@@ -16,8 +16,9 @@ Eigen::Isometry3d tip_in_flange(const RobotConfig& robot, const NeedleConfig& ne
 /// Solves for the start pose by inverse kinematics; check result.ik.converged.
 StartPose plan_start_pose(const Scenario& scenario);
 
-/// plan_start_pose, or a ConfigError located at where when the start is out of reach. The
-/// loader calls it once and keeps the result in Scenario::start.
-StartPose require_reachable_start(const Scenario& scenario, std::string_view where);
+/// plan_start_pose, or a ConfigError located where the path came from (trajectory.source) when
+/// the start is out of reach. What sets up an insertion calls it (config::insertion_parameters,
+/// runtime::InsertionSession, needlesteer start-pose).
+StartPose require_reachable_start(const Scenario& scenario);
 
 }  // namespace needlesteer::config

@@ -9,6 +9,6 @@ namespace needlesteer::config {
 
 /// Samples the push at run.rate_Hz from t = 0 to its last knot, each IK seeded with the previous
 /// joints. Throws ConfigError when the push leaves the robot's reach or joint limits.
-robot::JointTrajectory straight_push(const Scenario& scenario);
+robot::JointTrajectory straight_push(const Scenario& scenario, const StartPose& start);
 
 }  // namespace needlesteer::config

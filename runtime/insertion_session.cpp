@@ -22,12 +22,13 @@ const char* controller_name(Controller controller) {
 InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller)
     : scenario_(scenario),
       controller_(controller),
-      model_(config::make_insertion_model(scenario, config::read_gel_mesh(scenario.gel))),
+      start_(config::require_reachable_start(scenario)),
+      model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
       compliance_(model_, scenario.compliance),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
-      q_rad_(scenario.start.ik.q_rad) {
+      q_rad_(start_.ik.q_rad) {
   compliance_.start(data_, compliance_clock_s());
   inject_test_fault();
 }

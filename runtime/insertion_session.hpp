@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "config/scenario.hpp"
+#include "config/start_pose.hpp"
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/mesh/tet_mesh.hpp"
@@ -88,6 +89,8 @@ class InsertionSession {
   void set_robot_joints(const robot::JointVector& q_rad) { q_rad_ = q_rad; }
 
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
+  /// Where the robot starts (and a reset returns to).
+  [[nodiscard]] const config::StartPose& start() const { return start_; }
   [[nodiscard]] Controller controller() const { return controller_; }
   [[nodiscard]] const fem::TetMesh& mesh() const { return model_.gel.mesh; }
   [[nodiscard]] const fem::InsertionModel& model() const { return model_; }
@@ -105,6 +108,7 @@ class InsertionSession {
 
   const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone
   const Controller controller_;
+  const config::StartPose start_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
   ComplianceSource compliance_;

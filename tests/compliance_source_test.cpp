@@ -10,6 +10,7 @@
 
 #include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/sim/insertion_step.hpp"
 #include "runtime/compliance_source.hpp"
@@ -32,9 +33,10 @@ double now_s() { return runtime::compliance_clock_s(); }
 struct Push {
   Push(config::Scenario s, const config::ComplianceConfig& compliance)
       : scenario(std::move(s)),
-        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
+        model(config::make_insertion_model(scenario, config::require_reachable_start(scenario),
+                                           config::make_gel_mesh(scenario.gel, ""))),
         data(model),
-        push(config::straight_push(scenario)),
+        push(config::straight_push(scenario, config::require_reachable_start(scenario))),
         source(model, compliance) {
     source.start(data, now_s());
   }

@@ -106,7 +106,6 @@ TEST_CASE("The default start pose puts the tip in front of the entry, along the 
   const Scenario scenario = load_scenario(std::nullopt);
   const auto start = needlesteer::config::plan_start_pose(scenario);
   REQUIRE(start.ik.converged);
-  CHECK(start.ik.q_rad == scenario.start.ik.q_rad);  // the loader kept the same solution
   // Entry: the top face (z = 0.10 in G) above the first point; G sits at (0.26, -0.03, 0) in W.
   CHECK((start.p_WEntry - Eigen::Vector3d(0.30, 0.0, 0.10)).norm() < 1e-12);
   const Eigen::Vector3d p_WTip = scenario.robot.X_WR * start.X_RTip.translation();
@@ -164,7 +163,15 @@ TEST_CASE("A trajectory point outside the gel is rejected", "[config][errors]") 
 }
 
 TEST_CASE("An unreachable start pose is rejected", "[config][errors]") {
-  const std::string message = load_error("[gel]\nposition_m = [1.2, 0.0, 0.0]\n");
+  // The loader takes the scenario (it solves no inverse kinematics); setting up the insertion
+  // refuses it, located where the path came from.
+  const Scenario far = load_scenario(std::nullopt, {"gel.position_m=[1.2, 0.0, 0.0]"});
+  std::string message;
+  try {
+    needlesteer::config::require_reachable_start(far);
+  } catch (const ConfigError& error) {
+    message = error.what();
+  }
   CHECK_THAT(message, StartsWith("built-in default scenario (config/scenarios/simple.toml):"));
   CHECK_THAT(message, Contains("start pose (needle tip at [1.24, 0.03, 0.105] m in the robot base "
                                "frame"));
@@ -232,7 +239,7 @@ TEST_CASE("Every shipped scenario loads, with its start pose reached", "[config]
     }
     CAPTURE(entry.path().filename().string());
     const Scenario scenario = load_scenario(entry.path());
-    CHECK(scenario.start.ik.converged);
+    CHECK(needlesteer::config::require_reachable_start(scenario).ik.converged);
     ++count;
   }
   CHECK(count >= 4);  // simple, cantilever, straight_insertion, complex

@@ -12,6 +12,7 @@
 
 #include "allocation_counter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
 
@@ -68,10 +69,10 @@ TEST_CASE("A step that throws is a FAULT with its reason, and the command holds"
   CHECK(run.status.state == static_cast<std::uint8_t>(ipc::State::fault));
   CHECK_THAT(std::string(run.status.fault_reason),
              Contains("the control step failed: injected fault (daemon.test_fault = step_throws)"));
-  CHECK(run.commanded() == run.session.scenario().start.ik.q_rad);
+  CHECK(run.commanded() == run.session.start().ik.q_rad);
   for (int i = 0; i < 5; ++i) {  // and holds there, at zero speed
     run.cycle();
-    CHECK(run.commanded() == run.session.scenario().start.ik.q_rad);
+    CHECK(run.commanded() == run.session.start().ik.q_rad);
     CHECK(Eigen::Map<const robot::JointVector>(run.command.velocity_rad_s).isZero());
   }
 }
@@ -98,7 +99,7 @@ TEST_CASE("A compliance worker that throws is a FAULT with its reason, the comma
   CHECK(run.commanded() == held);
 }
 
-TEST_CASE("A NaN in the Jacobian is a FAULT with its reason; its fault path allocates nothing",
+TEST_CASE("A NaN in the Jacobian is a FAULT with its reason, and its fault path allocates nothing",
           "[fault][realtime]") {
   Loop run(scenario_with({"compliance.mode=async", "compliance.refresh_every_steps=1",
                           "daemon.test_fault=jacobian_nan"}));
@@ -179,5 +180,6 @@ TEST_CASE("A reset at 1500 nodes is built off the control thread: no allocation,
   CHECK(longest_s < kPeriod_s);    // the cycles went on as usual meanwhile
   CHECK(reset_s > 4 * kPeriod_s);  // the fresh session: far longer than a period, elsewhere
   cycle(++k);
-  CHECK(Eigen::Map<const robot::JointVector>(command.position_rad) == scenario.start.ik.q_rad);
+  CHECK(Eigen::Map<const robot::JointVector>(command.position_rad) ==
+        config::require_reachable_start(scenario).ik.q_rad);
 }

@@ -7,6 +7,7 @@
 
 #include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
+#include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/gel/gel_statics.hpp"
 #include "fem/needle/needle_statics.hpp"
@@ -28,9 +29,10 @@ config::Scenario straight_scenario(std::vector<std::string> overrides) {
 struct Insertion {
   explicit Insertion(const std::vector<std::string>& overrides)
       : scenario(straight_scenario(overrides)),
-        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
+        model(config::make_insertion_model(scenario, config::require_reachable_start(scenario),
+                                           config::make_gel_mesh(scenario.gel, ""))),
         data(model),
-        push(config::straight_push(scenario)) {}
+        push(config::straight_push(scenario, config::require_reachable_start(scenario))) {}
 
   [[nodiscard]] robot::JointVector q_at_step(int k) const {
     return push.at(k / scenario.run.rate_Hz);
@@ -277,7 +279,8 @@ TEST_CASE("A needle that would hold more anchors than a step has room for is ref
           "[insertion]") {
   const config::Scenario scenario = straight_scenario({"interaction.anchor_spacing_m=0.002"});
   CHECK_THROWS_WITH(
-      config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, "")),
+      config::make_insertion_model(scenario, config::require_reachable_start(scenario),
+                                   config::make_gel_mesh(scenario.gel, "")),
       Catch::Matchers::StartsWith("interaction.anchor_spacing_m = 0.002: the needle "
                                   "(needle.length_m = ") &&
           Catch::Matchers::Contains("a step holds at most 39 (allowed: anchor_spacing_m >= "

@@ -176,7 +176,8 @@ robot::JointLimits unit_limits() {
 struct RigidSetup {
   explicit RigidSetup(const std::optional<std::filesystem::path>& file = std::nullopt)
       : scenario(config::load_scenario(file, {"gel.target_nodes=600"})),
-        model(config::make_insertion_model(scenario, config::make_gel_mesh(scenario.gel, ""))),
+        model(config::make_insertion_model(scenario, config::require_reachable_start(scenario),
+                                           config::make_gel_mesh(scenario.gel, ""))),
         path(config::scenario_path(scenario, model)) {}
   // The path points into the model's mesh: not copied, not moved (returned as a prvalue only).
   RigidSetup(const RigidSetup&) = delete;
@@ -206,7 +207,7 @@ TEST_CASE("Rigid needle and gel: the finite-difference tip rows match the robot'
           "[inverse]") {
   const RigidSetup setup;
   fem::InverseOptions options = config::inverse_options(setup.scenario);
-  robot::JointVector q = setup.scenario.start.ik.q_rad;
+  robot::JointVector q = config::require_reachable_start(setup.scenario).ik.q_rad;
   q += (robot::JointVector() << 0.05, -0.03, 0.04, 0.1, -0.05, 0.2).finished();
   const auto T_of = [&](const robot::JointVector& q_i) {
     return fem::rigid_objective(setup.model, setup.path, 0.3, q_i, options).T;
@@ -270,10 +271,11 @@ TEST_CASE("Objective along a run: the pursuit rows in the gel only, and off with
   const double c = before_complex_bend(complex);
   // The rigid needle at the start pose (5 mm above the entry), then 30 mm in (deeper than the 20
   // mm over which the pursuit comes in).
-  const robot::JointVector q_out = complex.scenario.start.ik.q_rad;
+  const robot::JointVector q_out = config::require_reachable_start(complex.scenario).ik.q_rad;
   robot::IkTarget deeper;
   deeper.axis_only = true;
-  deeper.X_RT = complex.scenario.start.X_RTip * Eigen::Translation3d(0.0, 0.0, 0.035);
+  deeper.X_RT = config::require_reachable_start(complex.scenario).X_RTip *
+                Eigen::Translation3d(0.0, 0.0, 0.035);
   const robot::IkResult in = robot::solve_ik(
       complex.scenario.robot.chain,
       config::tip_in_flange(complex.scenario.robot, complex.scenario.needle), deeper, q_out);

@@ -11,6 +11,7 @@
 #include "config/knots.hpp"
 #include "config/layers.hpp"
 #include "config/scenario_geometry.hpp"
+#include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "runtime/insertion_session.hpp"
@@ -174,7 +175,8 @@ struct Run {
   explicit Run(const RunRequest& r)
       : request(r),
         push(r.controller == runtime::Controller::replay && !r.joints
-                 ? std::optional<robot::JointTrajectory>(config::straight_push(r.scenario))
+                 ? std::optional<robot::JointTrajectory>(config::straight_push(
+                       r.scenario, config::require_reachable_start(r.scenario)))
                  : std::nullopt),
         joints(r.joints ? &*r.joints : (push ? &*push : nullptr)),
         session(r.scenario, r.controller),

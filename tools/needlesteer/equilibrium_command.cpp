@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
+#include "config/start_pose.hpp"
 
 #include "app/scenario_options.hpp"
 #include "config/fem_adapter.hpp"
@@ -109,7 +110,8 @@ void print_text(const nlohmann::json& summary) {
 
 void run(const EquilibriumOptions& options) {
   const config::Scenario scenario = options.scenario.load();
-  const Eigen::Isometry3d X_WB = scenario.robot.X_WR * scenario.start.X_RB;
+  const Eigen::Isometry3d X_WB =
+      scenario.robot.X_WR * config::require_reachable_start(scenario).X_RB;
   std::optional<fem::TetMesh> mesh;
   if (scenario.equilibrium.bodies != config::Bodies::needle) {
     mesh = config::read_gel_mesh(scenario.gel);

@@ -10,6 +10,7 @@
 
 #include "app/scenario_options.hpp"
 #include "config/scenario.hpp"
+#include "config/start_pose.hpp"
 #include "tools/cli/json_pose.hpp"
 #include "tools/needlesteer/commands.hpp"
 
@@ -74,7 +75,7 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
 
 void run(const StartPoseOptions& options) {
   const config::Scenario scenario = options.scenario.load();
-  const config::StartPose& start = scenario.start;
+  const config::StartPose start = config::require_reachable_start(scenario);
   if (options.json) {
     std::cout << start_pose_json(scenario, start).dump(2) << '\n';
   } else {
