@@ -1,5 +1,6 @@
 #include "config/fem_adapter.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -30,26 +31,19 @@ fem::GelParameters gel_parameters(const GelConfig& gel) {
   return parameters;
 }
 
-fem::NeedleParameters needle_parameters(const NeedleConfig& needle) {
-  return {needle.length_m,         needle.outer_radius_m, needle.inner_radius_m,
-          needle.young_modulus_Pa, needle.poisson_ratio,  needle.yield_stress_Pa,
-          needle.elements};
-}
-
 namespace {
 
 // The shaft holds an anchor every anchor spacing: as many as the constraint space has room for.
 void require_anchor_room(const Scenario& scenario) {
   const double length_m = scenario.needle.length_m;
   const double spacing_m = scenario.interaction.anchor_spacing_m;
-  const int anchors = fem::anchors_needed(length_m, spacing_m);
-  if (anchors > fem::kMaxAnchors) {
+  if (fem::anchors_needed(length_m, spacing_m) > fem::kMaxAnchors) {
     std::ostringstream message;
     message << "interaction.anchor_spacing_m = " << spacing_m
-            << ": the needle (needle.length_m = " << length_m << ") would hold " << anchors
-            << " anchors; a step holds at most " << fem::kMaxAnchors
-            << " (allowed: anchor_spacing_m >= needle.length_m / " << fem::kMaxAnchors - 1 << " = "
-            << length_m / (fem::kMaxAnchors - 1) << ")";
+            << ": the needle (needle.length_m = " << length_m << ") would hold "
+            << std::floor(length_m / spacing_m) + 1.0 << " anchors; a step holds at most "
+            << fem::kMaxAnchors << " (allowed: anchor_spacing_m >= needle.length_m / "
+            << fem::kMaxAnchors - 1 << " = " << length_m / (fem::kMaxAnchors - 1) << ")";
     throw ConfigError(message.str());
   }
 }
@@ -58,14 +52,12 @@ void require_anchor_room(const Scenario& scenario) {
 
 fem::InsertionParameters insertion_parameters(const Scenario& scenario, const StartPose& start) {
   require_anchor_room(scenario);
-  const InteractionConfig& interaction = scenario.interaction;
   return {.gel = gel_parameters(scenario.gel),
-          .needle = needle_parameters(scenario.needle),
+          .needle = scenario.needle,
           .chain = scenario.robot.chain,
           .X_WR = scenario.robot.X_WR,
           .X_EB = scenario.robot.X_EB,
-          .interaction = {interaction.puncture_force_N, interaction.tip_friction_coefficient,
-                          interaction.shaft_friction_N, interaction.anchor_spacing_m},
+          .interaction = scenario.interaction,
           .q_start_rad = start.ik.q_rad,
           .p_WEntry = start.p_WEntry,
           .u_WPath = start.u_WPath};
@@ -179,7 +171,7 @@ fem::EquilibriumProblem equilibrium_problem(const Scenario& scenario, const Eige
   problem.max_iterations = options.max_iterations;
   problem.residual_tolerance_N = options.residual_tolerance_N;
   if (options.bodies != Bodies::gel) {
-    problem.needle = fem::make_needle_model(needle_parameters(scenario.needle), X_WB);
+    problem.needle = fem::make_needle_model(scenario.needle, X_WB);
     problem.needle_loads = needle_loads(scenario, *problem.needle, problem.tip_load_N);
   }
   if (options.bodies != Bodies::needle && gel_mesh) {

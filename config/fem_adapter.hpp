@@ -24,7 +24,6 @@ fem::TetMesh make_gel_mesh(const GelConfig& gel, std::string_view mesh_file_text
 fem::TetMesh read_gel_mesh(const GelConfig& gel);
 
 fem::GelParameters gel_parameters(const GelConfig& gel);
-fem::NeedleParameters needle_parameters(const NeedleConfig& needle);
 
 /// Everything the insertion model is built from, the needle at the start pose (require_reachable_
 /// start). Throws ConfigError when the needle would hold more anchors than a step has room for.

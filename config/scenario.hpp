@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fem/sim/insertion_parameters.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/serial_chain.hpp"
 
@@ -33,15 +34,8 @@ struct GelConfig {
   [[nodiscard]] bool is_box() const { return mesh_file.empty(); }
 };
 
-struct NeedleConfig {
-  double length_m = 0.0;
-  double outer_radius_m = 0.0;
-  double inner_radius_m = 0.0;  ///< 0: solid section
-  double young_modulus_Pa = 0.0;
-  double poisson_ratio = 0.0;
-  double yield_stress_Pa = 0.0;  ///< a bending stress beyond it bends the needle for good: FAULT
-  int elements = 0;
-};
+/// The needle's section is fem's own parameter struct (fem/sim/insertion_parameters.hpp).
+using NeedleConfig = fem::NeedleParameters;
 
 struct RobotConfig {
   robot::SerialChain chain = robot::SerialChain::rv1a();
@@ -51,13 +45,8 @@ struct RobotConfig {
   robot::JointVector start_q_hint_rad = robot::JointVector::Zero();
 };
 
-/// Needle-gel interaction (ARCHITECTURE.md section 1).
-struct InteractionConfig {
-  double puncture_force_N = 0.0;          ///< p_f
-  double tip_friction_coefficient = 0.0;  ///< mu_s, Coulomb friction of the tip on the surface
-  double shaft_friction_N = 0.0;          ///< mu_n, axial stick/slip threshold of one anchor
-  double anchor_spacing_m = 0.0;          ///< d_n
-};
+/// Needle-gel interaction (ARCHITECTURE.md section 1), fem's own parameter struct.
+using InteractionConfig = fem::InteractionParameters;
 
 /// How the Jacobian of eq. (14) is differenced: forward (the paper: 6 constraint solves) or central
 /// (12: second-order accurate, docs/controller.md).

@@ -103,6 +103,7 @@ void ControlLoop::adopt_offered_session() {
     session_ = next;
     if (reset_pending_) {  // the fresh session: DONE or FAULT -> READY
       reset_pending_ = false;
+      exchange_->cancel_fresh_session_request();
       machine_.handle(Event::reset);
       fault_.clear();
     }

@@ -37,10 +37,10 @@ struct TimedJointState {
 };
 
 /// What the DDS input thread hands to the control thread.
-struct ControlInputs {
-  runtime::LatestValue<TimedSetpoint> setpoint;
-  runtime::LatestValue<TimedJointState> joint_state;
+struct ControlInputs {  // ordered by alignment (the cache-line aligned queue first)
   runtime::SpscQueue<ipc::Action, 16> actions;
+  runtime::LatestValue<TimedJointState> joint_state;
+  runtime::LatestValue<TimedSetpoint> setpoint;
   /// What the DDS input and publisher threads caught in their bodies: a FAULT with that reason.
   runtime::LatestValue<fem::FaultText> input_thread_fault;
   runtime::LatestValue<fem::FaultText> publisher_thread_fault;

@@ -38,6 +38,7 @@ void guarded(const char* thread, runtime::LatestValue<fem::FaultText>& faults, c
     fem::FaultText& reason = faults.write_slot();
     reason.format("the %s thread failed: %s", thread, error.what());
     faults.publish_written();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // no flood of a lasting failure
   }
 }
 

@@ -55,6 +55,8 @@ class SessionExchange {
   /// Asks the loader for a fresh session of the newest trajectory (a reset): offered, then
   /// taken by swap like a new trajectory's.
   void request_fresh_session() { fresh_requested_.store(true); }
+  /// The reset took a session offered (a new trajectory's, or the fresh one): no other needed.
+  void cancel_fresh_session_request() { fresh_requested_.store(false); }
 
  private:
   void free(InsertionSession* session);

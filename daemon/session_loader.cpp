@@ -26,8 +26,8 @@ std::string trajectory_layer(const ipc::Trajectory& sample) {
 }
 
 SessionLoader::SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange,
-                             const config::Scenario& first)
-    : scenario_with_(std::move(scenario_with)), exchange_(exchange), newest_(first) {}
+                             config::Scenario first)
+    : scenario_with_(std::move(scenario_with)), exchange_(exchange), newest_(std::move(first)) {}
 
 void SessionLoader::submit(const ipc::Trajectory& sample) { samples_.publish(sample); }
 

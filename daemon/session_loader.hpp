@@ -29,8 +29,7 @@ std::string trajectory_layer(const ipc::Trajectory& sample);
 class SessionLoader {
  public:
   /// `first` is the scenario of the session the daemon starts with.
-  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange,
-                const config::Scenario& first);
+  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange, config::Scenario first);
 
   /// The DDS input thread: a new sample (wait-free; the newest wins).
   void submit(const ipc::Trajectory& sample);

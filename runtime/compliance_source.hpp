@@ -43,7 +43,7 @@ class ComplianceSource {
   ComplianceSource(const ComplianceSource&) = delete;
   ComplianceSource& operator=(const ComplianceSource&) = delete;
 
-  /// Start-up, and after a reset of data (allocates, may wait for the worker): the first
+  /// Start-up (allocates, may wait for the worker; a reset is a new session): the first
   /// linearisation, of data's state, computed here; then the worker runs (free-running mode).
   void start(const fem::InsertionData& data, double now_s);
   /// Before a step: data.gel_linearization at the newest linearisation (null in sync). False, with

@@ -117,6 +117,7 @@ CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay
   result.q_rad = q_rad_;
   result.qdot_rad_s.setZero();
   measure(c, result);
+  result.linearization = compliance_.status(data_, compliance_clock_s());  // e.g. how stale
   return result;
 }
 

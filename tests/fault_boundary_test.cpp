@@ -28,7 +28,9 @@ config::Scenario scenario_with(std::vector<std::string> overrides) {
   return config::load_scenario(std::nullopt, overrides);
 }
 
-// A control loop on its own session, fed a setpoint that advances 6 mm/s along the path.
+// A control loop on its own session, fed a setpoint that advances 6 mm/s along the path. In the
+// order of construction (the loop runs the session), not the tightest packing.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding)
 struct Loop {
   runtime::InsertionSession session;
   daemon::ControlInputs inputs;

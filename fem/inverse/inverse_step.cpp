@@ -134,6 +134,52 @@ Objective rigid_objective_at(const InsertionModel& model, const EmbeddedPath& pa
   return objective_from(model, base, tip, path, goal, position, inserted_m, options);
 }
 
+// Steps 3 and 4 (eq. 14): the Jacobian of T and of the needle's largest bending stress, from one
+// constraint solve per perturbed joint on the step's H and W, then the joint step. None, with the
+// fault in report, when a solve, J or the step is not usable.
+std::optional<robot::JointVector> corrective_step(const InsertionModel& model, InsertionData& data,
+                                                  const EmbeddedPath& path, const PathGoal& goal,
+                                                  const robot::JointVector& q,
+                                                  const ConstraintVector& lambda_q,
+                                                  const InverseOptions& options,
+                                                  JacobianSolves& solves, InverseReport& report) {
+  // T and the needle's largest bending stress (the scratch needle is data.needle_next, which
+  // only commit writes).
+  ConstraintVector lambda = lambda_q;
+  const auto rows_of = [&](const ConstraintVector& lambda_i) {
+    Eigen::Matrix<double, 5, 1> rows;
+    rows << corrected_objective(model, data, path, goal, lambda_i, options).T,
+        corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;
+    return rows;
+  };
+  Eigen::Matrix<double, 5, 1> at_q;
+  at_q << report.before.T,
+      corrected_bending_stress(model, data, lambda_q, data.needle_next).stress_Pa;
+  const auto rows_at = [&](const robot::JointVector& q_i) {
+    lambda = lambda_q;
+    Eigen::Index joint = 0;
+    (q_i - q).cwiseAbs().maxCoeff(&joint);
+    solves.check(solve_for_robot(model, data, q_i, lambda), lambda, static_cast<int>(joint) + 1);
+    ++report.constraint_solves;
+    return rows_of(lambda);
+  };
+  const Eigen::Matrix<double, 5, 6> J =
+      finite_difference_jacobian(rows_at, q, at_q, options.dq_rad, options.differences);
+  report.J = J.topRows<4>();
+  if (!solves.ok() || !J.allFinite()) {
+    failed(report, solves, J.allFinite());
+    return std::nullopt;
+  }
+  const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
+  const std::optional<robot::JointVector> step =
+      joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
+  if (!step) {
+    report.step.ok = false;
+    report.step.fault = "the joint step of the inverse controller is not finite";
+  }
+  return step;
+}
+
 }  // namespace
 
 Objective committed_objective(const InsertionModel& model, const InsertionData& data,
@@ -167,38 +213,9 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   report.constraint_solves = 1;
   robot::JointVector dq = robot::JointVector::Zero();
   if (report.before.e.norm() > options.tolerance_m) {
-    // T and the needle's largest bending stress (the scratch needle is data.needle_next, which
-    // only commit writes).
-    ConstraintVector lambda = lambda_q;
-    const auto rows_of = [&](const ConstraintVector& lambda_i) {
-      Eigen::Matrix<double, 5, 1> rows;
-      rows << corrected_objective(model, data, path, goal, lambda_i, options).T,
-          corrected_bending_stress(model, data, lambda_i, data.needle_next).stress_Pa;
-      return rows;
-    };
-    Eigen::Matrix<double, 5, 1> at_q;
-    at_q << report.before.T,
-        corrected_bending_stress(model, data, lambda_q, data.needle_next).stress_Pa;
-    const auto rows_at = [&](const robot::JointVector& q_i) {
-      lambda = lambda_q;
-      Eigen::Index joint = 0;
-      (q_i - q).cwiseAbs().maxCoeff(&joint);
-      solves.check(solve_for_robot(model, data, q_i, lambda), lambda, static_cast<int>(joint) + 1);
-      ++report.constraint_solves;
-      return rows_of(lambda);
-    };
-    const Eigen::Matrix<double, 5, 6> J =
-        finite_difference_jacobian(rows_at, q, at_q, options.dq_rad, options.differences);
-    report.J = J.topRows<4>();
-    if (!solves.ok() || !J.allFinite()) {
-      return failed(report, solves, J.allFinite());
-    }
-    const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
     const std::optional<robot::JointVector> step =
-        joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
+        corrective_step(model, data, path, goal, q, lambda_q, options, solves, report);
     if (!step) {
-      report.step.ok = false;
-      report.step.fault = "the joint step of the inverse controller is not finite";
       return report;
     }
     dq = *step;

@@ -14,11 +14,11 @@ struct TetLocation {
   Eigen::Vector4d barycentric = Eigen::Vector4d::Zero();  ///< weights of the 4 nodes, sum 1
 };
 
-/// Barycentric coordinates of p in tetrahedron (a, b, c, d) (non-degenerate).
 /// Distance from point p to the segment [a, b].
 double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b);
 
+/// Barycentric coordinates of p in tetrahedron (a, b, c, d) (non-degenerate).
 Eigen::Vector4d tet_barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                 const Eigen::Vector3d& c, const Eigen::Vector3d& d,
                                 const Eigen::Vector3d& p);

@@ -32,8 +32,8 @@ BlockTridiagonal::Block first_beam_base_block(const NeedleModel& needle) {
 
 }  // namespace
 
-int anchors_needed(double needle_length_m, double anchor_spacing_m) {
-  return static_cast<int>(needle_length_m / anchor_spacing_m) + 1;
+double anchors_needed(double needle_length_m, double anchor_spacing_m) {
+  return needle_length_m / anchor_spacing_m + 1.0;
 }
 
 Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id) {

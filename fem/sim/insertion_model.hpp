@@ -60,9 +60,9 @@ struct InsertionModel {
 /// triangle's barycentric weights on its nodes (the entry anchor at the puncture).
 Anchor contact_anchor(const InsertionModel& model, const TipContact& contact, int id);
 
-/// The most anchors a needle of this length holds at this anchor spacing; make_insertion_model
-/// needs it at most kMaxAnchors (what the constraint space has room for).
-int anchors_needed(double needle_length_m, double anchor_spacing_m);
+/// How many anchors a needle of this length can hold at this anchor spacing (length / spacing + 1,
+/// not rounded); make_insertion_model needs it at most kMaxAnchors (the constraint space's room).
+double anchors_needed(double needle_length_m, double anchor_spacing_m);
 
 /// Builds the model from its parameters and the gel mesh (in G), the needle placed at the start
 /// pose. Throws std::invalid_argument when the needle would hold more anchors than kMaxAnchors.

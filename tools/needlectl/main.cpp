@@ -95,7 +95,9 @@ void add_action(CLI::App& app, const char* name, const char* description, ipc::A
     client.send(action);
     std::this_thread::sleep_for(100ms);  // let reliable delivery finish before leaving
     const std::string expected = state_after(action);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    // A reset waits for the fresh session the daemon builds (seconds on large meshes).
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::seconds(action == ipc::Action::reset ? 120 : 10);
     std::string state = before;
     while (!expected.empty() && state != expected) {
       if (std::chrono::steady_clock::now() > until) {
