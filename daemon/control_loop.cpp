@@ -65,7 +65,14 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
   clock_ = CycleClock(monotonic_ns(), period_ns(settings_.rate_Hz));
   while (!stop.load(std::memory_order_relaxed)) {
     sleep_until(clock_.deadline_ns());
-    cycle(monotonic_ns());
+    try {
+      cycle(monotonic_ns());
+    } catch (const std::exception& error) {  // the thread's last boundary (the step has its own)
+      fault_text_.format("the control cycle failed: %s", error.what());
+      fault(fault_text_);
+      outputs_.state.store(machine_.state(), std::memory_order_relaxed);
+      clock_.finish_cycle(monotonic_ns());
+    }
   }
 }
 

@@ -171,7 +171,7 @@ std::optional<robot::JointVector> corrective_step(const InsertionModel& model, I
     return std::nullopt;
   }
   const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
-  const std::optional<robot::JointVector> step =
+  std::optional<robot::JointVector> step =
       joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
   if (!step) {
     report.step.ok = false;
