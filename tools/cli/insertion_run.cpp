@@ -11,7 +11,6 @@
 #include "config/knots.hpp"
 #include "config/layers.hpp"
 #include "config/scenario_geometry.hpp"
-#include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "runtime/insertion_session.hpp"
@@ -166,20 +165,20 @@ int step_count(const RunRequest& request, const robot::JointTrajectory* joints) 
 // The session of one run and what the run measures beside it.
 struct Run {
   const RunRequest& request;
-  std::optional<robot::JointTrajectory> push;
-  const robot::JointTrajectory* joints = nullptr;
   runtime::InsertionSession session;
+  std::optional<robot::JointTrajectory> push;  ///< from the session's start pose
+  const robot::JointTrajectory* joints = nullptr;
   fem::NeedleState needle_rest;
   Scene scene;
 
   explicit Run(const RunRequest& r)
       : request(r),
+        session(r.scenario, r.controller),
         push(r.controller == runtime::Controller::replay && !r.joints
-                 ? std::optional<robot::JointTrajectory>(config::straight_push(
-                       r.scenario, config::require_reachable_start(r.scenario)))
+                 ? std::optional<robot::JointTrajectory>(
+                       config::straight_push(r.scenario, session.start()))
                  : std::nullopt),
         joints(r.joints ? &*r.joints : (push ? &*push : nullptr)),
-        session(r.scenario, r.controller),
         needle_rest(session.data().needle),
         scene(embed_scene(r.scenario, session.model())) {}
 
