@@ -181,6 +181,11 @@ struct DaemonConfig {
   int dds_domain = 0;
   /// Cyclone DDS configuration file; empty: the built-in loopback one (config/dds/loopback.xml).
   std::filesystem::path dds_config_file;
+  // The guards of docs/SAFETY.md.
+  std::string robot_namespace;           ///< in every topic's name (ipc/participant.hpp); "": none
+  double approach_speed_fraction = 0.0;  ///< of the joint speed and acceleration limits
+  double max_progress_rate_per_s = 0.0;  ///< faster setpoint changes are clamped to it (counted)
+  double done_tolerance_m = 0.0;         ///< DONE: the tip this close to the path's end; else FAULT
 };
 
 struct Scenario {

@@ -2,8 +2,11 @@
 
 #include "config/path_spline.hpp"
 
+#include <array>
+#include <cstdio>
 #include <numbers>
 
+#include "config/ros_name.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/toml_reader.hpp"
 #include "robot/rotation.hpp"
@@ -13,6 +16,24 @@ namespace needlesteer::config {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A shorter path is a tap of the surface, no insertion: the controller hands its objective over
+// from the entry to the tip's direction over the first millimetres (controller.blend_depth_m).
+constexpr double kMinPathLength_m = 5e-3;
+
+double polyline_length(const std::vector<Eigen::Vector3d>& points) {
+  double length_m = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    length_m += (points[i] - points[i - 1]).norm();
+  }
+  return length_m;
+}
+
+std::string format_length(double length_m) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%.4g mm", length_m * 1e3);
+  return text.data();
+}
 
 Eigen::Isometry3d read_pose(TableReader& table, std::string_view position_key,
                             std::string_view rpy_key) {
@@ -122,6 +143,8 @@ robot::JointLimits read_joint_limits(TableReader& table) {
   }
   limits.speed_max_rad_s =
       read_joints_deg(table, "joint_speed_max_deg_s", Range::left_open(0, 3600));
+  limits.acceleration_max_rad_s2 =
+      read_joints_deg(table, "joint_acceleration_max_deg_s2", Range::left_open(0, 36000));
   return limits;
 }
 
@@ -181,6 +204,10 @@ TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
     if (i > 0 && (points[i] - points[i - 1]).norm() < 1e-6) {
       table.fail_element("points_m", i, "repeats the previous point: points must be 1 um apart");
     }
+  }
+  if (const double length_m = polyline_length(points); !(length_m >= kMinPathLength_m)) {
+    table.fail("points_m", "the path is " + format_length(length_m) + " long: at least " +
+                               format_length(kMinPathLength_m) + " is an insertion");
   }
   // The programs follow the spline through the points (config/path_spline.hpp): it must stay
   // inside the gel too, which a sharp turn near a face can break.
@@ -319,6 +346,19 @@ EquilibriumConfig read_equilibrium(TableReader table) {
   return equilibrium;
 }
 
+// The guards of docs/SAFETY.md: the robot's topics, the approach, the progress rate, DONE.
+void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
+  daemon.robot_namespace = table.text("robot_namespace");
+  if (const std::string error = ros_namespace_error(daemon.robot_namespace); !error.empty()) {
+    table.fail("robot_namespace", "\"" + daemon.robot_namespace + "\": " + error);
+  }
+  daemon.approach_speed_fraction =
+      table.number("approach_speed_fraction", Range::left_closed(0.0, 1.0));
+  daemon.max_progress_rate_per_s =
+      table.number("max_progress_rate_per_s", Range::left_closed(0.0, 10.0));
+  daemon.done_tolerance_m = table.number("done_tolerance_m", Range::left_closed(0.0, 0.1));
+}
+
 DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
@@ -341,7 +381,12 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   const std::string dds_config = table.text("dds_config");
   if (!dds_config.empty()) {
     daemon.dds_config_file = base_dir / dds_config;
+    if (!std::filesystem::is_regular_file(daemon.dds_config_file)) {
+      table.fail("dds_config", "no such file: " + daemon.dds_config_file.string() +
+                                   " (relative names are resolved from the scenario's folder)");
+    }
   }
+  read_daemon_safety(table, daemon);
   table.finish();
   return daemon;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -12,6 +13,9 @@ namespace needlesteer::daemon {
 namespace {
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000;
+
+// How long a tip that settled off the path's end gets to reach it, after the settling time.
+constexpr double kEndWait_s = 10.0;
 
 const fem::FaultText kOverrunFault(
     "the control step overran its period max_consecutive_overruns times in a row");
@@ -52,7 +56,10 @@ std::int64_t monotonic_ns() {
 
 ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
                          ControlInputs& inputs, ControlOutputs& outputs, SessionExchange* exchange)
-    : session_(&session),
+    : guard_(session.model().chain.limits(), 1.0 / settings.rate_Hz, session.q_rad()),
+      approach_(session.model().chain.limits(), 1.0 / settings.rate_Hz,
+                settings.approach_speed_fraction),
+      session_(&session),
       exchange_(exchange),
       inputs_(inputs),
       outputs_(outputs),
@@ -77,16 +84,20 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
 }
 
 void ControlLoop::cycle(std::int64_t now_ns) {
+  now_ns_ = now_ns;
   wake_latencies_.add(
       static_cast<double>(std::max<std::int64_t>(0, now_ns - clock_.deadline_ns())) * 1e-9);
   adopt_offered_session();
+  inputs_.rejections.read_new(rejections_);
+  check_other_controllers();
   apply_actions();
   check_setpoint(now_ns);
   check_overruns();
   check_joint_state(now_ns);
   check_thread_faults();
   const std::int64_t start_ns = monotonic_ns();
-  const CycleResult result = guarded_advance();
+  CycleResult result = guarded_advance(limited_progress(now_ns));
+  guard(result);
   const std::int64_t end_ns = monotonic_ns();
   const double step_s = static_cast<double>(end_ns - start_ns) * 1e-9;
   publish(result, step_s);
@@ -108,6 +119,10 @@ void ControlLoop::adopt_offered_session() {
   }
   if (InsertionSession* const next = exchange_->swap(session_)) {
     session_ = next;
+    // The robot stays where it is: START approaches the new start pose (never a jump).
+    at_start_ = guard_.last_q_rad() == next->start().ik.q_rad;
+    approach_.stop();
+    progress_ = 0.0;
     if (reset_pending_) {  // the fresh session: DONE or FAULT -> READY
       reset_pending_ = false;
       exchange_->cancel_fresh_session_request();
@@ -123,7 +138,7 @@ void ControlLoop::apply_actions() {
   while (inputs_.actions.pop(action)) {
     switch (action) {
       case ipc::Action::start:
-        machine_.handle(Event::start);
+        start();
         break;
       case ipc::Action::pause:
         machine_.handle(Event::pause);
@@ -143,12 +158,27 @@ void ControlLoop::apply_actions() {
   }
 }
 
+// An insertion is measured when a robot driver is there at its start: one matched on joint_state,
+// or a fresh measurement. Without, the robot is virtual (the command is where it is), however
+// many insertions ago a driver last published; with one, a stale measurement is a FAULT.
+void ControlLoop::start() {
+  if (!machine_.handle(Event::start)) {
+    return;
+  }
+  const double age_s = static_cast<double>(now_ns_ - joint_state_.received_ns) * 1e-9;
+  have_joint_state_ = inputs_.joint_state_writers.load(std::memory_order_relaxed) > 0 ||
+                      (joint_state_.received_ns != 0 && age_s <= settings_.joint_state_max_age_s);
+  progress_ = 0.0;
+  progress_ns_ = 0;
+}
+
 // A reset from DONE or FAULT is a fresh session: the session loader builds it (allocating, and
 // linearising the gel at rest, which takes far longer than a period) and the cycle that swaps it
 // in enters READY. Until then the state and the held command stay.
 void ControlLoop::request_reset() {
   const State state = machine_.state();
-  if (exchange_ == nullptr || (state != State::done && state != State::fault)) {
+  if (exchange_ == nullptr || (state != State::done && state != State::fault) ||
+      others_.count > 0) {  // not while another controller commands the robot
     return;
   }
   exchange_->request_fresh_session();
@@ -179,10 +209,14 @@ void ControlLoop::check_overruns() {
 // With a robot driver, the step starts from the joints it measured; a stale or far-off
 // measurement is a FAULT (the last command holds).
 void ControlLoop::check_joint_state(std::int64_t now_ns) {
-  if (inputs_.joint_state.read_new(joint_state_)) {
-    have_joint_state_ = true;
+  const bool measured = inputs_.joint_state.read_new(joint_state_);
+  if (!machine_.stepping()) {
+    if (measured) {
+      follow_measured_robot();
+    }
+    return;
   }
-  if (!have_joint_state_ || !machine_.stepping()) {
+  if (!have_joint_state_) {  // this insertion runs without a driver
     return;
   }
   const double age_s = static_cast<double>(now_ns - joint_state_.received_ns) * 1e-9;
@@ -194,24 +228,81 @@ void ControlLoop::check_joint_state(std::int64_t now_ns) {
   const bool known =
       joint_state_.command_sequence_number != 0 && sequence == joint_state_.command_sequence_number;
   const robot::JointVector error_rad =
-      joint_state_.position_rad - (known ? answered : session_->q_rad());
-  Eigen::Index joint = 0;
-  const double deviation_rad = error_rad.cwiseAbs().maxCoeff(&joint);
+      joint_state_.position_rad - (known ? answered : guard_.last_q_rad());
+  // The largest deviation, a NaN taken as the largest (the reader refuses them; this is the
+  // second line).
+  int joint = 0;
+  double deviation_rad = 0.0;
+  for (int i = 0; i < robot::kJointCount && !std::isnan(deviation_rad); ++i) {
+    if (!(std::abs(error_rad[i]) <= deviation_rad)) {
+      deviation_rad = std::abs(error_rad[i]);
+      joint = i;
+    }
+  }
   if (age_s > settings_.joint_state_max_age_s) {
     fault_text_.format(
         "the measured joint state is %.3f s old (daemon.joint_state_max_age_s = %.3f s): the "
         "robot driver stopped",
         age_s, settings_.joint_state_max_age_s);
-  } else if (deviation_rad > settings_.max_joint_deviation_rad) {
+  } else if (!(deviation_rad <= settings_.max_joint_deviation_rad)) {  // NaN-proof
     fault_text_.format(
         "measured joint %d is %.4f rad from the command (daemon.max_joint_deviation_rad = %.4f): "
         "the robot does not follow",
-        static_cast<int>(joint) + 1, deviation_rad, settings_.max_joint_deviation_rad);
+        joint + 1, deviation_rad, settings_.max_joint_deviation_rad);
   } else {
-    session_->set_robot_joints(session_->q_rad() + error_rad);
+    if (at_start_) {  // the approach moves the command, not the session's model
+      session_->set_robot_joints(guard_.last_q_rad() + error_rad);
+    }
     return;
   }
   fault(fault_text_);
+}
+
+// Not stepping, the command holds where the robot is. A driver that measures it elsewhere (moved
+// by hand, or there when the daemon started) moves the hold there, so that no command pulls the
+// robot back in one cycle and the next approach starts where it stands.
+void ControlLoop::follow_measured_robot() {
+  const robot::JointVector measured_rad =
+      session_->model().chain.limits().clamp(joint_state_.position_rad);
+  if ((measured_rad - guard_.last_q_rad()).cwiseAbs().maxCoeff() >
+      settings_.max_joint_deviation_rad) {
+    guard_.stand_at(measured_rad);
+    approach_.stop();
+    at_start_ = measured_rad == session_->start().ik.q_rad;
+  }
+}
+
+// One controller per robot: while another writes this robot's joint commands, FAULT and send none.
+void ControlLoop::check_other_controllers() {
+  inputs_.other_controllers.read_new(others_);
+  if (others_.count > 0) {
+    fault_text_.format(
+        "another controller commands this robot: %s. No command is sent until it is gone "
+        "(then reset)",
+        others_.first.c_str());
+    fault(fault_text_);
+  }
+}
+
+// The setpoint's c, its changes limited to max_progress_rate_per_s over the time since the last
+// step (a jump ramps, and is counted); it advances only while the controller steps from the start.
+double ControlLoop::limited_progress(std::int64_t now_ns) {
+  if (!machine_.stepping() || !at_start_) {
+    progress_ns_ = 0;
+    return progress_;
+  }
+  const double elapsed_s = progress_ns_ == 0 ? 1.0 / settings_.rate_Hz
+                                             : static_cast<double>(now_ns - progress_ns_) * 1e-9;
+  progress_ns_ = now_ns;
+  const double largest = settings_.max_progress_rate_per_s * elapsed_s;
+  const double change = setpoint_.progress - progress_;
+  if (std::abs(change) > largest) {
+    ++progress_limited_cycles_;
+    progress_ += std::copysign(largest, change);
+  } else {
+    progress_ = setpoint_.progress;
+  }
+  return progress_;
 }
 
 void ControlLoop::fault(const fem::FaultText& reason) {
@@ -223,27 +314,30 @@ void ControlLoop::fault(const fem::FaultText& reason) {
 // The control thread's fault boundary (ARCHITECTURE.md section 5c): an exception from the step (a
 // solver wrapper's, bad_alloc, invalid_argument from the path) is a FAULT with its reason, and the
 // command holds. Copying the reason allocates nothing (fixed-size text).
-CycleResult ControlLoop::guarded_advance() {
+CycleResult ControlLoop::guarded_advance(double c) {
   try {
-    return advance();
+    return advance(c);
   } catch (const std::exception& error) {
     fault_text_.format("the control step failed: %s", error.what());
   } catch (...) {
     fault_text_ = "the control step failed: an exception of unknown type";
   }
   fault(fault_text_);
-  return held();
+  return held(c);
 }
 
-// The command as it is; the last resort (without the errors) should even that throw.
-CycleResult ControlLoop::held() const {
+// The last command again, standing (the errors without it, should even they throw).
+CycleResult ControlLoop::held(double c) {
+  CycleResult result;
   try {
-    return session_->hold(std::clamp(setpoint_.progress, 0.0, 1.0));
+    result = session_->hold(c);
   } catch (...) {
-    CycleResult result;
-    result.q_rad = session_->q_rad();
-    return result;
+    result = CycleResult{};
   }
+  result.q_rad = guard_.last_q_rad();
+  result.qdot_rad_s.setZero();
+  approach_.stop();
+  return result;
 }
 
 // Faults the DDS threads caught in their own bodies.
@@ -254,10 +348,12 @@ void ControlLoop::check_thread_faults() {
   }
 }
 
-CycleResult ControlLoop::advance() {
-  const double c = std::clamp(setpoint_.progress, 0.0, 1.0);
+CycleResult ControlLoop::advance(double c) {
   if (!machine_.stepping()) {
-    return session_->hold(c);
+    return held(c);
+  }
+  if (!at_start_) {
+    return approach_start(c);
   }
   if (settings_.test_step_delay_s > 0.0) {  // a slow step, injected by the deadline tests
     sleep_until(monotonic_ns() + static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
@@ -270,14 +366,58 @@ CycleResult ControlLoop::advance() {
   if (result.in_gel) {
     machine_.handle(Event::entered_gel);
   }
-  if (result.reached_end) {
-    machine_.handle(Event::reached_end);
-  }
+  judge_end(result);
   return result;
+}
+
+// APPROACH before the start pose is reached: the limited-speed joint move to it
+// (runtime/joint_approach.hpp); the inverse steps start from the start pose.
+CycleResult ControlLoop::approach_start(double c) {
+  CycleResult result = session_->hold(c);
+  const robot::JointVector& start_rad = session_->start().ik.q_rad;
+  result.q_rad = approach_.next(guard_.last_q_rad(), start_rad);
+  result.qdot_rad_s = (result.q_rad - guard_.last_q_rad()) * settings_.rate_Hz;
+  at_start_ = result.q_rad == start_rad;
+  return result;
+}
+
+// DONE means the tip is at the path's end: one that lags is given kEndWait_s more to get there,
+// then it is a FAULT, with the distance.
+void ControlLoop::judge_end(const CycleResult& result) {
+  if (!result.reached_end) {
+    cycles_past_end_ = 0;
+    return;
+  }
+  const double error_m = result.objective.e.norm();
+  if (error_m <= settings_.done_tolerance_m) {
+    machine_.handle(Event::reached_end);
+    return;
+  }
+  if (++cycles_past_end_ < static_cast<int>(kEndWait_s * settings_.rate_Hz)) {
+    return;
+  }
+  fault_text_.format(
+      "the tip settled %.2f mm from the path's end, over daemon.done_tolerance_m = %.2f mm, %.1f s "
+      "after c = 1: not DONE",
+      error_m * 1e3, settings_.done_tolerance_m * 1e3, kEndWait_s + InsertionSession::kSettle_s);
+  fault(fault_text_);
+}
+
+// The last check before a command leaves (ARCHITECTURE.md section 5c): one that fails is not
+// sent; FAULT, and the last admitted command holds.
+void ControlLoop::guard(CycleResult& result) {
+  if (guard_.admit(result.q_rad, result.qdot_rad_s, fault_text_)) {
+    return;
+  }
+  fault(fault_text_);
+  result.q_rad = guard_.last_q_rad();
+  result.qdot_rad_s.setZero();
+  approach_.stop();
 }
 
 void ControlLoop::publish(const CycleResult& result, double step_s) {
   CycleSamples samples;
+  samples.send_command = others_.count == 0;
   samples.command.stamp = wall_stamp();
   samples.command.sequence_number = sequence_;
   samples.command.state = static_cast<std::uint8_t>(machine_.state());
@@ -295,7 +435,7 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
   tip.theta2_rad = result.objective.theta2_rad;
   tip.blend_weight = result.objective.w2;
   tip.insertion_depth_m = result.inserted_length_m;
-  tip.progress = setpoint_.progress;
+  tip.progress = progress_;
   copy3(result.p_WTip, tip.tip_w_m);
   copy3(result.p_WTarget, tip.target_w_m);
   recent_commands_[sequence_ % recent_commands_.size()] = {sequence_, result.q_rad};
@@ -342,6 +482,11 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.trajectory_rejected_sequence_number = rejection_.sequence_number;
   static_assert(sizeof status.trajectory_error == sizeof rejection_.reason);
   std::memcpy(status.trajectory_error, rejection_.reason.data(), sizeof status.trajectory_error);
+  status.progress = progress_;
+  status.progress_limited_cycles = progress_limited_cycles_;
+  status.rejected_sample_count = rejections_.count;
+  std::memcpy(status.rejected_sample_reason, rejections_.reason.c_str(),
+              sizeof status.rejected_sample_reason);
   outputs_.status.publish(status);
 }
 

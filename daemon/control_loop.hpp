@@ -13,7 +13,9 @@
 #include "daemon/recent_times.hpp"
 #include "daemon/session_exchange.hpp"
 #include "ipc/topics.hpp"
+#include "runtime/command_guard.hpp"
 #include "runtime/insertion_session.hpp"
+#include "runtime/joint_approach.hpp"
 #include "runtime/latest_value.hpp"
 #include "runtime/spsc_queue.hpp"
 
@@ -36,6 +38,18 @@ struct TimedJointState {
   std::int64_t received_ns = 0;
 };
 
+/// The samples the DDS reader refused so far, and why the last was.
+struct SampleRejections {
+  std::uint32_t count = 0;
+  fem::FaultText reason;
+};
+
+/// The other writers of this robot's joint commands on the domain (another controller).
+struct OtherControllers {
+  int count = 0;
+  fem::FaultText first;  ///< who the first of them is
+};
+
 /// What the DDS input thread hands to the control thread.
 struct ControlInputs {  // ordered by alignment (the cache-line aligned queue first)
   runtime::SpscQueue<ipc::Action, 16> actions;
@@ -44,12 +58,17 @@ struct ControlInputs {  // ordered by alignment (the cache-line aligned queue fi
   /// What the DDS input and publisher threads caught in their bodies: a FAULT with that reason.
   runtime::LatestValue<fem::FaultText> input_thread_fault;
   runtime::LatestValue<fem::FaultText> publisher_thread_fault;
+  runtime::LatestValue<SampleRejections> rejections;
+  runtime::LatestValue<OtherControllers> other_controllers;
+  /// Robot drivers matched on joint_state: with one, an insertion is measured (docs/SAFETY.md).
+  std::atomic<int> joint_state_writers{0};
 };
 
 /// One cycle's samples for the publisher thread.
 struct CycleSamples {
   ipc::JointCommand command{};
   ipc::TipError tip{};
+  bool send_command = true;  ///< false while another controller commands the robot
 };
 
 struct ControlOutputs {
@@ -65,8 +84,11 @@ struct LoopSettings {
   double setpoint_max_age_s = 1.0;
   double joint_state_max_age_s = 0.1;
   double max_joint_deviation_rad = 0.05;
-  int max_consecutive_overruns = 0;  ///< FAULT after so many overruns in a row; 0: never
-  double test_step_delay_s = 0.0;    ///< tests only: added to every step
+  int max_consecutive_overruns = 0;       ///< FAULT after so many overruns in a row; 0: never
+  double test_step_delay_s = 0.0;         ///< tests only: added to every step
+  double approach_speed_fraction = 0.25;  ///< of the joint limits, to a new start pose
+  double max_progress_rate_per_s = 0.1;   ///< the setpoint's changes, limited to this rate
+  double done_tolerance_m = 0.005;        ///< DONE within this of the path's end, else FAULT
   /// The status (its percentiles sort 512 values each) is made every so many cycles, and at once
   /// when the state changes.
   int status_every_cycles = 1;
@@ -95,14 +117,21 @@ class ControlLoop {
  private:
   void adopt_offered_session();
   void apply_actions();
+  void start();
   void request_reset();
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
   void check_joint_state(std::int64_t now_ns);
-  CycleResult guarded_advance();
-  CycleResult advance();
-  [[nodiscard]] CycleResult held() const;
+  void follow_measured_robot();
+  void check_other_controllers();
+  double limited_progress(std::int64_t now_ns);
+  CycleResult guarded_advance(double c);
+  CycleResult advance(double c);
+  CycleResult approach_start(double c);
+  void judge_end(const CycleResult& result);
+  CycleResult held(double c);
   void check_thread_faults();
+  void guard(CycleResult& result);
   /// FAULT with this reason, unless already in FAULT (the first reason stays).
   void fault(const fem::FaultText& reason);
   void publish(const CycleResult& result, double step_s);
@@ -110,6 +139,8 @@ class ControlLoop {
 
   // Ordered by alignment (the fixed-size Eigen vectors first), so the class is not padded.
   TimedJointState joint_state_;
+  runtime::CommandGuard guard_;  ///< the last check of every command (ARCHITECTURE.md 5c)
+  runtime::JointApproach approach_;
   /// The last commands by sequence number modulo the size: what a measured state answers.
   std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_commands_{};
   InsertionSession* session_;
@@ -125,13 +156,21 @@ class ControlLoop {
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
   TrajectoryRejection rejection_;
   fem::FaultText fault_text_;  ///< scratch: a fault's reason with numbers in it
+  SampleRejections rejections_;
+  OtherControllers others_;
+  double progress_ = 0.0;         ///< the c the controller follows: the setpoint, rate-limited
+  std::int64_t progress_ns_ = 0;  ///< when progress_ last advanced (0: not stepping then)
+  std::uint32_t progress_limited_cycles_ = 0;
+  std::int64_t now_ns_ = 0;  ///< the cycle's start
   StateMachine machine_;
   int consecutive_overruns_ = 0;
+  int cycles_past_end_ = 0;  ///< settled at c = 1, off the end
   std::uint32_t sequence_ = 1;        ///< 0 is "not known" in JointState_
   State status_state_ = State::idle;  ///< the state of the last status made
   bool have_setpoint_ = false;
   bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
   bool reset_pending_ = false;     ///< a reset asked for the fresh session it waits for
+  bool at_start_ = true;  ///< the command has reached the session's start pose (else: approach)
 };
 
 }  // namespace needlesteer::daemon

@@ -1,6 +1,9 @@
 #include "daemon/daemon.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <csignal>
 #include <ctime>
 #include <thread>
@@ -19,6 +22,10 @@ ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
   settings.config = daemon.dds_config_file.empty()
                         ? ipc::loopback_config()
                         : ipc::config_file_uri(daemon.dds_config_file.string());
+  settings.robot_namespace = daemon.robot_namespace;
+  std::array<char, 256> host{};
+  gethostname(host.data(), host.size() - 1);
+  settings.identity = fmt::format("needlesteerd pid {} on {}", getpid(), host.data());
   return settings;
 }
 
@@ -39,6 +46,9 @@ LoopSettings loop_settings(const config::Scenario& scenario) {
           .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
           .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
           .test_step_delay_s = scenario.daemon.test_step_delay_s,
+          .approach_speed_fraction = scenario.daemon.approach_speed_fraction,
+          .max_progress_rate_per_s = scenario.daemon.max_progress_rate_per_s,
+          .done_tolerance_m = scenario.daemon.done_tolerance_m,
           // Twice the status rate: the status published is at most half its period old.
           .status_every_cycles = std::max(
               1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
@@ -62,7 +72,8 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
       scenario_(scenario),
       loader_(std::move(scenario_with), sessions_, scenario),
       participant_(dds_settings(scenario.daemon)),
-      dds_inputs_(participant_, inputs_, loader_),
+      dds_inputs_(participant_, inputs_, loader_,
+                  {scenario.robot.chain.limits(), scenario.daemon.max_joint_deviation_rad}),
       publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz,
                  inputs_.publisher_thread_fault),
       loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {}

@@ -8,21 +8,28 @@
 
 #include <spdlog/spdlog.h>
 
+#include "ipc/sample_checks.hpp"
+
 namespace needlesteer::daemon {
 
 DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
-                     SessionLoader& loader)
+                     SessionLoader& loader, JointStateRules joint_state_rules)
     : inputs_(inputs),
       loader_(loader),
+      joint_state_rules_(std::move(joint_state_rules)),
       trajectory_(participant),
       setpoint_(participant),
       command_(participant),
       joint_state_(participant),
+      joint_command_writers_(participant,
+                             participant.topic_name(ipc::Topic<ipc::JointCommand>::name)),
       waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
   ipc::checked(dds_waitset_attach(waitset_.get(), setpoint_.get(), 0), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), command_.get(), 1), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), trajectory_.get(), 2), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), joint_state_.get(), 3), "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), joint_command_writers_.get(), 4),
+               "DDS waitset attach");
 }
 
 namespace {
@@ -52,24 +59,66 @@ void DdsInputs::run(const std::atomic<bool>& stop) {
 
 void DdsInputs::take_samples() {
   dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
-  ipc::Trajectory trajectory{};
-  if (trajectory_.take_newest(trajectory) > 0) {
-    loader_.submit(trajectory);
-  }
-  ipc::JointState joint_state{};
-  if (joint_state_.take_newest(joint_state) > 0) {
-    inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
-                                 joint_state.command_sequence_number, monotonic_ns()});
-  }
-  ipc::Setpoint setpoint{};
-  if (setpoint_.take_newest(setpoint) > 0) {
-    inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
-  }
-  command_.take_each([&](const ipc::Command& command) {
-    if (command.action >= 1 && command.action <= 5) {
-      inputs_.actions.push(static_cast<ipc::Action>(command.action));
+  take_inputs();
+  watch_other_controllers();
+  inputs_.joint_state_writers.store(joint_state_.matched_writers(), std::memory_order_relaxed);
+}
+
+// Each sample in arrival order, checked: a refused one is dropped (the last accepted stays).
+void DdsInputs::take_inputs() {
+  // A trajectory's checks are the loader's (its verdict goes to the status's trajectory_error).
+  trajectory_.take_each([&](const ipc::Trajectory& trajectory) { loader_.submit(trajectory); });
+  const JointStateRules& rules = joint_state_rules_;
+  joint_state_.take_each([&](const ipc::JointState& joint_state) {
+    if (ipc::accept_joint_state(joint_state, rules.limits, rules.tolerance_rad, reason_)) {
+      inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
+                                   joint_state.command_sequence_number, monotonic_ns()});
+    } else {
+      refuse(reason_);
     }
   });
+  setpoint_.take_each([&](const ipc::Setpoint& setpoint) {
+    if (ipc::accept_setpoint(setpoint, reason_)) {
+      inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
+    } else {
+      refuse(reason_);
+    }
+  });
+  command_.take_each([&](const ipc::Command& command) {
+    if (ipc::accept_command(command, reason_)) {
+      inputs_.actions.push(static_cast<ipc::Action>(command.action));
+    } else {
+      refuse(reason_);
+    }
+  });
+}
+
+void DdsInputs::refuse(const fem::FaultText& reason) {
+  ++rejections_.count;
+  rejections_.reason = reason;
+  inputs_.rejections.publish(rejections_);
+  if ((rejections_.count & (rejections_.count - 1)) == 0) {  // 1, 2, 4, ...: no log flood
+    spdlog::warn("{} ({} samples refused so far)", reason.c_str(), rejections_.count);
+  }
+}
+
+// Discovery: another participant's writer of this robot's joint commands is another controller.
+void DdsInputs::watch_other_controllers() {
+  joint_command_writers_.update();
+  const int others = joint_command_writers_.others();
+  if (others == others_seen_) {
+    return;
+  }
+  OtherControllers& slot = inputs_.other_controllers.write_slot();
+  slot.count = others;
+  slot.first = joint_command_writers_.first_other().c_str();
+  inputs_.other_controllers.publish_written();
+  if (others > 0) {
+    spdlog::error("another controller commands this robot: {}", slot.first.c_str());
+  } else {
+    spdlog::info("no other controller of this robot on the domain any more");
+  }
+  others_seen_ = others;
 }
 
 DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
@@ -86,7 +135,9 @@ bool DdsPublisher::shared_memory() const { return dds_is_shared_memory_available
 void DdsPublisher::drain() {
   CycleSamples samples;
   while (outputs_.cycles.pop(samples)) {
-    command_.write(samples.command);
+    if (samples.send_command) {
+      command_.write(samples.command);
+    }
     tip_.write(samples.tip);
   }
 }

@@ -10,26 +10,44 @@
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
 #include "ipc/endpoint.hpp"
+#include "ipc/publication_monitor.hpp"
 
 namespace needlesteer::daemon {
 
+/// What the input thread checks a measured joint state against (ipc/sample_checks.hpp).
+struct JointStateRules {
+  robot::JointLimits limits;
+  double tolerance_rad = 0.0;
+};
+
 class DdsInputs {
  public:
-  DdsInputs(const ipc::Participant& participant, ControlInputs& inputs, SessionLoader& loader);
+  /// Every sample is checked before it is handed over (ipc/sample_checks.hpp); a refused one is
+  /// counted, with its reason, for the status. Discovery tells of other joint-command writers.
+  DdsInputs(const ipc::Participant& participant, ControlInputs& inputs, SessionLoader& loader,
+            JointStateRules joint_state_rules);
   /// The thread's body: until `stop` (wakes at least every 100 ms to look). A fault boundary:
   /// what a round throws is logged and handed to the control loop (FAULT), and the thread goes on.
   void run(const std::atomic<bool>& stop);
 
  private:
   void take_samples();
+  void take_inputs();
+  void watch_other_controllers();
+  void refuse(const fem::FaultText& reason);
 
   ControlInputs& inputs_;
   SessionLoader& loader_;
+  JointStateRules joint_state_rules_;
   ipc::Reader<ipc::Trajectory> trajectory_;
   ipc::Reader<ipc::Setpoint> setpoint_;
   ipc::Reader<ipc::Command> command_;
   ipc::Reader<ipc::JointState> joint_state_;
+  ipc::PublicationMonitor joint_command_writers_;
   ipc::Entity waitset_;
+  SampleRejections rejections_;
+  fem::FaultText reason_;
+  int others_seen_ = 0;
 };
 
 class DdsPublisher {

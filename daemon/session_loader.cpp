@@ -8,15 +8,15 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
+#include "ipc/sample_checks.hpp"
 
 namespace needlesteer::daemon {
 
 std::string trajectory_layer(const ipc::Trajectory& sample) {
-  const auto count = static_cast<int>(sample.point_count);
-  if (count < 2 || count > ipc::kMaxTrajectoryPoints) {
-    throw std::invalid_argument(fmt::format("point_count = {}: allowed 2 to {} points",
-                                            sample.point_count, ipc::kMaxTrajectoryPoints));
+  if (fem::FaultText reason; !ipc::accept_trajectory(sample, reason)) {
+    throw std::invalid_argument(reason.c_str());
   }
+  const auto count = static_cast<int>(sample.point_count);
   std::string layer = "[trajectory]\npoints_m = [\n";
   for (int i = 0; i < count; ++i) {
     const double* p = &sample.points_g_m[3 * i];

@@ -7,8 +7,9 @@ file(READ ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml NEEDLESTEER_LOOPBACK_DDS
 configure_file(loopback_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp @ONLY)
 
 needlesteer_library(needlesteer_ipc
-  SOURCES dds_error.cpp participant.cpp topics.cpp state.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
-  PUBLIC CycloneDDS::ddsc
-  PRIVATE needlesteer_idl)
+  SOURCES dds_error.cpp participant.cpp topics.cpp state.cpp sample_checks.cpp
+          publication_monitor.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
+  PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim
+  PRIVATE needlesteer_idl needlesteer_config)
 # The generated header is part of ipc's interface (ipc/topics.hpp includes it).
 target_include_directories(needlesteer_ipc PUBLIC ${PROJECT_BINARY_DIR}/idl)

@@ -23,10 +23,11 @@ inline QosPtr qos_of(const TopicQos& qos) { return {make_qos(qos), &dds_delete_q
 template <class Sample>
 class Writer {
  public:
+  /// Its user data is the participant's identity: who writes, for the others' discovery.
   explicit Writer(const Participant& participant)
       : writer_(checked(dds_create_writer(participant.get(), topic(participant),
-                                          detail::qos_of(Topic<Sample>::qos).get(), nullptr),
-                        std::string("DDS writer on ") + Topic<Sample>::name)) {}
+                                          writer_qos(participant).get(), nullptr),
+                        "DDS writer on " + participant.topic_name(Topic<Sample>::name))) {}
 
   /// Publishes the sample; false when DDS refused it (the reason is in the return code).
   bool write(const Sample& sample) { return dds_write(writer_.get(), &sample) == DDS_RETCODE_OK; }
@@ -41,9 +42,16 @@ class Writer {
   [[nodiscard]] dds_entity_t get() const { return writer_.get(); }
 
  private:
+  static detail::QosPtr writer_qos(const Participant& participant) {
+    detail::QosPtr qos = detail::qos_of(Topic<Sample>::qos);
+    if (!participant.identity().empty()) {
+      dds_qset_userdata(qos.get(), participant.identity().data(), participant.identity().size());
+    }
+    return qos;
+  }
   static dds_entity_t topic(const Participant& participant) {
-    return create_topic(participant.get(), Topic<Sample>::descriptor, Topic<Sample>::name,
-                        Topic<Sample>::qos);
+    return create_topic(participant.get(), Topic<Sample>::descriptor,
+                        participant.topic_name(Topic<Sample>::name).c_str(), Topic<Sample>::qos);
   }
   Entity writer_;
 };
@@ -52,11 +60,13 @@ template <class Sample>
 class Reader {
  public:
   explicit Reader(const Participant& participant)
-      : reader_(checked(dds_create_reader(participant.get(),
-                                          create_topic(participant.get(), Topic<Sample>::descriptor,
-                                                       Topic<Sample>::name, Topic<Sample>::qos),
-                                          detail::qos_of(Topic<Sample>::qos).get(), nullptr),
-                        std::string("DDS reader on ") + Topic<Sample>::name)),
+      : reader_(checked(
+            dds_create_reader(participant.get(),
+                              create_topic(participant.get(), Topic<Sample>::descriptor,
+                                           participant.topic_name(Topic<Sample>::name).c_str(),
+                                           Topic<Sample>::qos),
+                              detail::qos_of(Topic<Sample>::qos).get(), nullptr),
+            "DDS reader on " + participant.topic_name(Topic<Sample>::name))),
         waitset_(checked(dds_create_waitset(participant.get()), "DDS waitset")) {
     checked(dds_waitset_attach(waitset_.get(), reader_.get(), reader_.get()), "DDS waitset attach");
     checked(dds_set_status_mask(reader_.get(), DDS_DATA_AVAILABLE_STATUS), "DDS status mask");

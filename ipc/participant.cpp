@@ -1,7 +1,9 @@
 #include "ipc/participant.hpp"
 
 #include <filesystem>
+#include <memory>
 
+#include "config/ros_name.hpp"
 #include "ipc/dds_error.hpp"
 
 namespace needlesteer::ipc {
@@ -28,9 +30,30 @@ Entity create_domain(const DdsSettings& settings) {
 
 }  // namespace
 
+namespace {
+
+Entity create_participant(const DdsSettings& settings) {
+  if (const std::string error = config::ros_namespace_error(settings.robot_namespace);
+      !error.empty()) {
+    throw DdsError("DDS robot namespace \"" + settings.robot_namespace + "\": " + error);
+  }
+  const std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(),
+                                                                  &dds_delete_qos);
+  if (!settings.identity.empty()) {
+    dds_qset_userdata(qos.get(), settings.identity.data(), settings.identity.size());
+  }
+  return Entity(checked(dds_create_participant(settings.domain_id, qos.get(), nullptr),
+                        "DDS participant in domain " + std::to_string(settings.domain_id)));
+}
+
+}  // namespace
+
 Participant::Participant(const DdsSettings& settings)
     : domain_(create_domain(settings)),
-      participant_(checked(dds_create_participant(settings.domain_id, nullptr, nullptr),
-                           "DDS participant in domain " + std::to_string(settings.domain_id))) {}
+      participant_(create_participant(settings)),
+      prefix_(settings.robot_namespace.empty() ? "rt/" : "rt/" + settings.robot_namespace + "/"),
+      identity_(settings.identity) {}
+
+std::string Participant::topic_name(const char* topic) const { return prefix_ + topic; }
 
 }  // namespace needlesteer::ipc

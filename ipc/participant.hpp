@@ -14,6 +14,12 @@ struct DdsSettings {
   /// a comma-separated list, as in CYCLONEDDS_URI). Empty: Cyclone's own default, which reads
   /// CYCLONEDDS_URI.
   std::string config;
+  /// The robot's namespace, in every topic's name ("arm_1": rt/arm_1/needlesteer/...; empty:
+  /// rt/needlesteer/...): ROS 2 names, segments of [A-Za-z][A-Za-z0-9_]* separated by '/'.
+  std::string robot_namespace;
+  /// Who this participant is, for the others on the domain (its user data: "needlesteerd pid
+  /// 1234 on host ..."); empty: none.
+  std::string identity;
 };
 
 /// The built-in configuration: config/dds/loopback.xml, compiled in (the programs' default).
@@ -27,10 +33,15 @@ class Participant {
   /// Throws DdsError when the domain or the participant cannot be created (a bad configuration).
   explicit Participant(const DdsSettings& settings);
   [[nodiscard]] dds_entity_t get() const { return participant_.get(); }
+  /// The DDS name of a topic of ipc/topics.hpp: "rt/", the robot namespace, the topic.
+  [[nodiscard]] std::string topic_name(const char* topic) const;
+  [[nodiscard]] const std::string& identity() const { return identity_; }
 
  private:
   Entity domain_;  ///< the domain created with the configuration (none: Cyclone's default)
   Entity participant_;
+  std::string prefix_;  ///< "rt/" and the namespace
+  std::string identity_;
 };
 
 }  // namespace needlesteer::ipc

@@ -1,6 +1,8 @@
 #pragma once
 // The topics of needlesteer (ARCHITECTURE.md section 4): names and types in ROS 2's conventions
-// (topic "rt/<name>", type "needlesteer::msg::dds_::<Type>_"), and each topic's QoS.
+// (topic "rt/[<robot namespace>/]<name>", type "needlesteer::msg::dds_::<Type>_"), and each
+// topic's QoS. The robot's namespace (the participant's, daemon.robot_namespace) makes the topics
+// of one robot its own: one controller per robot on a domain.
 #include <dds/dds.h>
 #include <needlesteer_msgs.h>
 
@@ -30,13 +32,14 @@ struct TopicQos {
   int depth = 1;                 ///< keep-last history
 };
 
-/// Name, type and QoS of a topic, by its sample type.
+/// Name (without the "rt/" prefix and the robot namespace), type and QoS of a topic, by its
+/// sample type.
 template <class Sample>
 struct Topic;
 
 template <>
 struct Topic<Trajectory> {
-  static constexpr const char* name = "rt/needlesteer/trajectory";
+  static constexpr const char* name = "needlesteer/trajectory";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msg_dds__Trajectory__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
@@ -44,21 +47,21 @@ struct Topic<Trajectory> {
 
 template <>
 struct Topic<Setpoint> {
-  static constexpr const char* name = "rt/needlesteer/setpoint";
+  static constexpr const char* name = "needlesteer/setpoint";
   static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Setpoint__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
 };
 
 template <>
 struct Topic<Command> {  // every command counts: a deeper history
-  static constexpr const char* name = "rt/needlesteer/command";
+  static constexpr const char* name = "needlesteer/command";
   static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Command__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 16};
 };
 
 template <>
 struct Topic<JointState> {  // a sensor stream: the newest sample is what matters
-  static constexpr const char* name = "rt/needlesteer/joint_state";
+  static constexpr const char* name = "needlesteer/joint_state";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msg_dds__JointState__desc;
   static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
@@ -66,7 +69,7 @@ struct Topic<JointState> {  // a sensor stream: the newest sample is what matter
 
 template <>
 struct Topic<JointCommand> {
-  static constexpr const char* name = "rt/needlesteer/joint_command";
+  static constexpr const char* name = "needlesteer/joint_command";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msg_dds__JointCommand__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
@@ -74,14 +77,14 @@ struct Topic<JointCommand> {
 
 template <>
 struct Topic<TipError> {
-  static constexpr const char* name = "rt/needlesteer/tip_error";
+  static constexpr const char* name = "needlesteer/tip_error";
   static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__TipError__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
 };
 
 template <>
 struct Topic<Status> {  // a late client sees the daemon's state at once
-  static constexpr const char* name = "rt/needlesteer/status";
+  static constexpr const char* name = "needlesteer/status";
   static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Status__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
 };

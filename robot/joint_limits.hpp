@@ -5,11 +5,12 @@
 
 namespace needlesteer::robot {
 
-/// Joint position and speed limits of the arm.
+/// Joint position, speed and acceleration limits of the arm.
 struct JointLimits {
   JointVector lower_rad = JointVector::Constant(-3.14159);
   JointVector upper_rad = JointVector::Constant(3.14159);
   JointVector speed_max_rad_s = JointVector::Constant(1.0);
+  JointVector acceleration_max_rad_s2 = JointVector::Constant(5.0);
 
   /// True when every joint lies within [lower, upper] (inclusive, with tolerance_rad). Real-time
   /// safe.

@@ -28,9 +28,12 @@ SerialChain SerialChain::rv1a() {
   limits.upper_rad << 150, 120, 155, 160, 90, 200;
   // RV-2AJ sibling's published maxima; J4 is not listed there, 180 deg/s is an assumption.
   limits.speed_max_rad_s << 180, 90, 135, 180, 180, 210;
+  // No acceleration is published: an assumption, each joint at full speed in 0.2 s.
+  limits.acceleration_max_rad_s2 = 5.0 * limits.speed_max_rad_s;
   limits.lower_rad *= kDeg;
   limits.upper_rad *= kDeg;
   limits.speed_max_rad_s *= kDeg;
+  limits.acceleration_max_rad_s2 *= kDeg;
   return {links, limits};
 }
 

@@ -2,6 +2,6 @@
 # the async mode and its worker thread, the in-process queue and mailbox, and the insertion
 # session every program runs (needlesteer run, needlesteerd). Below ipc/: no DDS here.
 needlesteer_library(needlesteer_runtime
-  SOURCES compliance_source.cpp insertion_session.cpp
+  SOURCES command_guard.cpp compliance_source.cpp insertion_session.cpp joint_approach.cpp
   PUBLIC needlesteer_inverse needlesteer_sim needlesteer_config
   PRIVATE Threads::Threads)

@@ -96,6 +96,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
 void InsertionSession::commit(double c, CycleResult& result) {
   compliance_.committed(data_, compliance_clock_s());
   result.qdot_rad_s = (result.q_rad - q_rad_) * scenario_.run.rate_Hz;
+  options_.limits.last_step_rad = result.q_rad - q_rad_;  // the next step's acceleration bound
   q_rad_ = result.q_rad;
   result.stepped = true;
   measure(c, result);
@@ -116,12 +117,14 @@ CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay
   // The failed step left the state as it was: the command holds, with the reason.
   result.q_rad = q_rad_;
   result.qdot_rad_s.setZero();
+  options_.limits.last_step_rad.setZero();
   measure(c, result);
   result.linearization = compliance_.status(data_, compliance_clock_s());  // e.g. how stale
   return result;
 }
 
-CycleResult InsertionSession::hold(double c) const {
+CycleResult InsertionSession::hold(double c) {
+  options_.limits.last_step_rad.setZero();  // a held robot stands: the next step starts from rest
   CycleResult result;
   result.q_rad = q_rad_;
   measure(c, result);

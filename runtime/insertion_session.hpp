@@ -77,8 +77,9 @@ class InsertionSession {
 
   /// prepare, step and commit; on a failure the command holds (result.step.ok = false).
   CycleResult cycle(double c, const robot::JointVector& q_replay_rad = robot::JointVector::Zero());
-  /// The command as it is (a held robot: zero joint speed), with the current errors.
-  [[nodiscard]] CycleResult hold(double c) const;
+  /// The command as it is (a held robot: zero joint speed), with the current errors; the next
+  /// step accelerates from rest.
+  [[nodiscard]] CycleResult hold(double c);
 
   /// The counted errors so far.
   [[nodiscard]] const ErrorStatistics& report() const { return errors_; }

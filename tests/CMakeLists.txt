@@ -89,6 +89,10 @@ needlesteer_test(fault_boundary_tests SERIAL
   SOURCES fault_boundary_test.cpp allocation_counter.cpp
   LIBS needlesteer_daemon)
 
+needlesteer_test(safety_tests
+  SOURCES safety_test.cpp
+  LIBS needlesteer_daemon)
+
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp
   LIBS needlesteer_ipc nlohmann_json::nlohmann_json)

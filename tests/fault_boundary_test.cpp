@@ -162,6 +162,7 @@ TEST_CASE("A reset at 1500 nodes is built off the control thread: no allocation,
   inputs.actions.push(ipc::Action::abort);
   cycle(++k);
   REQUIRE(loop.machine().state() == daemon::State::fault);
+  const robot::JointVector aborted_at = Eigen::Map<const robot::JointVector>(command.position_rad);
   inputs.actions.push(ipc::Action::reset);
   std::size_t allocations = 0;
   double longest_s = 0.0;
@@ -182,6 +183,7 @@ TEST_CASE("A reset at 1500 nodes is built off the control thread: no allocation,
   CHECK(longest_s < kPeriod_s);    // the cycles went on as usual meanwhile
   CHECK(reset_s > 4 * kPeriod_s);  // the fresh session: far longer than a period, elsewhere
   cycle(++k);
-  CHECK(Eigen::Map<const robot::JointVector>(command.position_rad) ==
-        config::require_reachable_start(scenario).ik.q_rad);
+  // READY holds the robot where the abort left it: the next start approaches the start pose.
+  CHECK(Eigen::Map<const robot::JointVector>(command.position_rad) == aborted_at);
+  CHECK(aborted_at != config::require_reachable_start(scenario).ik.q_rad);
 }

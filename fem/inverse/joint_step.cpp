@@ -44,6 +44,25 @@ robot::JointVector bounded_step(const ObjectiveJacobian& J, const robot::JointVe
   return along > 0.0 ? robot::JointVector(dq - towards * (excess / along)) : dq;
 }
 
+// The acceleration limits: each joint's step changes by at most a_max dt^2 from the last period's.
+// The step moves from the last one towards dq as far as the tightest joint allows, a blend of two
+// steps inside the speed limits, so it stays inside them.
+robot::JointVector accelerated_step(const robot::JointVector& dq, const robot::JointLimits& limits,
+                                    const JointStepLimits& step) {
+  if (step.period_s <= 0.0) {
+    return dq;
+  }
+  const robot::JointVector change = dq - step.last_step_rad;
+  double fraction = 1.0;
+  for (int i = 0; i < dq.size(); ++i) {
+    const double largest = limits.acceleration_max_rad_s2[i] * step.period_s * step.period_s;
+    if (std::abs(change[i]) > largest) {
+      fraction = std::min(fraction, largest / std::abs(change[i]));
+    }
+  }
+  return step.last_step_rad + fraction * change;
+}
+
 }  // namespace
 
 std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
@@ -81,6 +100,7 @@ std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const E
   }
   dq = bounded_step(J, dq, damping, stress);
   dq /= std::max(1.0, overshoot(dq, limits, step));
+  dq = accelerated_step(dq, limits, step);
   if (!dq.allFinite()) {
     return std::nullopt;
   }

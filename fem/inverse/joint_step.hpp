@@ -6,7 +6,9 @@
 // bisection on the damping, up to (kWeakDirections sigma_max(J))^2): the weak directions of J,
 // which ask for large joint motions for little tip motion, are shed first and the
 // well-conditioned ones keep their progress, where scaling the whole step would slow them all.
-// What still does not fit is scaled as a whole. Last, the position limits clamp each joint.
+// What still does not fit is scaled as a whole. Then the acceleration limits: the step moves from
+// the last period's towards it only as far as they allow. Last, the position limits clamp each
+// joint.
 #include <limits>
 #include <optional>
 
@@ -27,7 +29,10 @@ inline constexpr double kWeakDirections = 0.1;
 struct JointStepLimits {
   double damping = 0.0;       ///< lambda^2 added to J J^T
   double max_step_rad = 0.0;  ///< per joint and step
-  double period_s = 0.0;      ///< control period, for the speed limits
+  double period_s = 0.0;      ///< control period, for the speed and acceleration limits
+  /// The step of the last period: the acceleration limits bound the change from it (the caller
+  /// keeps it up to date; zero from rest).
+  robot::JointVector last_step_rad = robot::JointVector::Zero();
 };
 
 /// A bound on the needle's bending stress, linearised at q: stress_Pa + gradient dq <= limit_Pa.

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "ipc/state.hpp"
 
 namespace needlesteer::needlectl {
@@ -27,20 +29,40 @@ std::string state_name(std::uint8_t state) {
                     : "state " + std::to_string(state);
 }
 
-Client::Client(const ipc::DdsSettings& settings)
+Client::Client(const ipc::DdsSettings& settings, std::chrono::milliseconds max_silence)
     : participant_(settings),
       setpoint_(participant_),
       command_(participant_),
       trajectory_(participant_),
       status_(participant_),
-      tip_(participant_) {}
+      tip_(participant_),
+      max_silence_(max_silence) {}
 
 std::optional<ipc::Status> Client::status(std::chrono::milliseconds timeout) {
   ipc::Status status{};
   if (status_.wait_newest(status, timeout) > 0) {
     last_status_ = status;
+    last_status_time_ = std::chrono::steady_clock::now();
   }
   return last_status_;
+}
+
+ipc::Status Client::alive_status() {
+  const std::optional<ipc::Status> newest = status(std::chrono::milliseconds(0));
+  const double silence_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_status_time_).count();
+  if (!newest || status_.matched_writers() == 0) {
+    throw std::runtime_error(fmt::format(
+        "the daemon went away: its status writer is gone ({}, last status {:.1f} s ago)",
+        newest ? state_name(newest->state) : "never seen", silence_s));
+  }
+  if (silence_s > std::chrono::duration<double>(max_silence_).count()) {
+    throw std::runtime_error(fmt::format(
+        "the daemon went away: no status for {:.1f} s (it was {}; needlectl --timeout {:.1f})",
+        silence_s, state_name(newest->state),
+        std::chrono::duration<double>(max_silence_).count()));
+  }
+  return *newest;
 }
 
 bool Client::wait_for_daemon(std::chrono::milliseconds timeout) {

@@ -14,10 +14,15 @@ namespace needlesteer::needlectl {
 
 class Client {
  public:
-  explicit Client(const ipc::DdsSettings& settings);
+  /// max_silence: how long the daemon's status may stay away before a wait gives up on it.
+  explicit Client(const ipc::DdsSettings& settings,
+                  std::chrono::milliseconds max_silence = std::chrono::seconds(2));
 
   /// Waits up to `timeout` for the daemon's status (transient-local: its last one at once).
   std::optional<ipc::Status> status(std::chrono::milliseconds timeout);
+  /// The newest status, taken now; throws std::runtime_error when the daemon went away: its
+  /// status writer is gone (a clean stop), or no status came for max_silence (a crash, a hang).
+  ipc::Status alive_status();
   void send(ipc::Action action);
   void send_setpoint(double progress);
   /// Publishes the path (points in the gel rest frame G, m; 2 to kMaxTrajectoryPoints) under a
@@ -40,6 +45,8 @@ class Client {
   std::uint32_t setpoints_sent_ = 0;
   std::uint32_t commands_sent_ = 0;
   std::optional<ipc::Status> last_status_;
+  std::chrono::steady_clock::time_point last_status_time_;
+  std::chrono::milliseconds max_silence_;
 };
 
 /// The state's name (Status::state, JointCommand::state).

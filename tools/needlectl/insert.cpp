@@ -72,9 +72,7 @@ void ramp(Client& client, double rate_per_s, bool progress_bar, LiveTip& errors,
       end_of_ramp = Clock::now();
     }
     client.poll_tips(collect);
-    if (const auto status = client.status(0ms)) {
-      summary.status = *status;
-    }
+    summary.status = client.alive_status();
     const State state = state_of(summary.status);
     if (progress_bar) {
       draw(c, errors, state);

@@ -10,6 +10,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <CLI/CLI.hpp>
 
+#include "config/ros_name.hpp"
 #include "tools/needlectl/insert.hpp"
 #include "tools/needlectl/trajectory.hpp"
 
@@ -21,6 +22,7 @@ using namespace std::chrono_literals;
 struct Options {
   int domain = 0;
   std::string dds_config;
+  std::string robot_namespace;
   double timeout_s = 2.0;
 };
 
@@ -29,7 +31,13 @@ ipc::DdsSettings settings_of(const Options& options) {
   settings.domain_id = static_cast<std::uint32_t>(options.domain);
   settings.config = options.dds_config.empty() ? ipc::loopback_config()
                                                : ipc::config_file_uri(options.dds_config);
+  settings.robot_namespace = options.robot_namespace;
+  settings.identity = fmt::format("needlectl pid {}", getpid());
   return settings;
+}
+
+std::chrono::milliseconds max_silence(const Options& options) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_s * 1e3));
 }
 
 // The daemon's status, or an error naming where no daemon answered.
@@ -89,7 +97,7 @@ std::string state_after(ipc::Action action) {
 void add_action(CLI::App& app, const char* name, const char* description, ipc::Action action,
                 const Options& options) {
   app.add_subcommand(name, description)->callback([&options, action, name] {
-    needlectl::Client client(settings_of(options));
+    needlectl::Client client(settings_of(options), max_silence(options));
     const std::string before = needlectl::state_name(daemon_status(client, options).state);
     client.wait_for_daemon(2s);
     client.send(action);
@@ -104,9 +112,8 @@ void add_action(CLI::App& app, const char* name, const char* description, ipc::A
         throw std::runtime_error(
             fmt::format("{} was not taken: the daemon stayed {} (from {})", name, state, before));
       }
-      if (const auto status = client.status(200ms)) {
-        state = needlectl::state_name(status->state);
-      }
+      client.status(200ms);
+      state = needlectl::state_name(client.alive_status().state);
     }
   });
 }
@@ -125,7 +132,7 @@ struct Arguments {
 void add_setpoint_and_actions(CLI::App& app, Arguments& a) {
   app.add_subcommand("setpoint", "Send one setpoint c")
       ->callback([&a] {
-        needlectl::Client client(settings_of(a.options));
+        needlectl::Client client(settings_of(a.options), max_silence(a.options));
         daemon_status(client, a.options);
         client.wait_for_daemon(2s);
         client.send_setpoint(a.progress);
@@ -150,7 +157,7 @@ void add_trajectory(CLI::App& app, Arguments& a) {
       "trajectory.points_m) and wait for the daemon to accept or refuse it");
   command->callback([&a] {
     const auto points = needlectl::read_trajectory_file(a.trajectory_file);
-    needlectl::Client client(settings_of(a.options));
+    needlectl::Client client(settings_of(a.options), max_silence(a.options));
     const ipc::Status before = daemon_status(client, a.options);
     const std::string state = needlectl::state_name(before.state);
     if (state != "IDLE" && state != "READY") {
@@ -177,7 +184,7 @@ void add_trajectory(CLI::App& app, Arguments& a) {
 void add_insert_and_watch(CLI::App& app, Arguments& a) {
   app.add_subcommand("insert", "Start and ramp c to 1, showing the tip error; print a summary")
       ->callback([&a] {
-        needlectl::Client client(settings_of(a.options));
+        needlectl::Client client(settings_of(a.options), max_silence(a.options));
         const ipc::Status status = daemon_status(client, a.options);
         const needlectl::InsertSummary summary =
             needlectl::insert(client, status, a.speed_mm_s, isatty(STDERR_FILENO) != 0);
@@ -196,7 +203,7 @@ void add_insert_and_watch(CLI::App& app, Arguments& a) {
       "--out", a.out_dir, "Write DIR/tip_error.csv (every cycle) and DIR/summary.json");
   app.add_subcommand("watch", "Print the tip error of every cycle")
       ->callback([&a] {
-        needlectl::Client client(settings_of(a.options));
+        needlectl::Client client(settings_of(a.options), max_silence(a.options));
         daemon_status(client, a.options);
         watch(client, a.count);
       })
@@ -208,14 +215,25 @@ void add_insert_and_watch(CLI::App& app, Arguments& a) {
 int main(int argc, char** argv) {
   CLI::App app{"needlectl: drive needlesteerd over DDS", "needlectl"};
   app.require_subcommand(1);
+  // The common options before or after the subcommand ("needlectl insert --domain 42").
+  app.fallthrough();
   Arguments a;
-  app.add_option("--domain", a.options.domain, "DDS domain of the daemon")->capture_default_str();
+  app.add_option("--domain", a.options.domain, "DDS domain of the daemon")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--dds-config", a.options.dds_config,
-                 "Cyclone DDS configuration file (default: the built-in loopback one)");
-  app.add_option("--timeout", a.options.timeout_s, "Seconds to wait for the daemon")
-      ->capture_default_str();
+                 "Cyclone DDS configuration file (default: the built-in loopback one)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--robot-namespace", a.options.robot_namespace,
+                 "The robot's namespace in the topic names (daemon.robot_namespace)")
+      ->check([](const std::string& name) { return config::ros_namespace_error(name); });
+  app.add_option("--timeout", a.options.timeout_s,
+                 "Seconds to wait for the daemon, and that its status may stay away during a "
+                 "wait before needlectl gives up on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_subcommand("status", "Print the daemon's state and timing")->callback([&a] {
-    needlectl::Client client(settings_of(a.options));
+    needlectl::Client client(settings_of(a.options), max_silence(a.options));
     print_status(daemon_status(client, a.options));
     std::cout << "DDS transport: "
               << (client.shared_memory() ? "shared memory (iceoryx)" : "network (UDP)") << '\n';

@@ -95,12 +95,13 @@ ipc::Status send_trajectory(Client& client, const std::vector<std::array<double,
   const std::uint32_t sequence = client.send_trajectory(points);
   const auto until = std::chrono::steady_clock::now() + verdict_timeout;
   while (std::chrono::steady_clock::now() < until) {
-    const std::optional<ipc::Status> status = client.status(std::chrono::milliseconds(200));
-    if (status && status->trajectory_sequence_number == sequence) {
-      return *status;
+    client.status(std::chrono::milliseconds(200));
+    const ipc::Status status = client.alive_status();
+    if (status.trajectory_sequence_number == sequence) {
+      return status;
     }
-    if (status && status->trajectory_rejected_sequence_number == sequence) {
-      throw std::runtime_error(status->trajectory_error);
+    if (status.trajectory_rejected_sequence_number == sequence) {
+      throw std::runtime_error(status.trajectory_error);
     }
   }
   throw std::runtime_error(

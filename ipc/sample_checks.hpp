@@ -1,0 +1,24 @@
+#pragma once
+// What the daemon's DDS reader refuses (ARCHITECTURE.md section 5c: every input is checked where
+// it enters): a sample that is not finite, or out of its range. A refused sample changes nothing
+// (the newest accepted one stays); the reason goes to the status topic (rejected_sample_reason).
+// Pure functions of the sample's bytes, so that any bytes may be fed to them (the fuzz target).
+#include "fem/sim/fault_text.hpp"
+#include "ipc/topics.hpp"
+#include "robot/joint_limits.hpp"
+
+namespace needlesteer::ipc {
+
+/// progress finite and in [0, 1].
+bool accept_setpoint(const Setpoint& sample, fem::FaultText& reason);
+/// action one of ipc::Action.
+bool accept_command(const Command& sample, fem::FaultText& reason);
+/// Every joint finite and inside the limits widened by tolerance_rad (a driver's measurement at
+/// a limit may read a little past it; further, the driver or the robot is broken).
+bool accept_joint_state(const JointState& sample, const robot::JointLimits& limits,
+                        double tolerance_rad, fem::FaultText& reason);
+/// point_count in [2, kMaxTrajectoryPoints] and those points finite (the scenario's rules, inside
+/// the gel and long enough, are the session loader's).
+bool accept_trajectory(const Trajectory& sample, fem::FaultText& reason);
+
+}  // namespace needlesteer::ipc

@@ -1,0 +1,72 @@
+#pragma once
+// A daemon's control loop in the test's process, on its own session (and session exchange), fed
+// through its mailboxes as the DDS input thread would, on a clock of the test's: each cycle is
+// one period after the last, so that runs are repeatable however loaded the machine.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/scenario_loader.hpp"
+#include "daemon/control_loop.hpp"
+#include "daemon/session_exchange.hpp"
+
+namespace needlesteer::testing {
+
+/// The built-in scenario on a coarse gel (a model built in a fraction of a second), overridden.
+inline config::Scenario small_scenario(std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), "gel.target_nodes=600");
+  return config::load_scenario(std::nullopt, overrides);
+}
+
+// In the order of construction (the loop runs the exchange's session), not the tightest packing.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding)
+struct LoopFixture {
+  daemon::SessionExchange exchange;
+  daemon::ControlInputs inputs;
+  daemon::ControlOutputs outputs;
+  daemon::ControlLoop loop;
+  daemon::CycleSamples samples{};  ///< the newest cycle's
+  ipc::Status status{};            ///< the newest
+  double period_s;
+  std::int64_t now_ns = 1'000'000'000;
+  std::uint32_t setpoints = 0;
+  double setpoint = 0.0;
+  bool has_setpoint = false;
+
+  /// settings: the loop's, at the scenario's rate.
+  explicit LoopFixture(const config::Scenario& scenario, daemon::LoopSettings settings = {})
+      : exchange(std::make_unique<runtime::InsertionSession>(scenario)),
+        loop(exchange.first(), at_rate(settings, scenario), inputs, outputs, &exchange),
+        period_s(1.0 / scenario.run.rate_Hz) {}
+
+  static daemon::LoopSettings at_rate(daemon::LoopSettings settings,
+                                      const config::Scenario& scenario) {
+    settings.rate_Hz = scenario.run.rate_Hz;
+    return settings;
+  }
+
+  /// From now on, c is published before every cycle (a client that publishes every period).
+  void send_setpoint(double c) {
+    setpoint = c;
+    has_setpoint = true;
+  }
+
+  /// One cycle, a period after the last; its samples and the newest status kept.
+  void cycle() {
+    now_ns += static_cast<std::int64_t>(period_s * 1e9);
+    if (has_setpoint) {
+      inputs.setpoint.publish({setpoint, ++setpoints, now_ns});
+    }
+    loop.cycle(now_ns);
+    while (outputs.cycles.pop(samples)) {
+    }
+    outputs.status.read_new(status);
+  }
+
+  [[nodiscard]] robot::JointVector commanded() const {
+    return Eigen::Map<const robot::JointVector>(samples.command.position_rad);
+  }
+  [[nodiscard]] daemon::State state() const { return loop.machine().state(); }
+};
+
+}  // namespace needlesteer::testing
