@@ -125,6 +125,7 @@ void ControlLoop::adopt_offered_session() {
     progress_ = 0.0;
     if (reset_pending_) {  // the fresh session: DONE or FAULT -> READY
       reset_pending_ = false;
+      anchor_pending_ = true;
       exchange_->cancel_fresh_session_request();
       machine_.handle(Event::reset);
       fault_.clear();
@@ -211,11 +212,13 @@ void ControlLoop::check_overruns() {
 void ControlLoop::check_joint_state(std::int64_t now_ns) {
   const bool measured = inputs_.joint_state.read_new(joint_state_);
   if (!machine_.stepping()) {
-    if (measured) {
+    if (measured && anchor_pending_) {
       follow_measured_robot();
+      anchor_pending_ = false;
     }
     return;
   }
+  anchor_pending_ = false;
   if (!have_joint_state_) {  // this insertion runs without a driver
     return;
   }
@@ -258,9 +261,10 @@ void ControlLoop::check_joint_state(std::int64_t now_ns) {
   fault(fault_text_);
 }
 
-// Not stepping, the command holds where the robot is. A driver that measures it elsewhere (moved
-// by hand, or there when the daemon started) moves the hold there, so that no command pulls the
-// robot back in one cycle and the next approach starts where it stands.
+// Not stepping, the command holds where the robot is. A driver that measures it elsewhere when the
+// daemon starts or resets (moved by hand, or there before) moves the hold there, which is no
+// motion, so that no command pulls the robot back in one cycle and the next approach starts where
+// it stands. Once only: a driver with an offset would otherwise walk the hold away.
 void ControlLoop::follow_measured_robot() {
   const robot::JointVector measured_rad =
       session_->model().chain.limits().clamp(joint_state_.position_rad);

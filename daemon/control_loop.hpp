@@ -171,6 +171,7 @@ class ControlLoop {
   bool have_joint_state_ = false;  ///< a robot driver publishes: its joints are the robot's
   bool reset_pending_ = false;     ///< a reset asked for the fresh session it waits for
   bool at_start_ = true;  ///< the command has reached the session's start pose (else: approach)
+  bool anchor_pending_ = true;  ///< the hold may move to the first measured joints (start, reset)
 };
 
 }  // namespace needlesteer::daemon

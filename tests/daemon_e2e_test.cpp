@@ -10,12 +10,15 @@
 
 #include <fstream>
 #include <future>
+#include <limits>
+#include <optional>
 #include <regex>
 #include <thread>
 
 #include "daemon_process.hpp"
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
+#include "robot/serial_chain.hpp"
 #include "run_program.hpp"
 #include "scenario_file.hpp"
 
@@ -399,4 +402,182 @@ TEST_CASE("needlesteerd: an insertion over shared memory (iceoryx)", "[daemon][d
   CHECK(daemon.process.terminate() == 0);
   CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log", "shared memory", 1s));
   CHECK(roudi.terminate() == 0);
+}
+
+namespace {
+
+// Every joint command the daemon sends, checked as a robot would want them: finite, inside the
+// joint limits, and each step (a stop aside) inside the speed and acceleration limits.
+struct CommandMonitor {
+  robot::JointLimits limits = robot::SerialChain::rv1a().limits();
+  int received = 0;
+  int bad = 0;
+  double speed_ratio = 0.0;
+  double acceleration_ratio = 0.0;
+  std::optional<robot::JointVector> last;
+  robot::JointVector last_step = robot::JointVector::Zero();
+
+  void add(const ipc::JointCommand& command) {
+    const robot::JointVector q = Eigen::Map<const robot::JointVector>(command.position_rad);
+    ++received;
+    if (!q.allFinite() || !limits.contains(q) ||
+        !Eigen::Map<const robot::JointVector>(command.velocity_rad_s).allFinite()) {
+      ++bad;
+      return;
+    }
+    if (last) {
+      constexpr double kPeriod_s = 0.025;
+      const robot::JointVector step = q - *last;
+      speed_ratio =
+          std::max(speed_ratio,
+                   (step.array().abs() / (limits.speed_max_rad_s.array() * kPeriod_s)).maxCoeff());
+      if (!step.isZero()) {  // a stop is always allowed
+        acceleration_ratio = std::max(
+            acceleration_ratio, ((step - last_step).array().abs() /
+                                 (limits.acceleration_max_rad_s2.array() * kPeriod_s * kPeriod_s))
+                                    .maxCoeff());
+      }
+      last_step = step;
+    }
+    last = q;
+  }
+};
+
+// A hostile client's samples, each refused at the daemon's reader.
+void send_hostile_samples(const ipc::Participant& attacker) {
+  ipc::Writer<ipc::Setpoint> setpoints(attacker);
+  ipc::Writer<ipc::JointState> joint_states(attacker);
+  ipc::Writer<ipc::Command> commands(attacker);
+  std::this_thread::sleep_for(500ms);  // matched
+  std::uint32_t n = 1000;
+  for (const double c : {std::numeric_limits<double>::infinity(), 2.0, 1e308,
+                         std::numeric_limits<double>::quiet_NaN(), -0.5}) {
+    ipc::Setpoint setpoint{};
+    setpoint.sequence_number = ++n;
+    setpoint.progress = c;
+    setpoints.write(setpoint);
+    std::this_thread::sleep_for(30ms);
+  }
+  ipc::JointState state{};
+  state.position_rad[3] = std::numeric_limits<double>::quiet_NaN();
+  joint_states.write(state);
+  ipc::Command command{};
+  command.action = 9;
+  commands.write(command);
+  std::this_thread::sleep_for(30ms);
+  for (int k = 0; k < 200; ++k) {  // valid, but jumps to 1: limited to the progress rate
+    ipc::Setpoint jump{};
+    jump.sequence_number = ++n;
+    jump.progress = 1.0;
+    setpoints.write(jump);
+    std::this_thread::sleep_for(1ms);
+  }
+}
+
+}  // namespace
+
+TEST_CASE(
+    "needlesteerd: hostile samples and a new start pose never make a non-finite, out-of-limit "
+    "or jumping command",
+    "[daemon][dds][safety]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const ipc::Participant participant(client_settings(daemon.domain));
+  ipc::Reader<ipc::JointCommand> commands(participant);
+  ipc::Reader<ipc::Status> statuses(participant);
+  CommandMonitor monitor;
+  const auto drain = [&] { commands.take_each([&](const auto& c) { monitor.add(c); }); };
+  // The path moved 20 mm: another start pose, taken in READY, approached at the start.
+  const std::string moved_csv =
+      "x_m,y_m,z_m\n0.060,0.030,0.100\n0.061,0.030,0.085\n0.063,0.030,0.070\n0.066,0.030,0.055\n";
+  REQUIRE(
+      run_program(daemon.ctl("trajectory " + write_file(folder, "moved.csv", moved_csv).string()))
+          .status == 0);
+  auto insertion = std::async(std::launch::async,
+                              [&] { return run_program(daemon.ctl("insert --speed 7.68")); });
+  const auto attack = std::async(std::launch::async, [&] {
+    std::this_thread::sleep_for(2s);
+    send_hostile_samples(ipc::Participant(client_settings(daemon.domain)));
+  });
+  while (insertion.wait_for(10ms) != std::future_status::ready) {
+    drain();
+  }
+  drain();
+  const auto result = insertion.get();
+  INFO(result.out << result.err);
+  CHECK(result.status == 0);
+  CHECK_THAT(result.out, Catch::Matchers::StartsWith("DONE"));
+  CAPTURE(monitor.received, monitor.speed_ratio, monitor.acceleration_ratio);
+  CHECK(monitor.received > 100);
+  CHECK(monitor.bad == 0);
+  CHECK(monitor.speed_ratio <= 1.0);
+  CHECK(monitor.acceleration_ratio <= 1.0);
+  ipc::Status status{};
+  REQUIRE(statuses.wait_newest(status, 2s) > 0);
+  CHECK(status.rejected_sample_count == 7);  // 5 setpoints, the joint state, the command
+  CHECK(status.progress_limited_cycles >= 1);
+  CHECK(status.state == 5);  // DONE
+  CHECK(daemon.process.terminate() == 0);
+  CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log",
+                               "setpoint 1001 refused: progress = inf, allowed [0, 1]", 1s));
+}
+
+TEST_CASE("needlesteerd: a second controller of the robot on the domain: neither commands",
+          "[daemon][dds][safety]") {
+  const TemporaryFolder folder;
+  RunningDaemon first(folder, {});
+  REQUIRE(first.wait_for("READY=1", 60s));
+  const ipc::Participant participant(client_settings(first.domain));
+  ipc::Reader<ipc::JointCommand> commands(participant);
+  {
+    const TemporaryFolder second_folder;
+    RunningDaemon second(second_folder, {});
+    REQUIRE(second.wait_for("READY=1", 60s));
+    std::this_thread::sleep_for(1500ms);  // discovery, and the commands on the way drained
+    commands.take_each([](const auto&) {});
+    std::this_thread::sleep_for(1000ms);
+    CHECK(commands.take_each([](const auto&) {}) == 0);  // no joint command from either
+    const auto shown = run_program(first.ctl("status"));
+    CHECK_THAT(shown.out, Catch::Matchers::Contains("FAULT: another controller commands this "
+                                                    "robot: needlesteerd pid " +
+                                                    std::to_string(second.process.pid())));
+    CHECK(second.process.terminate() == 0);
+  }
+  // Alone again (the other's writer is gone): commands again, and a reset is taken.
+  std::this_thread::sleep_for(1500ms);  // the other's disposal discovered
+  commands.take_each([](const auto&) {});
+  std::this_thread::sleep_for(1000ms);
+  CHECK(commands.take_each([](const auto&) {}) > 30);  // 40 Hz again
+  CHECK(run_program(first.ctl("reset")).status == 0);
+  // A daemon of another robot (its own namespace) on the same domain is no conflict.
+  const TemporaryFolder other_folder;
+  RunningDaemon other(other_folder, {"daemon.robot_namespace=arm_2"});
+  REQUIRE(other.wait_for("READY=1", 60s));
+  std::this_thread::sleep_for(1500ms);
+  const auto shown = run_program(first.ctl("status"));
+  CHECK_THAT(shown.out, Catch::Matchers::StartsWith("state READY"));
+  CHECK(other.process.terminate() == 0);
+  CHECK(first.process.terminate() == 0);
+}
+
+TEST_CASE("needlectl: a daemon stopped mid-insertion ends the wait with exit 1 at once",
+          "[daemon][dds][safety]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  // The options after the subcommand too, as people type them.
+  const std::string insert = kCtl + " insert --speed 1 --domain " + std::to_string(daemon.domain);
+  auto insertion = std::async(std::launch::async, [&] { return run_program(insert); });
+  std::this_thread::sleep_for(3s);
+  const auto stopped = std::chrono::steady_clock::now();
+  CHECK(daemon.process.terminate() == 0);
+  REQUIRE(insertion.wait_for(10s) == std::future_status::ready);
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
+  const auto result = insertion.get();
+  INFO(result.out << result.err);
+  CHECK(result.status == 1);
+  CHECK_THAT(result.err, Catch::Matchers::Contains("the daemon went away"));
+  CHECK(waited_s < 3.0);  // needlectl --timeout 2 s at most
 }
