@@ -547,8 +547,12 @@ TEST_CASE("needlesteerd: a second controller of the robot on the domain: neither
   // Alone again (the other's writer is gone): commands again, and a reset is taken.
   std::this_thread::sleep_for(1500ms);  // the other's disposal discovered
   commands.take_each([](const auto&) {});
-  std::this_thread::sleep_for(1000ms);
-  CHECK(commands.take_each([](const auto&) {}) > 30);  // 40 Hz again
+  int received = 0;  // over a second, taken often (the reader keeps the last 8)
+  for (int k = 0; k < 100; ++k) {
+    std::this_thread::sleep_for(10ms);
+    received += commands.take_each([](const auto&) {});
+  }
+  CHECK(received > 30);  // 40 Hz again
   CHECK(run_program(first.ctl("reset")).status == 0);
   // A daemon of another robot (its own namespace) on the same domain is no conflict.
   const TemporaryFolder other_folder;
