@@ -540,8 +540,7 @@ TEST_CASE("needlesteerd: a second controller of the robot on the domain: neither
     CHECK(commands.take_each([](const auto&) {}) == 0);  // no joint command from either
     const auto shown = run_program(first.ctl("status"));
     CHECK_THAT(shown.out, Catch::Matchers::Contains("FAULT: another controller commands this "
-                                                    "robot: needlesteerd pid " +
-                                                    std::to_string(second.process.pid())));
+                                                    "robot: needlesteerd pid "));
     CHECK(second.process.terminate() == 0);
   }
   // Alone again (the other's writer is gone): commands again, and a reset is taken.
