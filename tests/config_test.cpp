@@ -162,6 +162,23 @@ TEST_CASE("A trajectory point outside the gel is rejected", "[config][errors]") 
         "[0, gel.size_m] on every axis");
 }
 
+TEST_CASE("A trajectory shorter than an insertion is rejected", "[config][errors]") {
+  CHECK(load_error("[trajectory]\npoints_m = [[0.04, 0.03, 0.1], [0.04, 0.03, 0.099]]\n") ==
+        "scenario.toml:2: trajectory.points_m = [[0.04, 0.03, 0.1], [0.04, 0.03, 0.099]]: the path "
+        "is 1 mm long: at least 5 mm is an insertion");
+  CHECK_THAT(load_error("[trajectory]\npoints_m = [[0.04, 0.03, 0.1], [0.04, 0.03, 0.099998]]\n"),
+             Contains("the path is 0.002 mm long: at least 5 mm is an insertion"));
+}
+
+TEST_CASE("The daemon's DDS file must exist, its robot namespace be a ROS 2 name",
+          "[config][errors]") {
+  CHECK_THAT(load_error("[daemon]\ndds_config = \"missing.xml\"\n"),
+             Contains("daemon.dds_config = \"missing.xml\": no such file: "));
+  CHECK_THAT(load_error("[daemon]\nrobot_namespace = \"arm-2\"\n"),
+             Contains("daemon.robot_namespace = \"arm-2\": \"arm-2\": allowed: segments of a "
+                      "letter then letters, digits or '_', separated by '/'"));
+}
+
 TEST_CASE("An unreachable start pose is rejected", "[config][errors]") {
   // The loader takes the scenario (it solves no inverse kinematics); setting up the insertion
   // refuses it, located where the path came from.

@@ -387,3 +387,29 @@ TEST_CASE("Joint step: a stress bound moves along J's null space first, then giv
   stress.limit_Pa = 802e6;
   CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value() == free);
 }
+
+TEST_CASE("Joint step: the acceleration limits bound its change from the last period's step",
+          "[inverse]") {
+  robot::JointLimits limits = unit_limits();
+  limits.acceleration_max_rad_s2.setConstant(1.0);  // a dt^2 = 0.000625 rad at 40 Hz
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  for (int i = 0; i < 4; ++i) {
+    J(i, i) = 1.0;
+  }
+  const Eigen::Vector4d T(0.002, -0.001, 0.0, 0.0);  // asks dq0 = -0.002, dq1 = 0.001
+  fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
+  // From rest: the step moves 0.000625 rad on its largest joint, the direction kept.
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[0], WithinAbs(-0.000625, 1e-15));
+  CHECK_THAT(dq[1], WithinAbs(0.0003125, 1e-15));
+  // After a step the same way, the full step fits: unchanged.
+  step.last_step_rad << -0.0015, 0.0008, 0.0, 0.0, 0.0, 0.0;
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[0], WithinAbs(-0.002, 1e-15));
+  CHECK_THAT(dq[1], WithinAbs(0.001, 1e-15));
+  // After a step the other way, it brakes by a_max dt^2 on the joint that must change most.
+  step.last_step_rad << 0.002, 0.0, 0.0, 0.0, 0.0, 0.0;
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[0], WithinAbs(0.002 - 0.000625, 1e-15));
+  CHECK((dq - step.last_step_rad).cwiseAbs().maxCoeff() <= 0.000625 + 1e-15);
+}

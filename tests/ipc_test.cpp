@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
 #include <thread>
 
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
+#include "ipc/sample_checks.hpp"
+#include "robot/serial_chain.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::Contains;
@@ -126,4 +129,61 @@ TEST_CASE("A configuration Cyclone DDS rejects is reported with the configuratio
       "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"no-such-nic0\"/>"
       "</Interfaces></General></Domain></CycloneDDS>";
   CHECK_THROWS_WITH(ipc::Participant(settings), Contains("DDS domain") && Contains("no-such-nic0"));
+}
+
+TEST_CASE("The reader's checks refuse what is not finite or out of range, saying why", "[ipc]") {
+  fem::FaultText reason;
+  ipc::Setpoint setpoint{};
+  setpoint.sequence_number = 7;
+  for (const double c : {0.0, 0.5, 1.0}) {
+    setpoint.progress = c;
+    CHECK(ipc::accept_setpoint(setpoint, reason));
+  }
+  for (const double c : {std::numeric_limits<double>::infinity(), 2.0, 1e308, -1e-9,
+                         std::numeric_limits<double>::quiet_NaN()}) {
+    setpoint.progress = c;
+    CHECK_FALSE(ipc::accept_setpoint(setpoint, reason));
+  }
+  CHECK(std::string(reason.c_str()) == "setpoint 7 refused: progress = nan, allowed [0, 1]");
+
+  const robot::JointLimits limits = robot::SerialChain::rv1a().limits();
+  ipc::JointState state{};
+  state.position_rad[2] = 1.5;  // joint 3's range is [60, 155] deg
+  CHECK(ipc::accept_joint_state(state, limits, 0.05, reason));
+  state.position_rad[4] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(ipc::accept_joint_state(state, limits, 0.05, reason));
+  CHECK(std::string(reason.c_str()) == "joint_state refused: joint 5 = nan rad, not finite");
+  state.position_rad[4] = 0.0;
+  state.position_rad[2] = 0.9;
+  CHECK_FALSE(ipc::accept_joint_state(state, limits, 0.05, reason));
+  CHECK_THAT(std::string(reason.c_str()),
+             Catch::Matchers::Contains("joint 3 = 0.90000 rad, allowed [0.99720, 2.75526] rad"));
+
+  ipc::Command command{};
+  command.action = 5;
+  CHECK(ipc::accept_command(command, reason));
+  command.action = 0;
+  CHECK_FALSE(ipc::accept_command(command, reason));
+
+  ipc::Trajectory trajectory{};
+  trajectory.sequence_number = 3;
+  trajectory.point_count = 65;
+  CHECK_FALSE(ipc::accept_trajectory(trajectory, reason));
+  CHECK(std::string(reason.c_str()) == "trajectory 3 refused: point_count = 65, allowed 2 to 64");
+  trajectory.point_count = 2;
+  CHECK(ipc::accept_trajectory(trajectory, reason));
+  trajectory.points_g_m[4] = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(ipc::accept_trajectory(trajectory, reason));
+  CHECK(std::string(reason.c_str()) == "trajectory 3 refused: point 1's y = inf m, not finite");
+}
+
+TEST_CASE("The robot's namespace is in every topic's name, and must be a ROS 2 name", "[ipc]") {
+  ipc::DdsSettings settings = testing::test_dds_settings();
+  settings.robot_namespace = "lab/arm_2";
+  const ipc::Participant participant(settings);
+  CHECK(participant.topic_name("needlesteer/setpoint") == "rt/lab/arm_2/needlesteer/setpoint");
+  for (const char* bad : {"2arm", "arm/", "/arm", "arm-2", "a//b"}) {
+    settings.robot_namespace = bad;
+    CHECK_THROWS_AS(ipc::Participant(settings), ipc::DdsError);
+  }
 }
