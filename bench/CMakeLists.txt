@@ -6,3 +6,10 @@ needlesteer_program(mechanics_bench SOURCES mechanics_bench.cpp LIBS needlesteer
 needlesteer_program(insertion_bench SOURCES insertion_bench.cpp LIBS needlesteer_sim needlesteer_config)
 
 needlesteer_program(daemon_latency_bench SOURCES daemon_latency_bench.cpp LIBS needlesteer_ipc CLI11::CLI11 spdlog::spdlog)
+
+# The soak of docs/SAFETY.md: needlesteerd through repeated insertions, hostile samples, resets.
+needlesteer_program(soak_bench SOURCES soak_bench.cpp
+  LIBS needlesteer_ipc CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_definitions(soak_bench PRIVATE NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
+                                              NEEDLECTL="$<TARGET_FILE:needlectl>")
+add_dependencies(soak_bench needlesteerd needlectl)

@@ -242,7 +242,11 @@ void ControlLoop::check_joint_state(std::int64_t now_ns) {
       joint = i;
     }
   }
-  if (age_s > settings_.joint_state_max_age_s) {
+  if (joint_state_.received_ns == 0) {
+    fault_text_ =
+        "a robot driver is matched on joint_state but has sent no valid measurement: the robot's "
+        "joints are not known";
+  } else if (age_s > settings_.joint_state_max_age_s) {
     fault_text_.format(
         "the measured joint state is %.3f s old (daemon.joint_state_max_age_s = %.3f s): the "
         "robot driver stopped",

@@ -1,6 +1,7 @@
 #include "daemon/dds_bridge.hpp"
 
 #include <dds/ddsc/dds_loan_api.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
@@ -173,7 +174,9 @@ void DdsPublisher::publish_status(const ipc::Status& status) {
   }
   logged_state_ = status.state;
   if (const auto now = Clock::now(); now >= next_status_) {
-    status_.write(status);
+    ipc::Status sent = status;
+    sent.heap_in_use_bytes = mallinfo2().uordblks;  // off the control thread: it takes a lock
+    status_.write(sent);
     // On schedule, but never a burst to catch up after a stall.
     const auto period = std::chrono::duration<double>(status_period_s_);
     next_status_ =

@@ -261,5 +261,7 @@ TEST_CASE("A driver gone before an insertion leaves the robot virtual, a silent 
   silent.inputs.actions.push(ipc::Action::start);
   silent.cycle();
   CHECK(silent.state() == daemon::State::fault);
-  CHECK_THAT(std::string(silent.status.fault_reason), Contains("the robot driver stopped"));
+  CHECK_THAT(
+      std::string(silent.status.fault_reason),
+      Contains("a robot driver is matched on joint_state but has sent no valid measurement"));
 }
