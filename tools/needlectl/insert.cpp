@@ -167,6 +167,8 @@ void write_insert_results(const InsertSummary& summary, double speed_mm_s,
       {"step_time_ms_p50", s.step_time_p50_s * 1e3},
       {"step_time_ms_p99", s.step_time_p99_s * 1e3},
       {"step_time_ms_max", s.step_time_max_s * 1e3},
+      {"progress_limited_cycles", s.progress_limited_cycles},
+      {"refused_samples", s.rejected_sample_count},
   };
   std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
 }
