@@ -149,8 +149,10 @@ TEST_CASE("Closest boundary triangle agrees with brute force", "[mesh][query]") 
 TEST_CASE("Gmsh reader reads a mesh made by gmsh (format 4.1 and 2.2)", "[mesh][gmsh]") {
   const needlesteer::testing::TemporaryFolder dir;
   const std::string geo = std::string(NEEDLESTEER_SOURCE_DIR) + "/tests/data/gel_box.geo";
-  for (const std::string format : {"msh41", "msh22"}) {
-    const std::string msh = (dir.path() / ("gel_box_" + format + ".msh")).string();
+  // 4.1 with parametric coordinates too: u on curves, u v on surfaces (as many as the dimension).
+  int file = 0;
+  for (const std::string format : {"msh41", "msh22", "msh41 -save_parametric"}) {
+    const std::string msh = (dir.path() / ("gel_box_" + std::to_string(++file) + ".msh")).string();
     const auto gmsh = needlesteer::testing::run_program("gmsh " + geo + " -3 -format " + format +
                                                         " -o " + msh + " -v 0");
     INFO(gmsh.err);
@@ -176,9 +178,98 @@ TEST_CASE("Gmsh reader reports malformed files with file and line", "[mesh][gmsh
   CHECK_THROWS_WITH(parse_gmsh("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n3 1 0 "
                                "1\n1\nx 0 0\n",
                                "b.msh"),
-                    "b.msh:8: expected a number, found 'x'");
+                    "b.msh:8: node 1: x = 'x': allowed a finite number");
   CHECK_THROWS_WITH(parse_gmsh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n"
                                "$EndNodes\n$Elements\n1\n1 15 2 0 1 1\n$EndElements\n",
                                "c.msh"),
                     Contains("c.msh: no tetrahedra"));
+}
+
+namespace {
+
+// A .msh 2.2 text: the four nodes of the unit corner tetrahedron (unless nodes is given) and the
+// given element lines. Lines: 5 the node count, 6-9 the nodes, 12 the element count, 13 on the
+// elements.
+std::string msh22(const std::string& elements, const std::string& nodes =
+                                                   "4\n1 0 0 0\n2 1 0 0\n"
+                                                   "3 0 1 0\n4 0 0 1\n") {
+  const auto count = std::count(elements.begin(), elements.end(), '\n');
+  return "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" + nodes + "$EndNodes\n$Elements\n" +
+         std::to_string(count) + "\n" + elements + "$EndElements\n";
+}
+
+const std::string kTet22 = "7 4 2 0 1 1 2 3 4\n";
+
+// The same in 4.1: one entity block of nodes (line 6 its header, 7-10 the tags, 11-14 the
+// coordinates) and one of tetrahedra (line 17 the section header, 18 the block's, 19 on).
+std::string msh41(const std::string& node_block_count, const std::string& coordinates) {
+  return "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n3 1 0 " + node_block_count +
+         "\n1\n2\n3\n4\n" + coordinates +
+         "$EndNodes\n$Elements\n1 1 7 7\n3 1 4 1\n7 1 2 3 4\n$EndElements\n";
+}
+
+}  // namespace
+
+TEST_CASE("Gmsh reader reads the minimal files of its own tests", "[mesh][gmsh]") {
+  const TetMesh mesh = parse_gmsh(msh22(kTet22), "a.msh");
+  REQUIRE(mesh.tet_count() == 1);
+  CHECK(tet_volume(mesh, 0) == Approx(1.0 / 6.0));
+  const TetMesh mesh41 = parse_gmsh(msh41("4", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"), "b.msh");
+  CHECK(tet_volume(mesh41, 0) == Approx(1.0 / 6.0));
+}
+
+TEST_CASE("Gmsh reader refuses a coordinate that is not a finite number", "[mesh][gmsh]") {
+  CHECK_THROWS_WITH(parse_gmsh(msh22(kTet22, "4\n1 0 0 0\n2 nan 0 0\n3 0 1 0\n4 0 0 1\n"), "a.msh"),
+                    "a.msh:7: node 2: x = 'nan': allowed a finite number");
+  CHECK_THROWS_WITH(parse_gmsh(msh41("4", "0 0 0\n1 inf 0\n0 1 0\n0 0 1\n"), "b.msh"),
+                    "b.msh:12: node 2: y = 'inf': allowed a finite number");
+  CHECK_THROWS_WITH(
+      parse_gmsh(msh22(kTet22, "4\n1 0 0 0\n2 1 0 0\n3 0 1 -1e999\n4 0 0 1\n"), "c.msh"),
+      "c.msh:8: node 3: z = '-1e999': allowed a finite number");
+}
+
+TEST_CASE("Gmsh reader refuses a coordinate beyond 10 m (a mesh in millimetres)", "[mesh][gmsh]") {
+  CHECK_THROWS_WITH(
+      parse_gmsh(msh22(kTet22, "4\n1 0 0 0\n2 80 0 0\n3 0 60 0\n4 0 0 100\n"), "a.msh"),
+      "a.msh:7: node 2: x = 80: allowed -10 .. 10 (metres in the gel frame: a mesh in millimetres "
+      "needs scaling)");
+  // Found by fuzzing: finite coordinates whose volume overflowed to inf or nan.
+  CHECK_THROWS_WITH(
+      parse_gmsh(msh22(kTet22, "4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 1e308 0 1\n"), "b.msh"),
+      Contains("b.msh:9: node 4: x = 1e+308: allowed -10 .. 10"));
+}
+
+TEST_CASE("Gmsh reader refuses a negative or oversized count before allocating", "[mesh][gmsh]") {
+  // A 4.1 block's node count sized a vector: negative or huge, it ended in std::bad_alloc.
+  CHECK_THROWS_WITH(parse_gmsh(msh41("-4", "0 0 0\n"), "a.msh"),
+                    "a.msh:6: node count of the block -4: allowed 0 .. 10000000");
+  CHECK_THROWS_WITH(parse_gmsh(msh41("1000000000000", "0 0 0\n"), "a.msh"),
+                    "a.msh:6: node count of the block 1000000000000: allowed 0 .. 10000000");
+  CHECK_THROWS_WITH(parse_gmsh(msh41("5000", "0 0 0\n"), "a.msh"),
+                    "a.msh:6: node count of the block 5000: more than the 74 bytes left in the "
+                    "file can hold (at most 9)");
+  CHECK_THROWS_WITH(parse_gmsh(msh22(kTet22, "20000000\n1 0 0 0\n"), "b.msh"),
+                    "b.msh:5: node count 20000000: allowed 0 .. 10000000");
+  const std::string elements = msh22(kTet22);
+  std::string huge = elements;
+  huge.replace(huge.find("$Elements\n1\n"), 12, "$Elements\n9999999\n");
+  CHECK_THROWS_WITH(parse_gmsh(huge, "c.msh"),
+                    "c.msh:12: element count 9999999: more than the 32 bytes left in the file can "
+                    "hold (at most 4)");
+}
+
+TEST_CASE("Gmsh reader refuses inverted and flat tetrahedra by their tag", "[mesh][gmsh]") {
+  // Nodes 1 2 4 3: the corner tetrahedron turned over (it used to be re-oriented in silence).
+  CHECK_THROWS_WITH(parse_gmsh(msh22("7 4 2 0 1 1 2 4 3\n"), "a.msh"),
+                    "a.msh:13: tetrahedron 7 (nodes 1 2 4 3) is inverted: signed volume -0.167 "
+                    "m^3; allowed: > 0, Gmsh's positive orientation (b-a).((c-a)x(d-a)) > 0");
+  CHECK_THROWS_WITH(parse_gmsh(msh22("7 4 2 0 1 1 2 3 4\n8 4 2 0 1 1 2 3 3\n"), "b.msh"),
+                    "b.msh:14: tetrahedron 8 (nodes 1 2 3 3) is degenerate: signed volume 0 "
+                    "m^3; allowed: > 0, Gmsh's positive orientation (b-a).((c-a)x(d-a)) > 0");
+}
+
+TEST_CASE("Gmsh reader refuses a node tag defined twice", "[mesh][gmsh]") {
+  CHECK_THROWS_WITH(
+      parse_gmsh(msh22(kTet22, "5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n2 5 5 5\n"), "a.msh"),
+      "a.msh:10: node 2 is defined twice: node tags must be unique");
 }
