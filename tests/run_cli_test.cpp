@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -109,12 +110,62 @@ TEST_CASE("needlesteer run names a bad joints file with exit status 2", "[cli][r
   CHECK(result.status == 2);
   CHECK_THAT(result.err, Contains("joints.csv:1: missing column \"q3_rad\""));
   const needlesteer::testing::ScenarioFile bad_number(
-      "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0,1,0,0,0\n0.1,0,zero,1,0,0,0\n",
+      "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0,2,0,0,0\n0.1,0,zero,2,0,0,0\n",
       "joints.csv");
   const auto bad = run_program(kTool + " run " + kStraight + kFast +
                                " --controller replay --joints " + bad_number.path().string());
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("joints.csv:3: column 3 = \"zero\": not a finite number"));
+}
+
+TEST_CASE("needlesteer run refuses joints outside the robot's limits at load with exit status 2",
+          "[cli][run]") {
+  // q2 = 3 rad is past the RV-1A's 120 degrees (simple.toml); it used to fail at step 1.
+  const needlesteer::testing::ScenarioFile joints(
+      "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0.5,2,0,0.5,0\n1,0,3,2,0,0.5,0\n",
+      "joints.csv");
+  const TemporaryFolder out;
+  const auto result =
+      run_program(kTool + " run " + kStraight + kFast + " --controller replay --joints " +
+                  joints.path().string() + " --out " + out.path().string());
+  CHECK(result.status == 2);
+  CHECK_THAT(result.err, Contains("joints.csv:3: column 3 (q2_rad) = 3: outside the robot's joint "
+                                  "limits: allowed -1.047 <= q2_rad <= 2.094 "
+                                  "(robot.joint_min_deg / joint_max_deg: -60 / 120 deg)"));
+  CHECK_FALSE(std::filesystem::exists(out.path() / "trace.csv"));
+  // Below a lower limit too: q3's is 60 degrees.
+  const needlesteer::testing::ScenarioFile q3_low(
+      "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0.5,2,0,0.5,0\n1,0,0.5,0.5,0,0.5,0\n",
+      "joints.csv");
+  const auto low = run_program(kTool + " run " + kStraight + kFast +
+                               " --controller replay --joints " + q3_low.path().string());
+  CHECK(low.status == 2);
+  CHECK_THAT(low.err, Contains("joints.csv:3: column 4 (q3_rad) = 0.5: outside the robot's joint "
+                               "limits: allowed 1.047 <= q3_rad <= 2.705"));
+}
+
+TEST_CASE("needlesteer run refuses joints that are not finite numbers at load", "[cli][run]") {
+  for (const std::string value : {"nan", "inf", "-1e999"}) {
+    const needlesteer::testing::ScenarioFile joints(
+        "t_s,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad\n0,0,0.5,2,0,0.5,0\n1,0,0.5,2,0," + value +
+            ",0\n",
+        "joints.csv");
+    const auto result = run_program(kTool + " run " + kStraight + kFast +
+                                    " --controller replay --joints " + joints.path().string());
+    CHECK(result.status == 2);
+    CHECK_THAT(result.err,
+               Contains("joints.csv:3: column 6 = \"" + value + "\": not a finite number"));
+  }
+}
+
+TEST_CASE("needlesteer run takes a joints file's header from its first non-blank line",
+          "[cli][run]") {
+  // Blank lines first: the header was taken for data read from column 1 only (every joint = t_s).
+  const needlesteer::testing::ScenarioFile joints("\n\nt_s,q1_rad,q2_rad\n0,0,0\n", "joints.csv");
+  const auto result = run_program(kTool + " run " + kStraight + kFast +
+                                  " --controller replay --joints " + joints.path().string());
+  CHECK(result.status == 2);
+  CHECK_THAT(result.err, Contains("joints.csv:3: missing column \"q3_rad\""));
 }
 
 TEST_CASE("needlesteer run stops on a FAULT with its reason, exit status 1 and the files so far",

@@ -4,10 +4,14 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "config/config_error.hpp"
 #include "config/layers.hpp"
+#include "config/range.hpp"
 
 namespace needlesteer::cli {
 
@@ -36,14 +40,14 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 
 // Column index of each required name in the header.
 std::array<std::size_t, 7> required_columns(const std::vector<std::string_view>& header,
-                                            const std::string& source) {
+                                            const std::string& where) {
   static const std::array<std::string_view, 7> names{"t_s",    "q1_rad", "q2_rad", "q3_rad",
                                                      "q4_rad", "q5_rad", "q6_rad"};
   std::array<std::size_t, 7> columns{};
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto found = std::find(header.begin(), header.end(), names[k]);
     if (found == header.end()) {
-      throw config::ConfigError(source + ":1: missing column \"" + std::string(names[k]) +
+      throw config::ConfigError(where + ": missing column \"" + std::string(names[k]) +
                                 "\": the header must name t_s and q1_rad .. q6_rad");
     }
     columns[k] = static_cast<std::size_t>(found - header.begin());
@@ -60,11 +64,50 @@ double parse_field(std::string_view field, const std::string& where) {
   return value;
 }
 
+// A joint the robot cannot reach is the file's fault, found here rather than at the step that
+// would command it.
+void require_within_limits(const std::array<double, 7>& values, const robot::JointLimits& limits,
+                           const std::array<std::size_t, 7>& columns, const std::string& where) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  for (int joint = 0; joint < robot::kJointCount; ++joint) {
+    const double q = values[static_cast<std::size_t>(joint) + 1];
+    const double lower = limits.lower_rad[joint];
+    const double upper = limits.upper_rad[joint];
+    if (q < lower || q > upper) {
+      const std::string name = "q" + std::to_string(joint + 1) + "_rad";
+      throw config::ConfigError(
+          where + ": column " + std::to_string(columns[static_cast<std::size_t>(joint) + 1] + 1) +
+          " (" + name + ") = " + config::format_number(q) +
+          ": outside the robot's joint limits: allowed " + config::format_rounded(lower) +
+          " <= " + name + " <= " + config::format_rounded(upper) +
+          " (robot.joint_min_deg / joint_max_deg: " + config::format_rounded(lower * kDeg) + " / " +
+          config::format_rounded(upper * kDeg) + " deg)");
+    }
+  }
+}
+
+// One data row: the seven values of its required columns.
+std::array<double, 7> parse_row(const std::vector<std::string_view>& fields,
+                                const std::array<std::size_t, 7>& columns,
+                                const std::string& where) {
+  std::array<double, 7> values{};
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (columns[k] >= fields.size()) {
+      throw config::ConfigError(where + ": only " + std::to_string(fields.size()) +
+                                " columns, the header has more");
+    }
+    values[k] =
+        parse_field(fields[columns[k]], where + ": column " + std::to_string(columns[k] + 1));
+  }
+  return values;
+}
+
 }  // namespace
 
-robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string& source) {
+robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string& source,
+                                        const robot::JointLimits& limits) {
   robot::JointTrajectory trajectory;
-  std::array<std::size_t, 7> columns{};
+  std::optional<std::array<std::size_t, 7>> columns;  // from the header, the first non-blank line
   std::size_t line_number = 0;
   std::size_t start = 0;
   while (start < text.size()) {
@@ -76,24 +119,17 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
       continue;
     }
     const std::vector<std::string_view> fields = split_fields(line);
-    if (line_number == 1) {
-      columns = required_columns(fields, source);
+    const std::string where = source + ":" + std::to_string(line_number);
+    if (!columns) {
+      columns = required_columns(fields, where);
       continue;
     }
-    const std::string where = source + ":" + std::to_string(line_number);
-    std::array<double, 7> values{};
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      if (columns[k] >= fields.size()) {
-        throw config::ConfigError(where + ": only " + std::to_string(fields.size()) +
-                                  " columns, the header has more");
-      }
-      values[k] =
-          parse_field(fields[columns[k]], where + ": column " + std::to_string(columns[k] + 1));
-    }
+    const std::array<double, 7> values = parse_row(fields, *columns, where);
     if (!trajectory.empty() && values[0] <= trajectory.duration_s()) {
-      throw config::ConfigError(where + ": t_s = " + std::string(fields[columns[0]]) +
+      throw config::ConfigError(where + ": t_s = " + std::string(fields[(*columns)[0]]) +
                                 ": times must increase from row to row");
     }
+    require_within_limits(values, limits, *columns, where);
     trajectory.add(values[0], Eigen::Map<const robot::JointVector>(values.data() + 1));
   }
   if (trajectory.size() < 2) {
@@ -102,8 +138,9 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
   return trajectory;
 }
 
-robot::JointTrajectory read_joints_csv(const std::filesystem::path& file) {
-  return parse_joints_csv(config::read_text_file(file, "joints file"), file.string());
+robot::JointTrajectory read_joints_csv(const std::filesystem::path& file,
+                                       const robot::JointLimits& limits) {
+  return parse_joints_csv(config::read_text_file(file, "joints file"), file.string(), limits);
 }
 
 }  // namespace needlesteer::cli

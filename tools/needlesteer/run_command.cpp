@@ -33,11 +33,12 @@ std::optional<robot::JointTrajectory> replay_joints(const RunOptions& options,
   if (options.controller != runtime::Controller::replay) {
     return std::nullopt;
   }
+  const robot::JointLimits& limits = scenario.robot.chain.limits();
   if (!options.joints_file.empty()) {
-    return cli::read_joints_csv(options.joints_file);
+    return cli::read_joints_csv(options.joints_file, limits);
   }
   if (!scenario.replay.joints_file.empty()) {
-    return cli::read_joints_csv(scenario.replay.joints_file);
+    return cli::read_joints_csv(scenario.replay.joints_file, limits);
   }
   return std::nullopt;  // the scenario's straight push
 }
