@@ -21,25 +21,37 @@ if(NEEDLESTEER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz build: the libFuzzer targets of tests/fuzz and the libraries they link, nothing else
+# (clang; tests/fuzz/build.sh configures it in build/fuzz, make test runs it: docs/building.md).
+option(NEEDLESTEER_FUZZ "Build only the libFuzzer targets (tests/fuzz) and their libraries" OFF)
+if(NEEDLESTEER_FUZZ)
+  include(Fuzz)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(CycloneDDS 0.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(robot)
 
 add_subdirectory(config)
 add_subdirectory(fem)
-add_subdirectory(idl)
 add_subdirectory(runtime)
-add_subdirectory(ipc)
 add_subdirectory(app)
-add_subdirectory(daemon)
 add_subdirectory(tools)
+if(NEEDLESTEER_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
+find_package(CycloneDDS 0.10 REQUIRED)
+add_subdirectory(idl)
+add_subdirectory(ipc)
+add_subdirectory(daemon)
 add_subdirectory(systemd)
 
 include(CTest)

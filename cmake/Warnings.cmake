@@ -10,6 +10,11 @@ set(NEEDLESTEER_WARNINGS
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   list(APPEND NEEDLESTEER_WARNINGS -Wno-restrict)
 endif()
+# clang's -Wconversion includes -Wsign-conversion, GCC's (for C++) does not: the set above means
+# GCC's, which clang (the fuzz build, cmake/Fuzz.cmake) is held to as well.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  list(APPEND NEEDLESTEER_WARNINGS -Wno-sign-conversion)
+endif()
 
 # needlesteer_target_defaults(<target>): warnings for a target of this project.
 function(needlesteer_target_defaults target)

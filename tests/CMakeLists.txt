@@ -108,3 +108,7 @@ add_test(NAME "systemd: the installed units pass systemd-analyze verify"
 # checker refuses a tree with deliberate violations (scripts/check_layers.py).
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+
+# Fuzz targets: their seed corpora replayed here, and a bounded libFuzzer run of each in a clang
+# build of their own (tests/fuzz/CMakeLists.txt, docs/building.md "Fuzzing").
+add_subdirectory(fuzz)

@@ -5,6 +5,11 @@ needlesteer_library(needlesteer_cli FOLDER cli
           cli/insertion_run.cpp
   PUBLIC needlesteer_runtime needlesteer_app nlohmann_json::nlohmann_json)
 
+# The fuzz build needs the library only (its joints reader), and has no DDS for needlectl.
+if(NEEDLESTEER_FUZZ)
+  return()
+endif()
+
 # Defined here, not in their folders, so that the programs are build/tools/needlesteer and
 # build/tools/needlectl.
 needlesteer_program(needlesteer FOLDER needlesteer
