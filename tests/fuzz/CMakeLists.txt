@@ -14,11 +14,14 @@ option(NEEDLESTEER_FUZZ_TESTS "Run the libFuzzer targets (a clang build in <buil
 set(NEEDLESTEER_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(NEEDLESTEER_FUZZ_BUILD ${PROJECT_BINARY_DIR}/fuzz)
 
+# The build is one compiler at a time, as a test takes one of ctest's slots, and it goes first
+# (COST): from a clean tree it is the longest test, and the other tests run beside it.
 if(NOT NEEDLESTEER_FUZZ AND NEEDLESTEER_FUZZ_TESTS)
-  add_test(NAME "fuzz: build the libFuzzer targets (clang, in build/fuzz)"
-           COMMAND bash ${NEEDLESTEER_FUZZ_DIR}/build.sh ${PROJECT_SOURCE_DIR} ${NEEDLESTEER_FUZZ_BUILD})
-  set_tests_properties("fuzz: build the libFuzzer targets (clang, in build/fuzz)" PROPERTIES
-                       FIXTURES_SETUP fuzz_build TIMEOUT 1800)
+  set(build_test "fuzz: build the libFuzzer targets (clang, in build/fuzz)")
+  add_test(NAME ${build_test} COMMAND bash ${NEEDLESTEER_FUZZ_DIR}/build.sh ${PROJECT_SOURCE_DIR}
+                                      ${NEEDLESTEER_FUZZ_BUILD} 1)
+  set_tests_properties(${build_test} PROPERTIES FIXTURES_SETUP fuzz_build TIMEOUT 2400
+                                                COST 100000)
 endif()
 
 function(needlesteer_fuzz_target name)

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Configures and builds the fuzz build (NEEDLESTEER_FUZZ=ON: clang, libFuzzer, ASan + UBSan; only
 # the fuzz targets and the libraries they link) in BUILD_DIR. Incremental: a second run rebuilds
-# what changed. Usage: build.sh SOURCE_DIR BUILD_DIR   (docs/building.md, "Fuzzing")
+# what changed. Usage: build.sh SOURCE_DIR BUILD_DIR [JOBS]   (docs/building.md, "Fuzzing")
+# JOBS: compilers at a time, all cores by default (ctest passes 1: a test has one slot).
 set -euo pipefail
 source_dir=$1
 build_dir=$2
+jobs=${3:-$(nproc)}
 mkdir -p "$build_dir"
 # Debug: assertions (Eigen's index checks among them) stay on; cmake/Fuzz.cmake adds -O1.
 if ! cmake -S "$source_dir" -B "$build_dir" -DNEEDLESTEER_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
@@ -14,5 +16,5 @@ if ! cmake -S "$source_dir" -B "$build_dir" -DNEEDLESTEER_FUZZ=ON -DCMAKE_BUILD_
   exit 1
 fi
 start=$(date +%s)
-cmake --build "$build_dir" -j "$(nproc)"
+cmake --build "$build_dir" -j "$jobs"
 echo "fuzz build: $(( $(date +%s) - start )) s"
