@@ -43,14 +43,14 @@ add_subdirectory(fem)
 add_subdirectory(runtime)
 add_subdirectory(app)
 add_subdirectory(tools)
+find_package(CycloneDDS 0.10 REQUIRED)
+add_subdirectory(idl)
+add_subdirectory(ipc)  # in the fuzz build too: its sample checks are a target's
 if(NEEDLESTEER_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
 
-find_package(CycloneDDS 0.10 REQUIRED)
-add_subdirectory(idl)
-add_subdirectory(ipc)
 add_subdirectory(daemon)
 add_subdirectory(systemd)
 
