@@ -7,8 +7,8 @@ file(READ ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml NEEDLESTEER_LOOPBACK_DDS
 configure_file(loopback_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp @ONLY)
 
 needlesteer_library(needlesteer_ipc
-  SOURCES dds_error.cpp participant.cpp topics.cpp state.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
+  SOURCES dds_error.cpp dds_security.cpp participant.cpp topics.cpp state.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
   PUBLIC CycloneDDS::ddsc
-  PRIVATE needlesteer_idl)
+  PRIVATE needlesteer_idl OpenSSL::Crypto)
 # The generated header is part of ipc's interface (ipc/topics.hpp includes it).
 target_include_directories(needlesteer_ipc PUBLIC ${PROJECT_BINARY_DIR}/idl)

@@ -1,0 +1,38 @@
+#pragma once
+// DDS Security (OMG DDS Security 1.1) with Cyclone DDS's builtin plugins, which Debian's libddsc
+// ships: authentication (PKI-DH: X.509 identities of one identity CA), access control (a
+// governance document and a permissions document, S/MIME-signed by the permissions CA) and
+// cryptography (AES-GCM). The settings become a Cyclone XML fragment that is appended to a
+// program's DDS configuration, so every other setting (interfaces, peers) stays where it is.
+// docs/SECURITY.md says what is protected and how to make the files.
+#include <string>
+
+namespace needlesteer::ipc {
+
+/// The files of one participant's identity and of the domain's policy (paths; relative ones
+/// from the working directory). All empty: no security.
+struct SecurityFiles {
+  std::string identity_ca;           ///< PEM certificate of the CA that signs every identity
+  std::string identity_certificate;  ///< PEM certificate of this participant, signed by it
+  std::string private_key;           ///< PEM private key of that certificate (unencrypted)
+  std::string permissions_ca;        ///< PEM certificate of the CA that signs both documents
+  std::string governance;            ///< S/MIME-signed governance document (.p7s)
+  std::string permissions;           ///< S/MIME-signed permissions document (.p7s)
+
+  [[nodiscard]] bool enabled() const;
+};
+
+/// The Cyclone configuration fragment (Domain/Security with the three plugins, file: URIs of the
+/// absolute paths) for files.enabled(); "" otherwise.
+std::string security_config(const SecurityFiles& files);
+
+/// config ("" for Cyclone's default, XML text or file URIs) with the security fragment after it,
+/// comma-separated as in CYCLONEDDS_URI; config itself when security is off.
+std::string with_security(const std::string& config, const SecurityFiles& files);
+
+/// What Cyclone 0.10 does not check when it creates the participant (it fails only later, in the
+/// handshake with each peer): that the private key is the certificate's and that the identity CA
+/// signed the certificate. Empty when both hold; else the problem, naming the files.
+std::string identity_problem(const SecurityFiles& files);
+
+}  // namespace needlesteer::ipc
