@@ -165,6 +165,19 @@ enum class TestFault {
   jacobian_nan,   ///< from the third step, the Jacobian's perturbation is NaN: J is not finite
 };
 
+/// needlesteerd's DDS Security (docs/SECURITY.md): its identity and the domain's signed policy.
+/// All empty: no security; otherwise all six are existing files.
+struct DdsSecurityConfig {
+  std::filesystem::path identity_ca;           ///< CA certificate that signs every identity (PEM)
+  std::filesystem::path identity_certificate;  ///< the daemon's certificate (PEM)
+  std::filesystem::path private_key;           ///< its private key (PEM, unencrypted)
+  std::filesystem::path permissions_ca;        ///< CA certificate that signs the documents (PEM)
+  std::filesystem::path governance;            ///< signed governance document (S/MIME, .p7s)
+  std::filesystem::path permissions;           ///< signed permissions document (S/MIME, .p7s)
+
+  [[nodiscard]] bool enabled() const { return !identity_certificate.empty(); }
+};
+
 /// needlesteerd, the real-time daemon (docs/DAEMON.md). Its rate is run.rate_Hz.
 struct DaemonConfig {
   double setpoint_max_age_s = 0.0;  ///< HOLD while the newest setpoint is older than this
@@ -181,6 +194,7 @@ struct DaemonConfig {
   int dds_domain = 0;
   /// Cyclone DDS configuration file; empty: the built-in loopback one (config/dds/loopback.xml).
   std::filesystem::path dds_config_file;
+  DdsSecurityConfig security;
 };
 
 struct Scenario {

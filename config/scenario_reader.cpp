@@ -319,6 +319,45 @@ EquilibriumConfig read_equilibrium(TableReader table) {
   return equilibrium;
 }
 
+// One file of [daemon.security]: "" or an existing file, relative to the scenario's folder.
+std::filesystem::path read_security_file(TableReader& table, std::string_view key,
+                                         const std::filesystem::path& base_dir) {
+  const std::string name = table.text(key);
+  if (name.empty()) {
+    return {};
+  }
+  std::filesystem::path file = base_dir / name;
+  if (!std::filesystem::is_regular_file(file)) {
+    table.fail(key, "no such file: " + file.string() +
+                        " (relative names are resolved from the scenario's folder)");
+  }
+  return file;
+}
+
+// All six files or none (none: no DDS Security).
+DdsSecurityConfig read_security(TableReader table, const std::filesystem::path& base_dir) {
+  DdsSecurityConfig security;
+  const std::pair<const char*, std::filesystem::path*> files[] = {
+      {"identity_ca", &security.identity_ca},
+      {"identity_certificate", &security.identity_certificate},
+      {"private_key", &security.private_key},
+      {"permissions_ca", &security.permissions_ca},
+      {"governance", &security.governance},
+      {"permissions", &security.permissions}};
+  int given = 0;
+  for (const auto& [key, path] : files) {
+    *path = read_security_file(table, key, base_dir);
+    given += path->empty() ? 0 : 1;
+  }
+  for (const auto& [key, path] : files) {
+    if (given > 0 && path->empty()) {
+      table.fail(key, "DDS Security needs all six files of daemon.security, or none (no security)");
+    }
+  }
+  table.finish();
+  return security;
+}
+
 DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
@@ -342,6 +381,7 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   if (!dds_config.empty()) {
     daemon.dds_config_file = base_dir / dds_config;
   }
+  daemon.security = read_security(table.table("security"), base_dir);
   table.finish();
   return daemon;
 }
