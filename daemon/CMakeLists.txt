@@ -9,7 +9,7 @@ needlesteer_library(needlesteer_daemon_state
 
 needlesteer_library(needlesteer_daemon
   SOURCES session_exchange.cpp session_loader.cpp control_loop.cpp
-          dds_bridge.cpp realtime.cpp service_notify.cpp daemon.cpp
+          dds_bridge.cpp realtime.cpp service_notify.cpp secure_participant.cpp daemon.cpp
   PUBLIC needlesteer_daemon_state needlesteer_runtime needlesteer_ipc spdlog::spdlog
   PRIVATE PkgConfig::SYSTEMD)
 

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "daemon/realtime.hpp"
+#include "daemon/secure_participant.hpp"
 #include "daemon/service_notify.hpp"
 
 namespace needlesteer::daemon {
@@ -19,6 +20,7 @@ ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
   settings.config = daemon.dds_config_file.empty()
                         ? ipc::loopback_config()
                         : ipc::config_file_uri(daemon.dds_config_file.string());
+  settings.config = ipc::with_security(settings.config, security_files(daemon.security));
   return settings;
 }
 
@@ -61,7 +63,7 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
     : sessions_(std::make_unique<InsertionSession>(scenario)),
       scenario_(scenario),
       loader_(std::move(scenario_with), sessions_, scenario),
-      participant_(dds_settings(scenario.daemon)),
+      participant_(create_participant(scenario, dds_settings(scenario.daemon))),
       dds_inputs_(participant_, inputs_, loader_),
       publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz,
                  inputs_.publisher_thread_fault),
@@ -110,9 +112,11 @@ int Daemon::run() {
   std::thread inputs([&] { dds_inputs_.run(stop_); });
   std::thread loader([&] { loader_.run(stop_); });
   std::thread publisher([&] { publisher_.run(stop_); });
-  spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {}", scenario_.run.rate_Hz,
-               sessions_.first().model().gel.mesh.node_count(), scenario_.daemon.dds_domain,
-               publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)");
+  spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {}{}",
+               scenario_.run.rate_Hz, sessions_.first().model().gel.mesh.node_count(),
+               scenario_.daemon.dds_domain,
+               publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)",
+               scenario_.daemon.security.enabled() ? ", DDS Security on" : "");
   notify_ready("READY, waiting for a start command");
   supervise();
   notify_stopping();
