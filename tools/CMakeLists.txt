@@ -16,6 +16,7 @@ needlesteer_program(needlesteer FOLDER needlesteer
 # needlectl: the DDS client of needlesteerd.
 needlesteer_program(needlectl FOLDER needlectl
   SOURCES needlectl/main.cpp needlectl/client.cpp needlectl/insert.cpp needlectl/trajectory.cpp
+          needlectl/security_options.cpp
   LIBS needlesteer_ipc CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
        tomlplusplus::tomlplusplus)
 install(TARGETS needlectl RUNTIME DESTINATION bin)

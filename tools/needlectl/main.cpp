@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tools/needlectl/insert.hpp"
+#include "tools/needlectl/security_options.hpp"
 #include "tools/needlectl/trajectory.hpp"
 
 namespace {
@@ -22,6 +23,7 @@ struct Options {
   int domain = 0;
   std::string dds_config;
   double timeout_s = 2.0;
+  needlectl::SecurityOptions security;
 };
 
 ipc::DdsSettings settings_of(const Options& options) {
@@ -29,6 +31,8 @@ ipc::DdsSettings settings_of(const Options& options) {
   settings.domain_id = static_cast<std::uint32_t>(options.domain);
   settings.config = options.dds_config.empty() ? ipc::loopback_config()
                                                : ipc::config_file_uri(options.dds_config);
+  settings.config =
+      ipc::with_security(settings.config, needlectl::security_files(options.security));
   return settings;
 }
 
@@ -208,12 +212,14 @@ void add_insert_and_watch(CLI::App& app, Arguments& a) {
 int main(int argc, char** argv) {
   CLI::App app{"needlectl: drive needlesteerd over DDS", "needlectl"};
   app.require_subcommand(1);
+  app.fallthrough();  // the options below are taken after the subcommand too
   Arguments a;
   app.add_option("--domain", a.options.domain, "DDS domain of the daemon")->capture_default_str();
   app.add_option("--dds-config", a.options.dds_config,
                  "Cyclone DDS configuration file (default: the built-in loopback one)");
   app.add_option("--timeout", a.options.timeout_s, "Seconds to wait for the daemon")
       ->capture_default_str();
+  needlectl::add_security_options(app, a.options.security);
   app.add_subcommand("status", "Print the daemon's state and timing")->callback([&a] {
     needlectl::Client client(settings_of(a.options));
     print_status(daemon_status(client, a.options));
