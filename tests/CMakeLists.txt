@@ -2,16 +2,24 @@ include(Catch)
 
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
 # SERIAL: its cases run alone (timing-sensitive: a control loop against the wall clock).
+# FIXTURE <name>: its cases need that ctest fixture (a test that makes their files) to run first.
 # "-w NoTests": a registered name that matches no case fails (a ';' in a case's name splits it,
 # and the pieces would pass having run nothing).
 function(needlesteer_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "FIXTURE" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} test_main.cpp ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
   needlesteer_target_defaults(${name})
+  set(properties "")
   if(ARG_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  if(ARG_FIXTURE)
+    list(APPEND properties FIXTURES_REQUIRED ${ARG_FIXTURE})
+  endif()
+  if(properties)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests
-                         PROPERTIES RUN_SERIAL TRUE)
+                         PROPERTIES ${properties})
   else()
     catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
   endif()
@@ -108,3 +116,24 @@ add_test(NAME "systemd: the installed units pass systemd-analyze verify"
 # checker refuses a tree with deliberate violations (scripts/check_layers.py).
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+
+# DDS Security: the test PKI (scripts/make-test-pki, never committed) is made into the build folder
+# by a fixture, with a second one as "another CA"; the daemon's cases run alone (SERIAL).
+set(NEEDLESTEER_TEST_PKI ${PROJECT_BINARY_DIR}/test-pki/needlesteer)
+set(NEEDLESTEER_TEST_PKI_OTHER ${PROJECT_BINARY_DIR}/test-pki/other)
+add_test(NAME "security: the test PKI"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-test-pki ${NEEDLESTEER_TEST_PKI})
+add_test(NAME "security: another CA's test PKI"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-test-pki ${NEEDLESTEER_TEST_PKI_OTHER})
+set_tests_properties("security: the test PKI" "security: another CA's test PKI"
+                     PROPERTIES FIXTURES_SETUP test_pki)
+needlesteer_test(daemon_security_tests SERIAL FIXTURE test_pki
+  SOURCES daemon_security_test.cpp
+  LIBS needlesteer_ipc)
+target_compile_definitions(daemon_security_tests PRIVATE
+  NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
+  NEEDLECTL="$<TARGET_FILE:needlectl>"
+  TEST_PKI="${NEEDLESTEER_TEST_PKI}"
+  TEST_PKI_OTHER="${NEEDLESTEER_TEST_PKI_OTHER}")
+add_dependencies(daemon_security_tests needlesteerd needlectl)
