@@ -174,6 +174,7 @@ struct DdsSecurityConfig {
   std::filesystem::path permissions_ca;        ///< CA certificate that signs the documents (PEM)
   std::filesystem::path governance;            ///< signed governance document (S/MIME, .p7s)
   std::filesystem::path permissions;           ///< signed permissions document (S/MIME, .p7s)
+  std::filesystem::path crl;  ///< optional: identity_ca's revocation list (PEM); empty: none
 
   [[nodiscard]] bool enabled() const { return !identity_certificate.empty(); }
 };

@@ -354,6 +354,10 @@ DdsSecurityConfig read_security(TableReader table, const std::filesystem::path& 
       table.fail(key, "DDS Security needs all six files of daemon.security, or none (no security)");
     }
   }
+  security.crl = read_security_file(table, "crl", base_dir);
+  if (given == 0 && !security.crl.empty()) {
+    table.fail("crl", "a revocation list needs the six files of daemon.security");
+  }
   table.finish();
   return security;
 }

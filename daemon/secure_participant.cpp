@@ -11,7 +11,8 @@ ipc::SecurityFiles security_files(const config::DdsSecurityConfig& security) {
           .private_key = security.private_key.string(),
           .permissions_ca = security.permissions_ca.string(),
           .governance = security.governance.string(),
-          .permissions = security.permissions.string()};
+          .permissions = security.permissions.string(),
+          .crl = security.crl.string()};
 }
 
 ipc::Participant create_participant(const config::Scenario& scenario,

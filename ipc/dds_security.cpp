@@ -57,6 +57,7 @@ std::string security_config(const SecurityFiles& files) {
          element("IdentityCA", files.identity_ca) +
          element("IdentityCertificate", files.identity_certificate) +
          element("PrivateKey", files.private_key) +
+         (files.crl.empty() ? std::string() : element("CRL", files.crl)) +
          "</Authentication>"
          "<AccessControl>" +
          element("PermissionsCA", files.permissions_ca) + element("Governance", files.governance) +
@@ -84,6 +85,15 @@ X509Ptr read_certificate(const std::string& path) {
   return {file ? PEM_read_X509(file.get(), nullptr, nullptr, nullptr) : nullptr, &X509_free};
 }
 
+using CrlPtr = std::unique_ptr<X509_CRL, decltype(&X509_CRL_free)>;
+
+CrlPtr read_crl(const std::string& path) {
+  const std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "r"),
+                                                           &std::fclose);
+  return {file ? PEM_read_X509_CRL(file.get(), nullptr, nullptr, nullptr) : nullptr,
+          &X509_CRL_free};
+}
+
 KeyPtr read_key(const std::string& path) {
   const std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "r"),
                                                            &std::fclose);
@@ -91,13 +101,16 @@ KeyPtr read_key(const std::string& path) {
           &EVP_PKEY_free};
 }
 
-// Empty when ca signed certificate and it is valid today; else OpenSSL's reason.
-std::string verification_problem(X509* ca, X509* certificate) {
+// Empty when ca signed certificate, it is valid today and not in crl (when not null); else
+// OpenSSL's reason.
+std::string verification_problem(X509* ca, X509* certificate, X509_CRL* crl) {
   const std::unique_ptr<X509_STORE, decltype(&X509_STORE_free)> store(X509_STORE_new(),
                                                                       &X509_STORE_free);
   const std::unique_ptr<X509_STORE_CTX, decltype(&X509_STORE_CTX_free)> context(
       X509_STORE_CTX_new(), &X509_STORE_CTX_free);
   if (!store || !context || X509_STORE_add_cert(store.get(), ca) != 1 ||
+      (crl != nullptr && (X509_STORE_add_crl(store.get(), crl) != 1 ||
+                          X509_STORE_set_flags(store.get(), X509_V_FLAG_CRL_CHECK) != 1)) ||
       X509_STORE_CTX_init(context.get(), store.get(), certificate, nullptr) != 1) {
     return "could not be checked (OpenSSL)";
   }
@@ -134,7 +147,11 @@ std::string identity_problem(const SecurityFiles& files) {
     return "private_key " + files.private_key + " is not the key of identity_certificate " +
            files.identity_certificate;
   }
-  if (const std::string problem = verification_problem(ca.get(), certificate.get());
+  const CrlPtr crl = files.crl.empty() ? CrlPtr(nullptr, &X509_CRL_free) : read_crl(files.crl);
+  if (!files.crl.empty() && !crl) {
+    return "crl " + files.crl + " is no PEM revocation list";
+  }
+  if (const std::string problem = verification_problem(ca.get(), certificate.get(), crl.get());
       !problem.empty()) {
     return "identity_certificate " + files.identity_certificate + " does not verify against " +
            "identity_ca " + files.identity_ca + ": " + problem;

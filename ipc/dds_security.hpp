@@ -18,7 +18,11 @@ struct SecurityFiles {
   std::string permissions_ca;        ///< PEM certificate of the CA that signs both documents
   std::string governance;            ///< S/MIME-signed governance document (.p7s)
   std::string permissions;           ///< S/MIME-signed permissions document (.p7s)
+  /// Optional ("": none): the identity CA's PEM revocation list; a peer whose certificate is in
+  /// it fails the handshake.
+  std::string crl;
 
+  /// Whether any of the six files is given (crl alone is not security).
   [[nodiscard]] bool enabled() const;
 };
 
@@ -32,7 +36,8 @@ std::string with_security(const std::string& config, const SecurityFiles& files)
 
 /// What Cyclone 0.10 does not check when it creates the participant (it fails only later, in the
 /// handshake with each peer): that the private key is the certificate's and that the identity CA
-/// signed the certificate. Empty when both hold; else the problem, naming the files.
+/// signed the certificate (within its validity, not in the crl when one is given). Empty when
+/// they hold; else the problem, naming the files.
 std::string identity_problem(const SecurityFiles& files);
 
 }  // namespace needlesteer::ipc

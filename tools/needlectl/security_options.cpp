@@ -18,9 +18,13 @@ void add_security_options(CLI::App& app, SecurityOptions& options) {
       ->group(group);
   ipc::SecurityFiles& f = options.files;
   const std::vector<std::pair<const char*, std::string*>> files{
-      {"--identity-ca", &f.identity_ca}, {"--identity-certificate", &f.identity_certificate},
-      {"--private-key", &f.private_key}, {"--permissions-ca", &f.permissions_ca},
-      {"--governance", &f.governance},   {"--permissions", &f.permissions}};
+      {"--identity-ca", &f.identity_ca},
+      {"--identity-certificate", &f.identity_certificate},
+      {"--private-key", &f.private_key},
+      {"--permissions-ca", &f.permissions_ca},
+      {"--governance", &f.governance},
+      {"--permissions", &f.permissions},
+      {"--crl", &f.crl}};
   for (const auto& [name, value] : files) {
     app.add_option(name, *value, "DDS Security file (over the --security folder's)")
         ->check(CLI::ExistingFile)
@@ -45,6 +49,16 @@ std::string from_folder(const SecurityOptions& options, const std::string& given
   return file.string();
 }
 
+// The folder's revocation list when it has one (peers with a revoked certificate are refused).
+std::string optional_from_folder(const SecurityOptions& options, const std::string& given,
+                                 const std::string& name) {
+  if (!given.empty() || options.folder.empty()) {
+    return given;
+  }
+  const std::filesystem::path file = std::filesystem::path(options.folder) / name;
+  return std::filesystem::is_regular_file(file) ? file.string() : std::string();
+}
+
 }  // namespace
 
 ipc::SecurityFiles security_files(const SecurityOptions& options) {
@@ -56,7 +70,8 @@ ipc::SecurityFiles security_files(const SecurityOptions& options) {
       .private_key = from_folder(options, f.private_key, options.identity + "_key.pem"),
       .permissions_ca = from_folder(options, f.permissions_ca, "ca.pem"),
       .governance = from_folder(options, f.governance, "governance.p7s"),
-      .permissions = from_folder(options, f.permissions, "permissions.p7s")};
+      .permissions = from_folder(options, f.permissions, "permissions.p7s"),
+      .crl = optional_from_folder(options, f.crl, "crl.pem")};
   if (!files.enabled()) {
     return files;
   }

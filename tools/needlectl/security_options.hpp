@@ -1,7 +1,8 @@
 #pragma once
 // needlectl's DDS Security options (docs/SECURITY.md): a folder laid out as scripts/make-test-pki
-// writes it and the identity to use in it, or each file on its own (a deployment whose identity
-// CA and permissions CA differ). Parent options: accepted before and after the subcommand.
+// writes it (its crl.pem used when there is one) and the identity to use in it, or each file on
+// its own (a deployment whose identity CA and permissions CA differ). Parent options: accepted
+// before and after the subcommand.
 #include <string>
 
 #include <CLI/CLI.hpp>
