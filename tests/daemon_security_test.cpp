@@ -1,12 +1,14 @@
 // needlesteerd with DDS Security (docs/SECURITY.md), as a child process on loopback DDS in a
 // domain of the test's own, with the test PKI of scripts/make-test-pki (made into the build folder
 // by a ctest fixture; a second one is "another CA"): a secured insertion gives the unsecured one's
-// result bit for bit; participants without security or with another CA's certificate reach
-// nothing; an identity the CA signed but whose grant only reads cannot write the inputs; bad
-// security settings are configuration errors that name the key and the file.
+// result bit for bit; participants without security, with another CA's certificate or with a
+// revoked one reach nothing (nor does one whose permissions another CA signed); an identity the CA
+// signed but whose grant only reads cannot write the inputs; bad security settings are
+// configuration errors that name the key and the file.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -35,10 +37,10 @@ const std::filesystem::path kPki = TEST_PKI;             // the daemon's and its
 const std::filesystem::path kOtherPki = TEST_PKI_OTHER;  // another CA, same names and layout
 // A coarse gel and the lock-step compliance (refreshed in the control thread every step, no
 // timing dependence): a run is a function of the setpoints its cycles see. A straight 40 mm path
-// at 20 Hz leaves each cycle time to receive its setpoint after the last cycle's command, even on
-// a loaded machine.
+// at 10 Hz leaves each cycle time to receive its setpoint after the last cycle's command on a
+// loaded machine (at 20 Hz, steps of up to 56 ms made a few cycles miss theirs).
 const std::vector<std::string> kShort = {
-    "gel.target_nodes=300", "compliance.refresh_every_steps=1", "run.rate_Hz=20",
+    "gel.target_nodes=300", "compliance.refresh_every_steps=1", "run.rate_Hz=10",
     "trajectory.points_m=[[0.04, 0.03, 0.10], [0.04, 0.03, 0.06]]"};
 
 ipc::SecurityFiles identity(const std::filesystem::path& pki, const std::string& name) {
@@ -47,7 +49,8 @@ ipc::SecurityFiles identity(const std::filesystem::path& pki, const std::string&
           .private_key = (pki / (name + "_key.pem")).string(),
           .permissions_ca = (pki / "ca.pem").string(),
           .governance = (pki / "governance.p7s").string(),
-          .permissions = (pki / "permissions.p7s").string()};
+          .permissions = (pki / "permissions.p7s").string(),
+          .crl = {}};  // a client of the test checks no peer against the list
 }
 
 // The test's own participants: loopback, the daemon's domain, with `security` (none: empty).
@@ -173,7 +176,7 @@ LockStepRun lock_step_insertion(bool secured) {
   REQUIRE(daemon.ready());
   LockStepRun run = LockStepDriver(settings(daemon.domain, secured ? identity(kPki, "client")
                                                                    : ipc::SecurityFiles{}))
-                        .run(0.005);  // 200 steps of 0.2 mm
+                        .run(0.005);  // 200 steps of 0.2 mm: 20 s
   CHECK(daemon.process.terminate() == 0);
   if (secured) {
     CHECK(testing::wait_for_text(daemon.log, "DDS Security on", 1s));
@@ -205,8 +208,10 @@ TEST_CASE("needlesteerd with DDS Security: a secured insertion gives the unsecur
           << secured.last.target_error_mean_m * 1e3 << " / "
           << secured.last.target_error_max_m * 1e3 << " / "
           << secured.last.target_error_final_m * 1e3 << "; cycles " << plain.stepped << " / "
-          << secured.stepped << ", repeated setpoints " << plain.repeats << " / "
-          << secured.repeats;
+          << secured.stepped << ", repeated setpoints " << plain.repeats << " / " << secured.repeats
+          << "; step p50 / p99 (ms): plain " << plain.last.step_time_p50_s * 1e3 << " / "
+          << plain.last.step_time_p99_s * 1e3 << ", secured " << secured.last.step_time_p50_s * 1e3
+          << " / " << secured.last.step_time_p99_s * 1e3;
   std::cerr << numbers.str() << '\n';
   INFO(numbers.str());
   REQUIRE(plain.last.state == 5);  // DONE
@@ -262,17 +267,42 @@ Seen look(std::uint32_t domain) {
   return seen;
 }
 
+// The PKI's identity `name` with a permissions document that gives it the client's grant (the
+// inputs), signed by the other PKI's CA, which is also its permissions CA and governance signer.
+ipc::SecurityFiles forged_permissions(const TemporaryFolder& folder, const std::string& name) {
+  std::ifstream in(kPki / "permissions.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string client = "<subject_name>CN=client,";
+  REQUIRE(xml.find(client) != std::string::npos);
+  xml.replace(xml.find(client), client.size(), "<subject_name>CN=" + name + ",");
+  const std::filesystem::path forged = folder.path() / "forged.xml";
+  std::ofstream(forged) << xml;
+  const std::filesystem::path signed_forged = folder.path() / "forged.p7s";
+  REQUIRE(run_program("openssl smime -sign -text -in " + forged.string() + " -out " +
+                      signed_forged.string() + " -signer " + (kOtherPki / "ca.pem").string() +
+                      " -inkey " + (kOtherPki / "ca_key.pem").string())
+              .status == 0);
+  ipc::SecurityFiles files = identity(kPki, name);
+  files.permissions_ca = (kOtherPki / "ca.pem").string();
+  files.governance = (kOtherPki / "governance.p7s").string();
+  files.permissions = signed_forged.string();
+  return files;
+}
+
 }  // namespace
 
 TEST_CASE(
-    "needlesteerd with DDS Security: participants without security or with another CA's "
-    "certificate reach nothing",
+    "needlesteerd with DDS Security: participants without security, with another CA's or with "
+    "a revoked certificate reach nothing",
     "[daemon][dds][security]") {
   const TemporaryFolder folder;
   Daemon daemon(folder, true);
   REQUIRE(daemon.ready());
   CHECK_FALSE(intrude(daemon.domain, {}, 4242, 1500ms));
   CHECK_FALSE(intrude(daemon.domain, identity(kOtherPki, "client"), 4343, 1500ms));
+  // A client the CA signed and the permissions still grant, but whose certificate is in the
+  // daemon's revocation list (daemon.security.crl).
+  CHECK_FALSE(intrude(daemon.domain, identity(kPki, "revoked"), 4545, 1500ms));
   // An ordinary needlectl finds no daemon.
   CHECK(run_program(daemon.ctl("--timeout 1 status")).status == 1);
   const Seen after = look(daemon.domain);
@@ -280,6 +310,7 @@ TEST_CASE(
   CHECK(after.command.state == 1);
   CHECK(after.command.setpoint_sequence_number != 4242);
   CHECK(after.command.setpoint_sequence_number != 4343);
+  CHECK(after.command.setpoint_sequence_number != 4545);
   // The same commands from the trusted client are taken (options after the subcommand too).
   const std::string secured = " --security " + kPki.string();
   REQUIRE(run_program(daemon.ctl("setpoint 0.01" + secured)).status == 0);
@@ -310,6 +341,10 @@ TEST_CASE(
     CHECK(status.wait_newest(seen, 10s) == 1);
     CHECK(seen.state == 1);
   }
+  // Its own permissions document granting it the inputs, signed by another permissions CA: its
+  // writers exist (its own plugin trusts that CA), but the daemon checks the document against its
+  // permissions CA on discovery, and nothing reaches it.
+  CHECK_FALSE(intrude(daemon.domain, forged_permissions(folder, "observer"), 4444, 1500ms));
   // needlectl with that identity: refused before anything is sent.
   const auto refused =
       run_program(daemon.ctl("--security " + kPki.string() + " --identity observer start"));
@@ -366,6 +401,14 @@ TEST_CASE("needlesteerd with DDS Security: bad settings are configuration errors
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Catch::Matchers::Contains("does not verify against identity_ca " +
                                                 (kPki / "ca.pem").string()));
+  }
+  SECTION("a revoked certificate") {
+    const auto r = secured_daemon({"daemon.security.identity_certificate=revoked.pem",
+                                   "daemon.security.private_key=revoked_key.pem"});
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err,
+               Catch::Matchers::Contains("revoked.pem does not verify against identity_ca " +
+                                         (kPki / "ca.pem").string() + ": certificate revoked"));
   }
   SECTION("a permissions document another CA signed") {
     const auto r =
