@@ -358,9 +358,9 @@ TEST_CASE(
 namespace {
 
 // needlesteerd on the test PKI's daemon.toml with `sets`: its exit status and stderr (a
-// configuration error ends it before it serves).
+// configuration error ends it before it serves; one that serves is stopped after 30 s: 124).
 testing::ProgramResult secured_daemon(const std::vector<std::string>& sets) {
-  std::string command = kDaemon + " " + (kPki / "daemon.toml").string() +
+  std::string command = "timeout 30 " + kDaemon + " " + (kPki / "daemon.toml").string() +
                         " --set gel.target_nodes=300 --set daemon.dds_domain=" +
                         std::to_string(testing::test_dds_settings().domain_id);
   for (const std::string& set : sets) {
