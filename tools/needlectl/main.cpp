@@ -12,6 +12,7 @@
 
 #include "config/ros_name.hpp"
 #include "tools/needlectl/insert.hpp"
+#include "tools/needlectl/security_options.hpp"
 #include "tools/needlectl/trajectory.hpp"
 
 namespace {
@@ -24,6 +25,7 @@ struct Options {
   std::string dds_config;
   std::string robot_namespace;
   double timeout_s = 2.0;
+  needlectl::SecurityOptions security;
 };
 
 ipc::DdsSettings settings_of(const Options& options) {
@@ -33,6 +35,8 @@ ipc::DdsSettings settings_of(const Options& options) {
                                                : ipc::config_file_uri(options.dds_config);
   settings.robot_namespace = options.robot_namespace;
   settings.identity = fmt::format("needlectl pid {}", getpid());
+  settings.config =
+      ipc::with_security(settings.config, needlectl::security_files(options.security));
   return settings;
 }
 
@@ -236,6 +240,7 @@ int main(int argc, char** argv) {
                  "wait before needlectl gives up on it")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 3600.0));
+  needlectl::add_security_options(app, a.options.security);
   app.add_subcommand("status", "Print the daemon's state and timing")->callback([&a] {
     needlectl::Client client(settings_of(a.options), max_silence(a.options));
     print_status(daemon_status(client, a.options));
