@@ -164,7 +164,7 @@ class ControlLoop {
   std::int64_t now_ns_ = 0;  ///< the cycle's start
   StateMachine machine_;
   int consecutive_overruns_ = 0;
-  int cycles_past_end_ = 0;  ///< settled at c = 1, off the end
+  int cycles_past_end_ = 0;           ///< settled at c = 1, off the end
   std::uint32_t sequence_ = 1;        ///< 0 is "not known" in JointState_
   State status_state_ = State::idle;  ///< the state of the last status made
   bool have_setpoint_ = false;

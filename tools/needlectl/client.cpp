@@ -59,8 +59,7 @@ ipc::Status Client::alive_status() {
   if (silence_s > std::chrono::duration<double>(max_silence_).count()) {
     throw std::runtime_error(fmt::format(
         "the daemon went away: no status for {:.1f} s (it was {}; needlectl --timeout {:.1f})",
-        silence_s, state_name(newest->state),
-        std::chrono::duration<double>(max_silence_).count()));
+        silence_s, state_name(newest->state), std::chrono::duration<double>(max_silence_).count()));
   }
   return *newest;
 }

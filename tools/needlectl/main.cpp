@@ -234,7 +234,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--robot-namespace", a.options.robot_namespace,
                  "The robot's namespace in the topic names (daemon.robot_namespace)")
-      ->check([](const std::string& name) { return config::ros_namespace_error(name); });
+      ->check([](const std::string& name) {
+        const std::string error = config::ros_namespace_error(name);
+        return error.empty() ? error : "\"" + name + "\": " + error;
+      });
   app.add_option("--timeout", a.options.timeout_s,
                  "Seconds to wait for the daemon, and that its status may stay away during a "
                  "wait before needlectl gives up on it")
