@@ -64,24 +64,30 @@ double parse_field(std::string_view field, const std::string& where) {
   return value;
 }
 
+// "column 3 (q2_rad) = 3: outside the robot's joint limits: allowed ..." for joint (0-based).
+std::string limit_message(int joint, std::size_t column, double q,
+                          const robot::JointLimits& limits) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  const std::string name = "q" + std::to_string(joint + 1) + "_rad";
+  const double lower = limits.lower_rad[joint];
+  const double upper = limits.upper_rad[joint];
+  std::string message = "column " + std::to_string(column + 1);
+  message += " (" + name + ") = " + config::format_number(q);
+  message += ": outside the robot's joint limits: allowed " + config::format_rounded(lower);
+  message += " <= " + name + " <= " + config::format_rounded(upper);
+  message += " (robot.joint_min_deg / joint_max_deg: " + config::format_rounded(lower * kDeg);
+  message += " / " + config::format_rounded(upper * kDeg) + " deg)";
+  return message;
+}
+
 // A joint the robot cannot reach is the file's fault, found here rather than at the step that
 // would command it.
 void require_within_limits(const std::array<double, 7>& values, const robot::JointLimits& limits,
                            const std::array<std::size_t, 7>& columns, const std::string& where) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   for (int joint = 0; joint < robot::kJointCount; ++joint) {
-    const double q = values[static_cast<std::size_t>(joint) + 1];
-    const double lower = limits.lower_rad[joint];
-    const double upper = limits.upper_rad[joint];
-    if (q < lower || q > upper) {
-      const std::string name = "q" + std::to_string(joint + 1) + "_rad";
-      throw config::ConfigError(
-          where + ": column " + std::to_string(columns[static_cast<std::size_t>(joint) + 1] + 1) +
-          " (" + name + ") = " + config::format_number(q) +
-          ": outside the robot's joint limits: allowed " + config::format_rounded(lower) +
-          " <= " + name + " <= " + config::format_rounded(upper) +
-          " (robot.joint_min_deg / joint_max_deg: " + config::format_rounded(lower * kDeg) + " / " +
-          config::format_rounded(upper * kDeg) + " deg)");
+    const auto k = static_cast<std::size_t>(joint) + 1;  // t_s first
+    if (values[k] < limits.lower_rad[joint] || values[k] > limits.upper_rad[joint]) {
+      throw config::ConfigError(where + ": " + limit_message(joint, columns[k], values[k], limits));
     }
   }
 }
