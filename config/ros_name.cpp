@@ -2,12 +2,12 @@
 
 namespace needlesteer::config {
 
-std::string ros_namespace_error(const std::string& robot_namespace) {
-  if (robot_namespace.size() > 64) {
+std::string ros_namespace_error(const std::string& name) {
+  if (name.size() > 64) {
     return "longer than 64 characters";
   }
   bool segment_start = true;
-  for (const char c : robot_namespace) {
+  for (const char c : name) {
     const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
     const bool digit = c >= '0' && c <= '9';
     if (c == '/' ? segment_start : !(letter || (!segment_start && (digit || c == '_')))) {
@@ -15,7 +15,7 @@ std::string ros_namespace_error(const std::string& robot_namespace) {
     }
     segment_start = c == '/';
   }
-  if (!robot_namespace.empty() && segment_start) {
+  if (!name.empty() && segment_start) {
     return "ends with '/'";
   }
   return {};
