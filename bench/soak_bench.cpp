@@ -4,12 +4,12 @@
 // error, the overruns, the daemon's resident memory (VmRSS) and heap in use (the status's
 // heap_in_use_bytes), and at the end their drift from the first rounds.
 //   build/bench/soak_bench [--minutes M] [--domain N] [--set key=value ...] [--out FILE]
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -97,6 +97,7 @@ pid_t start_daemon(const Options& options, const std::string& log) {
     std::FILE* file = std::freopen(log.c_str(), "w", stdout);
     ::dup2(::fileno(file), 2);
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (std::string& a : argv) {
       args.push_back(a.data());
     }

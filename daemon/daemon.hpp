@@ -19,6 +19,9 @@ namespace needlesteer::daemon {
 /// none is named).
 ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon);
 
+// In the order of construction (the DDS endpoints need the participant, the loop the sessions),
+// not the tightest packing: one object per process.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding)
 class Daemon {
  public:
   /// Builds everything the threads use; throws on a bad configuration or DDS set-up.

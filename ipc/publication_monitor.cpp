@@ -12,9 +12,9 @@ namespace {
 
 std::string guid_text(const dds_guid_t& guid) {
   std::string text;
-  for (std::size_t i = 0; i < sizeof guid.v; ++i) {
+  for (const std::uint8_t value : guid.v) {
     std::array<char, 4> byte{};
-    std::snprintf(byte.data(), byte.size(), "%02x", guid.v[i]);
+    std::snprintf(byte.data(), byte.size(), "%02x", value);
     text += byte.data();
   }
   return text;

@@ -1,6 +1,7 @@
 #include "runtime/command_guard.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace needlesteer::runtime {
 
@@ -16,9 +17,8 @@ bool over(double value, double limit) {
 
 }  // namespace
 
-CommandGuard::CommandGuard(const robot::JointLimits& limits, double period_s,
-                           const robot::JointVector& q_rad)
-    : limits_(limits), last_q_rad_(q_rad), period_s_(period_s) {}
+CommandGuard::CommandGuard(robot::JointLimits limits, double period_s, robot::JointVector q_rad)
+    : limits_(std::move(limits)), last_q_rad_(std::move(q_rad)), period_s_(period_s) {}
 
 void CommandGuard::stand_at(const robot::JointVector& q_rad) {
   last_q_rad_ = q_rad;

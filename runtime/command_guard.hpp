@@ -13,7 +13,7 @@ namespace needlesteer::runtime {
 class CommandGuard {
  public:
   /// The robot stands at q_rad (the start, or where a driver measured it).
-  CommandGuard(const robot::JointLimits& limits, double period_s, const robot::JointVector& q_rad);
+  CommandGuard(robot::JointLimits limits, double period_s, robot::JointVector q_rad);
 
   /// Whether (q_rad, qdot_rad_s) may follow the last admitted command; if so it becomes the last.
   /// When not, `reason` says which joint and limit, with the numbers.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 
@@ -39,7 +40,7 @@ struct MotionBounds {
   robot::JointVector last_q;
   robot::JointVector last_step = robot::JointVector::Zero();
 
-  explicit MotionBounds(const robot::JointVector& q) : last_q(q) {}
+  explicit MotionBounds(robot::JointVector q) : last_q(std::move(q)) {}
   void add(const robot::JointVector& q) {
     const robot::JointVector step = q - last_q;
     speed_ratio =
