@@ -13,6 +13,7 @@
 #include "allocation_counter.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
+#include "control_loop_fixture.hpp"
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
 
@@ -22,11 +23,6 @@ using Catch::Matchers::Contains;
 namespace {
 
 constexpr double kPeriod_s = 0.025;
-
-config::Scenario scenario_with(std::vector<std::string> overrides) {
-  overrides.insert(overrides.begin(), "gel.target_nodes=600");
-  return config::load_scenario(std::nullopt, overrides);
-}
 
 // A control loop on its own session, fed a setpoint that advances 6 mm/s along the path. In the
 // order of construction (the loop runs the session), not the tightest packing.
@@ -64,7 +60,7 @@ struct Loop {
 }  // namespace
 
 TEST_CASE("A step that throws is a FAULT with its reason, and the command holds", "[fault]") {
-  Loop run(scenario_with({"daemon.test_fault=step_throws"}));
+  Loop run(testing::small_scenario({"daemon.test_fault=step_throws"}));
   run.inputs.actions.push(ipc::Action::start);
   run.cycle();
   CHECK(run.loop.machine().state() == daemon::State::fault);
@@ -81,8 +77,8 @@ TEST_CASE("A step that throws is a FAULT with its reason, and the command holds"
 
 TEST_CASE("A compliance worker that throws is a FAULT with its reason, the command held",
           "[fault]") {
-  Loop run(scenario_with({"compliance.mode=async", "compliance.refresh_every_steps=0",
-                          "compliance.max_age_s=5", "daemon.test_fault=worker_throws"}));
+  Loop run(testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=0",
+                                    "compliance.max_age_s=5", "daemon.test_fault=worker_throws"}));
   run.inputs.actions.push(ipc::Action::start);
   robot::JointVector last_stepped = run.session.q_rad();
   for (int i = 0; i < 40 && run.loop.machine().state() != daemon::State::fault; ++i) {
@@ -103,8 +99,8 @@ TEST_CASE("A compliance worker that throws is a FAULT with its reason, the comma
 
 TEST_CASE("A NaN in the Jacobian is a FAULT with its reason, and its fault path allocates nothing",
           "[fault][realtime]") {
-  Loop run(scenario_with({"compliance.mode=async", "compliance.refresh_every_steps=1",
-                          "daemon.test_fault=jacobian_nan"}));
+  Loop run(testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=1",
+                                    "daemon.test_fault=jacobian_nan"}));
   run.inputs.actions.push(ipc::Action::start);
   run.cycle();  // two steps as usual (the first allocates), then the NaN
   run.cycle();

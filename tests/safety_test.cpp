@@ -213,7 +213,7 @@ TEST_CASE("A tip that settles off the path's end is a FAULT, not DONE", "[safety
                "c = 1: not DONE"));
 }
 
-TEST_CASE("Another controller of the robot: FAULT naming it, no command sent, reset once alone",
+TEST_CASE("Another controller of the robot: FAULT naming it, no command sent, no reset meanwhile",
           "[safety]") {
   LoopFixture run(small_scenario());
   run.cycle();
@@ -232,7 +232,7 @@ TEST_CASE("Another controller of the robot: FAULT naming it, no command sent, re
   run.inputs.actions.push(ipc::Action::reset);  // refused while the other is there
   run.cycle();
   CHECK(run.state() == daemon::State::fault);
-  run.inputs.other_controllers.publish({});  // alone again: commands, and a reset is taken
+  run.inputs.other_controllers.publish({});  // alone again: commands (a reset is then taken: e2e)
   run.cycle();
   CHECK(run.samples.send_command);
   CHECK(run.state() == daemon::State::fault);
