@@ -3,12 +3,14 @@
 // *_deg keys into radians). Frames follow ARCHITECTURE.md section 7:
 //   W world, R robot base, E robot flange, B needle base, G gel rest frame.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "fem/constraint/constraint_space.hpp"
 #include "fem/sim/insertion_parameters.hpp"
 #include "robot/inverse_kinematics.hpp"
 #include "robot/serial_chain.hpp"
@@ -30,6 +32,9 @@ struct GelConfig {
   double young_modulus_Pa = 0.0;
   double poisson_ratio = 0.0;
   std::vector<FixedRegion> fixed;
+  /// Material points of the gel that carry tracked markers, at rest in G (the plant measures them,
+  /// the controller registers its model to them: feedback.mode = "tip_and_markers").
+  std::vector<Eigen::Vector3d> markers_G_m;
 
   [[nodiscard]] bool is_box() const { return mesh_file.empty(); }
 };
@@ -165,6 +170,50 @@ enum class TestFault {
   jacobian_nan,   ///< from the third step, the Jacobian's perturbation is NaN: J is not finite
 };
 
+/// What the controller does with the plant's measurements (docs/controller.md, "Closed loop").
+enum class FeedbackMode {
+  none,             ///< open loop: the joint state only
+  tip,              ///< the tracked tip registers the model every cycle
+  tip_and_markers,  ///< the tracked gel markers as well
+};
+
+/// The controller's side of the closed loop: how it weighs and checks the measurements.
+struct FeedbackConfig {
+  FeedbackMode mode = FeedbackMode::none;
+  double tip_noise_rms_m = 0.0;     ///< the tracker's noise it assumes (RMS of the 3D error)
+  double marker_noise_rms_m = 0.0;  ///< the same for the gel markers
+  /// How fast the true positions may drift from the model's prediction (RMS, m per sqrt(s)):
+  /// with the noise, it sets the registration's gain (fem/inverse/registration.hpp).
+  double model_drift_m_per_sqrt_s = 0.0;
+  double max_age_s = 0.0;  ///< HOLD while the newest accepted tip measurement is older
+  /// A measurement that jumps this far beyond the model's motion is refused (counted).
+  double outlier_jump_m = 0.0;
+};
+
+/// One simulated sensor of the plant: a reading every 1 / rate_Hz, describing the state latency_s
+/// earlier (its time stamp says when), with Gaussian noise and random dropouts.
+struct SensorConfig {
+  double rate_Hz = 0.0;  ///< 0: no such sensor
+  double latency_s = 0.0;
+  double noise_rms_m = 0.0;  ///< RMS of the 3D position error (sigma = noise / sqrt(3) per axis)
+  double dropout_probability = 0.0;
+  [[nodiscard]] bool enabled() const { return rate_Hz > 0.0; }
+};
+
+/// Most gel markers a plant tracks (the DDS sample is fixed-size).
+inline constexpr int kMaxMarkers = fem::kMaxMarkers;
+
+/// When the scenario is a plant (needlesteer plant, needlesteer run --plant): the robot driver and
+/// the sensors of a real cell, simulated.
+struct PlantConfig {
+  std::uint64_t seed = 0;        ///< of every noise and dropout
+  double joint_lag_s = 0.0;      ///< the driver follows joint_command with this first-order lag
+  double joint_noise_rad = 0.0;  ///< encoder noise on joint_state (RMS per joint)
+  SensorConfig tip_tracker;
+  double tip_axis_noise_rad = 0.0;  ///< RMS of the tracked axis direction's angle error
+  SensorConfig markers;             ///< of gel.markers_m
+};
+
 /// needlesteerd's DDS Security (docs/SECURITY.md): its identity and the domain's signed policy.
 /// All empty: no security; otherwise all six are existing files.
 struct DdsSecurityConfig {
@@ -218,6 +267,8 @@ struct Scenario {
   LoadConfig load;
   EquilibriumConfig equilibrium;
   DaemonConfig daemon;
+  FeedbackConfig feedback;
+  PlantConfig plant;
 };
 
 }  // namespace needlesteer::config

@@ -2,6 +2,8 @@
 
 #include "config/path_spline.hpp"
 
+#include "config/closed_loop_reader.hpp"
+
 #include <array>
 #include <cstdio>
 #include <numbers>
@@ -93,6 +95,7 @@ GelConfig read_gel(TableReader table, const std::filesystem::path& base_dir) {
   if (gel.fixed.empty()) {
     table.fail("fixed", "at least one fixed region is needed: a gel held nowhere floats");
   }
+  gel.markers_G_m = read_markers(table, gel);
   table.finish();
   return gel;
 }
@@ -453,6 +456,8 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.load = read_load(root.table("load"));
   scenario.equilibrium = read_equilibrium(root.table("equilibrium"));
   scenario.daemon = read_daemon(root.table("daemon"), base_dir);
+  scenario.feedback = read_feedback(root.table("feedback"), scenario.gel);
+  scenario.plant = read_plant(root.table("plant"), scenario.gel);
   root.finish();
   return scenario;
 }

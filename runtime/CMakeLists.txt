@@ -3,5 +3,6 @@
 # session every program runs (needlesteer run, needlesteerd). Below ipc/: no DDS here.
 needlesteer_library(needlesteer_runtime
   SOURCES command_guard.cpp compliance_source.cpp insertion_session.cpp joint_approach.cpp
+          measurement_feedback.cpp
   PUBLIC needlesteer_inverse needlesteer_sim needlesteer_config
   PRIVATE Threads::Threads)

@@ -19,17 +19,20 @@ const char* controller_name(Controller controller) {
   return "?";
 }
 
-InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller)
+InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller,
+                                   const config::StartPose* start)
     : scenario_(scenario),
       controller_(controller),
-      start_(config::require_reachable_start(scenario)),
+      start_(start != nullptr ? *start : config::require_reachable_start(scenario)),
       model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
       compliance_(model_, scenario.compliance),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
-      q_rad_(start_.ik.q_rad) {
+      q_rad_(start_.ik.q_rad),
+      feedback_(scenario, model_) {
   compliance_.start(data_, compliance_clock_s());
+  feedback_.record(model_, data_, now_s_);
   inject_test_fault();
 }
 
@@ -65,6 +68,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
     options_.dq_rad = std::numeric_limits<double>::quiet_NaN();
   }
   result.constraint_solves = 1;
+  feedback_.set_targets(model_, data_);
   switch (controller_) {
     case Controller::inverse: {
       const fem::InverseReport report =
@@ -99,6 +103,7 @@ void InsertionSession::commit(double c, CycleResult& result) {
   options_.limits.last_step_rad = result.q_rad - q_rad_;  // the next step's acceleration bound
   q_rad_ = result.q_rad;
   result.stepped = true;
+  feedback_.record(model_, data_, now_s_ + 1.0 / scenario_.run.rate_Hz);
   measure(c, result);
   result.counted = counts_toward_errors(result.step);
   errors_.add(result.counted, result.objective.e.norm());
@@ -109,6 +114,11 @@ void InsertionSession::commit(double c, CycleResult& result) {
 }
 
 CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay_rad) {
+  if (const char* reason = feedback_.stale_reason(now_s_)) {
+    CycleResult held = hold(c);
+    held.hold_reason = reason;
+    return held;
+  }
   CycleResult result;
   if (prepare(result) && step(c, q_replay_rad, result)) {
     commit(c, result);
@@ -125,6 +135,7 @@ CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay
 
 CycleResult InsertionSession::hold(double c) {
   options_.limits.last_step_rad.setZero();  // a held robot stands: the next step starts from rest
+  feedback_.record(model_, data_, now_s_ + 1.0 / scenario_.run.rate_Hz);
   CycleResult result;
   result.q_rad = q_rad_;
   measure(c, result);

@@ -24,6 +24,7 @@
 #include "fem/sim/insertion_model.hpp"
 #include "runtime/compliance_source.hpp"
 #include "runtime/error_statistics.hpp"
+#include "runtime/measurement_feedback.hpp"
 
 namespace needlesteer::runtime {
 
@@ -51,6 +52,9 @@ struct CycleResult {
   double inserted_length_m = 0.0;
   int constraint_solves = 0;
   LinearizationStatus linearization;  ///< async: the one the step used
+  /// Closed loop: why the cycle held instead of stepping (a stale measurement); nullptr: it did
+  /// not.
+  const char* hold_reason = nullptr;
   [[nodiscard]] bool ok() const { return step.ok; }
 };
 
@@ -58,8 +62,11 @@ class InsertionSession {
  public:
   /// Reads the scenario's mesh file, builds the models, takes the first linearisation. Throws
   /// config::ConfigError (and fem::MeshError) for what the scenario asks that cannot be built.
+  /// start: where the robot starts, when not the scenario's own start pose (a plant driven by
+  /// another's controller starts where that one does).
   explicit InsertionSession(const config::Scenario& scenario,
-                            Controller controller = Controller::inverse);
+                            Controller controller = Controller::inverse,
+                            const config::StartPose* start = nullptr);
   InsertionSession(const InsertionSession&) = delete;
   InsertionSession& operator=(const InsertionSession&) = delete;
 
@@ -75,7 +82,8 @@ class InsertionSession {
   bool step(double c, const robot::JointVector& q_replay_rad, CycleResult& result);
   void commit(double c, CycleResult& result);
 
-  /// prepare, step and commit; on a failure the command holds (result.step.ok = false).
+  /// prepare, step and commit; on a failure the command holds (result.step.ok = false). In closed
+  /// loop (feedback.mode) with a stale measurement it holds instead (result.hold_reason).
   CycleResult cycle(double c, const robot::JointVector& q_replay_rad = robot::JointVector::Zero());
   /// The command as it is (a held robot: zero joint speed), with the current errors; the next
   /// step accelerates from rest.
@@ -88,6 +96,17 @@ class InsertionSession {
   /// The robot's joints as a driver measured them: the next step starts from them (without a
   /// driver the robot is virtual, and the command is where it is).
   void set_robot_joints(const robot::JointVector& q_rad) { q_rad_ = q_rad; }
+
+  // The closed loop (feedback.mode, runtime/measurement_feedback.hpp).
+  /// The clock measurements are stamped in (s): offline the run's time, in the daemon the system's.
+  void set_time(double now_s) { now_s_ = now_s; }
+  fem::MeasurementVerdict measure_tip(const fem::TipMeasurement& tip) {
+    return feedback_.measure_tip(tip, now_s_);
+  }
+  fem::MeasurementVerdict measure_markers(const fem::MarkerMeasurement& markers) {
+    return feedback_.measure_markers(markers, now_s_);
+  }
+  [[nodiscard]] FeedbackStatus feedback_status() const { return feedback_.status(now_s_); }
 
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
   /// Where the robot starts (and a reset returns to).
@@ -117,6 +136,8 @@ class InsertionSession {
   fem::InverseOptions options_;  ///< not const: a test fault may change it
   robot::JointVector q_rad_;
   ErrorStatistics errors_;
+  MeasurementFeedback feedback_;
+  double now_s_ = 0.0;
   int cycles_at_end_ = 0;
   std::uint32_t trajectory_sequence_ = 0;
 };

@@ -16,7 +16,8 @@
 
 namespace needlesteer::fem {
 
-enum class ConstraintKind { base, tip_contact, anchor };  ///< chi, phi, psi
+/// chi, phi, psi, and the rows that register the model to a measurement (a tracked tip or marker).
+enum class ConstraintKind { base, tip_contact, anchor, registration };
 
 /// One constraint: its block of rows and, per row, the world direction along which its
 /// multiplier acts (6-vectors: force, moment; a point row has no moment part).

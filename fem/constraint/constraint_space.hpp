@@ -7,9 +7,12 @@
 
 namespace needlesteer::fem {
 
-/// chi (6 rows) and phi (3), and 3 per sliding anchor: 39 anchors.
+/// The most gel markers a measurement registers (fem/inverse/registration.hpp).
+inline constexpr int kMaxMarkers = 8;
+/// chi (6 rows) and phi (3), 3 for the tracked tip's registration and 3 per marker's, and 3 per
+/// sliding anchor: 30 anchors.
 inline constexpr int kMaxConstraintRows = 128;
-inline constexpr int kMaxAnchors = (kMaxConstraintRows - 9) / 3;
+inline constexpr int kMaxAnchors = (kMaxConstraintRows - 9 - 3 - 3 * kMaxMarkers) / 3;
 
 using ConstraintVector =
     Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxConstraintRows, 1>;

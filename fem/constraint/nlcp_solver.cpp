@@ -89,7 +89,7 @@ void solve_block(const ConstraintMatrix& W, const ConstraintBlock& block, double
 }  // namespace
 
 NlcpResult solve_nlcp(const ConstraintMatrix& W, const ConstraintVector& delta_free,
-                      const std::vector<ConstraintBlock>& blocks, const NlcpOptions& options,
+                      std::span<const ConstraintBlock> blocks, const NlcpOptions& options,
                       ConstraintVector& lambda, ConstraintVector& delta) {
   delta = delta_free;
   delta.noalias() += W * lambda;

@@ -11,7 +11,7 @@
 //              delta <= 0 at upper                            (axial stick/slip row of psi)
 // by projected block Gauss-Seidel: each block is solved exactly with the others fixed, the
 // friction part with the full 2x2 tangential block of W on the true Coulomb disc.
-#include <vector>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -44,11 +44,12 @@ struct NlcpResult {
   bool converged = false;
 };
 
-/// lambda holds the warm start on entry (zeros for a cold start) and the solution on exit;
+/// lambda holds the warm start on entry (zeros for a cold start) and the solution on exit (rows of
+/// no block in `blocks` keep theirs: a force held fixed, as the inverse step holds registration's);
 /// delta, on exit, holds delta_free + W lambda. Allocation-free when lambda and delta already have
 /// the right size (blocks of at most 6 rows), so the control thread may call it.
 NlcpResult solve_nlcp(const ConstraintMatrix& W, const ConstraintVector& delta_free,
-                      const std::vector<ConstraintBlock>& blocks, const NlcpOptions& options,
+                      std::span<const ConstraintBlock> blocks, const NlcpOptions& options,
                       ConstraintVector& lambda, ConstraintVector& delta);
 
 /// The violation (m) of one block's law at (lambda, delta); 0 when the law holds exactly.

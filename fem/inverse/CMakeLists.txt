@@ -1,3 +1,3 @@
 needlesteer_library(needlesteer_inverse
-  SOURCES embedded_path.cpp objective.cpp joint_step.cpp inverse_step.cpp
+  SOURCES embedded_path.cpp objective.cpp joint_step.cpp inverse_step.cpp registration.cpp
   PUBLIC needlesteer_sim needlesteer_robot)

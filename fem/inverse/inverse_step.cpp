@@ -159,7 +159,8 @@ std::optional<robot::JointVector> corrective_step(const InsertionModel& model, I
     lambda = lambda_q;
     Eigen::Index joint = 0;
     (q_i - q).cwiseAbs().maxCoeff(&joint);
-    solves.check(solve_for_robot(model, data, q_i, lambda), lambda, static_cast<int>(joint) + 1);
+    solves.check(solve_for_robot(model, data, q_i, lambda, Registration::held), lambda,
+                 static_cast<int>(joint) + 1);
     ++report.constraint_solves;
     return rows_of(lambda);
   };
@@ -206,7 +207,7 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   JacobianSolves solves;
   const ConstraintVector lambda_q = [&] {  // constraint-space vectors are inline: no allocation
     ConstraintVector lambda = data.lambda;
-    solves.check(solve_for_robot(model, data, q, lambda), lambda, 0);
+    solves.check(solve_for_robot(model, data, q, lambda, Registration::solved), lambda, 0);
     return lambda;
   }();
   report.before = corrected_objective(model, data, path, goal, lambda_q, options);
@@ -225,7 +226,8 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   // Steps 4 and 5: move the robot, solve once more, commit.
   report.q_command = q + dq;
   data.lambda = lambda_q;
-  report.step.nlcp = solve_for_robot(model, data, report.q_command, data.lambda);
+  report.step.nlcp =
+      solve_for_robot(model, data, report.q_command, data.lambda, Registration::held);
   ++report.constraint_solves;
   report.after = corrected_objective(model, data, path, goal, data.lambda, options);
   report.step.times.sc_ms =

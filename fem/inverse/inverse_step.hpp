@@ -1,9 +1,12 @@
 #pragma once
 // The inverse finite-element step (paper section IV, Algorithm 1), one per control period:
 //  1. linearise the coupled model with the robot at q (FM, CD, CC: x_free, H, W);
-//  2. solve the constraints for q and evaluate the objective T on the corrected state;
+//  2. solve the constraints for q and evaluate the objective T on the corrected state; in closed
+//     loop (data.registration) the registration rows are solved here too, so T is read on the
+//     model pulled onto the measurements (fem/constraint/registration_rows.hpp);
 //  3. for each joint, solve the constraints again with the robot moved by dq (only chi's
-//     violation changes; H and W are reused) and evaluate T: the Jacobian J of eq. (14);
+//     violation changes; H and W are reused; registration's forces held) and evaluate T: the
+//     Jacobian J of eq. (14);
 //  4. dq = the damped pseudo-inverse step on J dq = -T, within the joint position and speed limits;
 //  5. solve the constraints for q + dq and commit the corrective motion.
 // The committed state is touched only in step 5: every other solve is evaluated through the

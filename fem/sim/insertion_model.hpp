@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fem/constraint/constraint_rows.hpp"
+#include "fem/constraint/registration_rows.hpp"
 #include "fem/constraint/sliding_anchor.hpp"
 #include "fem/constraint/tip_contact.hpp"
 #include "fem/gel/gel_model.hpp"
@@ -108,6 +109,10 @@ struct InsertionData {
   SurfaceLocator surface_locator;  ///< on the deformed surface, rebuilt in place each step
   std::optional<TipContact> contact;
   ConstraintRows rows;
+  /// Where the measurements put the model this step (set by the caller before it; none: open
+  /// loop). Their rows come last, after the first `held_blocks_from` blocks.
+  RegistrationTargets registration;
+  int held_blocks_from = 0;
   ComplianceWorkspace needle_workspace;
   ComplianceWorkspace gel_workspace;
   ConstraintMatrix W;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -134,6 +135,9 @@ void detect_collisions(const InsertionModel& model, InsertionData& data,
                        closest_shaft_point(model.needle, data.needle, p),
                        model.interaction.shaft_friction_N);
   }
+  data.held_blocks_from = static_cast<int>(rows.blocks().size());
+  add_registration_rows(rows, data.registration, model.gel.mesh, data.x_gel,
+                        model.needle.node_count() - 1, data.needle.tip());
   rows.finish(model.needle.node_count(), model.gel.mesh.node_count());
 }
 
@@ -272,13 +276,17 @@ bool linearize(const InsertionModel& model, InsertionData& data, const robot::Jo
 }
 
 NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
-                           const robot::JointVector& q_robot, ConstraintVector& lambda) {
+                           const robot::JointVector& q_robot, ConstraintVector& lambda,
+                           Registration registration) {
   // Only chi's violation depends on the robot (its H is the identity on the base node).
   data.delta_free.head<6>() = base_violation(data.needle.nodes[0], model.needle_base(q_robot),
                                              model.needle.X_WB_rest.linear()) +
                               data.dx_needle_free.head<6>();
-  return solve_nlcp(data.W, data.delta_free, data.rows.blocks(), model.options.nlcp, lambda,
-                    data.delta);
+  std::span<const ConstraintBlock> blocks = data.rows.blocks();
+  if (registration == Registration::held) {
+    blocks = blocks.first(static_cast<std::size_t>(data.held_blocks_from));
+  }
+  return solve_nlcp(data.W, data.delta_free, blocks, model.options.nlcp, lambda, data.delta);
 }
 
 BeamNodeState corrected_node(const InsertionData& data, const ConstraintVector& lambda, int node) {
@@ -336,7 +344,7 @@ StepReport step(const InsertionModel& model, InsertionData& data,
     return report;
   }
   Clock::time_point lap = Clock::now();
-  report.nlcp = solve_for_robot(model, data, q_robot, data.lambda);
+  report.nlcp = solve_for_robot(model, data, q_robot, data.lambda, Registration::solved);
   report.times.sc_ms = lap_ms(lap);
   commit(model, data, report);
   return report;

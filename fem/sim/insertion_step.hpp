@@ -57,11 +57,18 @@ StepReport step(const InsertionModel& model, InsertionData& data,
 bool linearize(const InsertionModel& model, InsertionData& data, const robot::JointVector& q_robot,
                StepReport& report);
 
+/// What a constraint solve does with the registration rows (data.registration).
+enum class Registration {
+  solved,  ///< solved with the others: the model pulled onto the measurements
+  held,    ///< their multipliers in lambda held as fixed forces (the motion the robot's makes)
+};
+
 /// The constraint solve (eq. 11) for the robot at q_robot, reusing the linearisation: only chi's
 /// violation changes with the robot. lambda holds the warm start on entry and the multipliers on
 /// exit; the committed state is not touched.
 NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
-                           const robot::JointVector& q_robot, ConstraintVector& lambda);
+                           const robot::JointVector& q_robot, ConstraintVector& lambda,
+                           Registration registration);
 
 /// A needle node, and a gel material point, as the corrective motion of lambda would leave them.
 BeamNodeState corrected_node(const InsertionData& data, const ConstraintVector& lambda, int node);
