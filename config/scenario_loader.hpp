@@ -26,4 +26,13 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
                        const std::vector<std::string>& program_defaults = {},
                        const std::string& top_layer = {}, const std::string& top_layer_source = {});
 
+/// The plant's scenario of `needlesteer run --plant` (ARCHITECTURE.md section 5b): the controller's
+/// file and overrides, then the plant's file and overrides on top, so that a plant file names only
+/// what differs from the controller's model. Relative names resolve from the controller's file's
+/// folder (one folder for the whole document). Throws ConfigError.
+Scenario load_plant_scenario(const std::optional<std::filesystem::path>& controller_file,
+                             const std::vector<std::string>& controller_overrides,
+                             const std::optional<std::filesystem::path>& plant_file,
+                             const std::vector<std::string>& plant_overrides);
+
 }  // namespace needlesteer::config

@@ -38,7 +38,7 @@ MeasurementFeedback::MeasurementFeedback(const config::Scenario& scenario,
 }
 
 fem::MeasurementVerdict MeasurementFeedback::count(fem::MeasurementVerdict verdict) {
-  if (verdict != fem::MeasurementVerdict::accepted) {
+  if (verdict != fem::MeasurementVerdict::accepted && verdict != fem::MeasurementVerdict::unused) {
     ++refused_;
     last_refusal_ = fem::verdict_text(verdict);
   }
@@ -47,11 +47,17 @@ fem::MeasurementVerdict MeasurementFeedback::count(fem::MeasurementVerdict verdi
 
 fem::MeasurementVerdict MeasurementFeedback::measure_tip(const fem::TipMeasurement& tip,
                                                          double now_s) {
+  if (!enabled()) {
+    return fem::MeasurementVerdict::unused;
+  }
   return count(tip_.measure(tip.t_s, tip.p_WTip, now_s));
 }
 
 fem::MeasurementVerdict MeasurementFeedback::measure_markers(const fem::MarkerMeasurement& markers,
                                                              double now_s) {
+  if (!uses_markers(mode_)) {
+    return fem::MeasurementVerdict::unused;
+  }
   fem::MeasurementVerdict first_refusal = fem::MeasurementVerdict::accepted;
   if (markers.count != marker_count_) {
     first_refusal = fem::MeasurementVerdict::not_finite;  // not the scenario's markers

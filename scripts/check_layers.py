@@ -26,6 +26,7 @@ RANKS = [
     ["fem/inverse"],
     ["config"],
     ["runtime"],
+    ["plant"],
     ["ipc"],
     ["app"],
     ["daemon", "tools"],

@@ -2,8 +2,8 @@
 # VTK frames), joints files, JSON output of poses.
 needlesteer_library(needlesteer_cli FOLDER cli
   SOURCES cli/json_pose.cpp cli/vtk_writer.cpp cli/joints_csv.cpp cli/insertion_trace.cpp
-          cli/insertion_run.cpp
-  PUBLIC needlesteer_runtime needlesteer_app nlohmann_json::nlohmann_json)
+          cli/insertion_run.cpp cli/scene.cpp cli/plant_coupling.cpp
+  PUBLIC needlesteer_runtime needlesteer_plant needlesteer_app nlohmann_json::nlohmann_json)
 
 # The fuzz build needs the library only (its joints reader), and has no DDS for needlectl.
 if(NEEDLESTEER_FUZZ)

@@ -53,6 +53,7 @@ enum class MeasurementVerdict {
   from_the_future,
   stale,  ///< older than max_age_s, or not newer than the newest accepted
   outlier,
+  unused,  ///< the controller runs open loop (feedback.mode = "none")
 };
 
 /// A phrase for the status ("outlier: jumped beyond the model's motion", ...).

@@ -16,6 +16,8 @@
 #include "runtime/insertion_session.hpp"
 #include "tools/cli/insertion_trace.hpp"
 #include "tools/cli/json_pose.hpp"
+#include "tools/cli/plant_coupling.hpp"
+#include "tools/cli/scene.hpp"
 #include "tools/cli/vtk_writer.hpp"
 
 namespace needlesteer::cli {
@@ -37,47 +39,6 @@ void add_controller_option(CLI::App& command, runtime::Controller& controller) {
 
 namespace {
 
-struct EmbeddedObstacle {
-  fem::MaterialPoint center;
-  double radius_m = 0.0;
-};
-
-// What a run measures besides the session's own errors: the path at rest and the obstacles.
-struct Scene {
-  std::vector<Eigen::Vector3d> path_rest_W;
-  std::vector<EmbeddedObstacle> obstacles;
-};
-
-Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
-  Scene scene{config::scenario_path_W(scenario), {}};
-  for (const config::Obstacle& obstacle : scenario.obstacles) {
-    scene.obstacles.push_back({fem::embed_point(model.gel.mesh, model.gel_rest_W,
-                                                scenario.gel.X_WG * obstacle.center_G_m),
-                               obstacle.radius_m});
-  }
-  return scene;
-}
-
-// The needle's clearance from the obstacles, and which it penetrates.
-void measure_obstacles(const fem::InsertionModel& model, const fem::InsertionData& data,
-                       const Scene& scene, Tracking& k) {
-  k.obstacle_clearance_m = 1e9;
-  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
-    const Eigen::Vector3d center =
-        fem::anchor_position(model.gel.mesh, data.x_gel, scene.obstacles[o].center);
-    double gap = 1e9;
-    for (std::size_t i = 0; i + 1 < data.needle.nodes.size(); ++i) {
-      gap = std::min(gap, config::distance_to_segment(center, data.needle.nodes[i].x,
-                                                      data.needle.nodes[i + 1].x) -
-                              scene.obstacles[o].radius_m);
-    }
-    k.obstacle_clearance_m = std::min(k.obstacle_clearance_m, gap);
-    if (gap < 0.0) {
-      k.obstacles_hit_mask |= 1U << o;
-    }
-  }
-}
-
 Tracking measure(const runtime::InsertionSession& session, const Scene& scene,
                  const runtime::CycleResult& result, double c) {
   const fem::InsertionData& data = session.data();
@@ -95,7 +56,9 @@ Tracking measure(const runtime::InsertionSession& session, const Scene& scene,
     k.path_max_displacement_m =
         std::max(k.path_max_displacement_m, (vertices[i] - scene.path_rest_W[i]).norm());
   }
-  measure_obstacles(session.model(), data, scene, k);
+  const ObstacleClearance obstacles = measure_obstacles(session.model(), data, scene);
+  k.obstacle_clearance_m = obstacles.clearance_m;
+  k.obstacles_hit_mask = obstacles.hit_mask;
   k.constraint_solves = result.constraint_solves;
   return k;
 }
@@ -170,6 +133,7 @@ struct Run {
   const robot::JointTrajectory* joints = nullptr;
   fem::NeedleState needle_rest;
   Scene scene;
+  std::optional<PlantCoupling> plant;
 
   explicit Run(const RunRequest& r)
       : request(r),
@@ -180,15 +144,23 @@ struct Run {
                  : std::nullopt),
         joints(r.joints ? &*r.joints : (push ? &*push : nullptr)),
         needle_rest(session.data().needle),
-        scene(embed_scene(r.scenario, session.model())) {}
+        scene(embed_scene(r.scenario, session.model())) {
+    if (r.plant) {
+      plant.emplace(*r.plant, session);
+    }
+  }
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
     record.t_s = k / request.scenario.run.rate_Hz;
     const double c = config::setpoint_at(request.scenario.run, record.t_s);
+    if (plant) {
+      plant->feed(record.t_s, session);
+    }
     const runtime::CycleResult result =
         session.cycle(c, joints != nullptr ? joints->at(record.t_s) : robot::JointVector::Zero());
+    record.held = result.hold_reason != nullptr;
     record.linearization = result.linearization;
     record.report = result.step;
     if (!result.ok()) {
@@ -198,6 +170,9 @@ struct Run {
     record.q_rad = result.q_rad;
     record.counted = result.counted;
     record.tracking = measure(session, scene, result, c);
+    if (plant) {
+      record.plant = plant->follow(record.t_s, result.q_rad, c);
+    }
     return true;
   }
 };
@@ -217,6 +192,9 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
   s["tets"] = run.session.mesh().tet_count();
   s["puncture_force_N"] = request.scenario.interaction.puncture_force_N;
   s["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
+  if (run.plant) {
+    run.plant->summarize(s, run.session);
+  }
 }
 
 }  // namespace

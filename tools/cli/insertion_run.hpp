@@ -24,6 +24,8 @@ struct RunRequest {
   config::Scenario scenario;
   runtime::Controller controller = runtime::Controller::inverse;
   std::optional<robot::JointTrajectory> joints;  ///< replay: the motion (else the scenario's push)
+  /// A plant with its own scenario, lock-step (plant_coupling.hpp); none: the model is the plant.
+  std::optional<config::Scenario> plant;
   std::filesystem::path out_dir;
   bool vtk = false;
   int vtk_every = 10;

@@ -33,7 +33,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
           "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,wp,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
           "cc_ms,sc_ms,step_ms,needle_max_stress_MPa,linearization_version,linearization_age_steps,"
-          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm\n";
+          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm,held,"
+          "plant_tip_x_m,plant_tip_y_m,plant_tip_z_m,plant_target_error_mm\n";
 }
 
 void TraceWriter::write(const StepRecord& record) {
@@ -57,8 +58,14 @@ void TraceWriter::write(const StepRecord& record) {
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
                       r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
   const runtime::LinearizationStatus& l = record.linearization;
-  out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f}\n", l.version, l.age_steps, l.age_s * 1e3,
-                      l.compute_s * 1e3, r.compliance_proxy_m * 1e3);
+  out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f},{:d}", l.version, l.age_steps, l.age_s * 1e3,
+                      l.compute_s * 1e3, r.compliance_proxy_m * 1e3, record.held);
+  if (const std::optional<PlantTracking>& plant = record.plant) {
+    out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.6f}\n", plant->p_WTip.x(), plant->p_WTip.y(),
+                        plant->p_WTip.z(), plant->target_error_m * 1e3);
+  } else {
+    out_ << ",,,,\n";
+  }
 }
 
 ConstraintTraceWriter::ConstraintTraceWriter(const std::filesystem::path& file) : out_(file) {
@@ -74,7 +81,8 @@ void ConstraintTraceWriter::write(int step, const fem::InsertionData& data) {
     const fem::ConstraintRecord& record = records[i];
     const char* kind = record.kind == fem::ConstraintKind::base          ? "chi"
                        : record.kind == fem::ConstraintKind::tip_contact ? "phi"
-                                                                         : "psi";
+                       : record.kind == fem::ConstraintKind::anchor      ? "psi"
+                                                                         : "registration";
     const Eigen::Matrix<double, 6, 1>& f = data.forces[i].second;
     out_ << fmt::format("{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", step, record.id,
                         kind, record.directions.cols(), f[0], f[1], f[2], f[3], f[4], f[5]);

@@ -32,6 +32,12 @@ struct Tracking {
   int constraint_solves = 1;
 };
 
+/// The plant's true state after a step (needlesteer run --plant).
+struct PlantTracking {
+  Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
+  double target_error_m = 0.0;  ///< against the plant's own path, carried by its gel
+};
+
 struct StepRecord {
   int step = 0;
   double t_s = 0.0;
@@ -40,6 +46,8 @@ struct StepRecord {
   Tracking tracking;
   runtime::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
   bool counted = false;                        ///< its errors count (runtime/error_statistics.hpp)
+  bool held = false;  ///< closed loop: the step held on a stale measurement
+  std::optional<PlantTracking> plant;
 };
 
 class TraceWriter {

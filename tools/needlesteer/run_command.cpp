@@ -23,6 +23,8 @@ struct RunOptions {
   app::ScenarioOptions scenario;
   runtime::Controller controller = runtime::Controller::inverse;
   std::string joints_file;
+  std::string plant_file;
+  std::vector<std::string> plant_overrides;
   std::string out_dir;
   bool vtk = false;
   int vtk_every = 10;
@@ -57,6 +59,17 @@ void print_insertion(const nlohmann::json& s) {
       s["needle_max_deflection_mm"].get<double>(), s["step_time_ms_median"].get<double>());
 }
 
+// The plant's true errors beside the model's (needlesteer run --plant).
+void print_plant_tracking(const nlohmann::json& s) {
+  std::cout << fmt::format(
+      "plant (true): target error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm; obstacle hits "
+      "{}; feedback {} ({} measurements accepted, {} refused)\n",
+      s["plant_target_error_mean_mm"].get<double>(), s["plant_target_error_max_mm"].get<double>(),
+      s["plant_final_target_error_mm"].get<double>(), s["plant_obstacle_hits"].get<int>(),
+      s["feedback_mode"].get<std::string>(), s["measurements_accepted"].get<int>(),
+      s["measurements_refused"].get<int>());
+}
+
 // How well a controller followed the path (issue 5).
 void print_tracking(const nlohmann::json& s) {
   std::cout << fmt::format(
@@ -72,6 +85,9 @@ void run(const RunOptions& options) {
   request.scenario = options.scenario.load();
   request.controller = options.controller;
   request.joints = replay_joints(options, request.scenario);
+  if (!options.plant_file.empty() || !options.plant_overrides.empty()) {
+    request.plant = options.scenario.load_plant(options.plant_file, options.plant_overrides);
+  }
   request.out_dir = options.out_dir.empty() ? request.scenario.run.output_dir
                                             : std::filesystem::path(options.out_dir);
   request.vtk = options.vtk || request.scenario.run.write_vtk;
@@ -81,6 +97,9 @@ void run(const RunOptions& options) {
   print_insertion(result.summary);
   if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
     print_tracking(result.summary);
+  }
+  if (request.plant) {
+    print_plant_tracking(result.summary);
   }
   spdlog::info("wrote {}/trace.csv, summary.json and scene.json", request.out_dir.string());
   if (!result.fault.empty()) {
@@ -101,6 +120,17 @@ app::Command add_run_command(CLI::App& app) {
   command->add_option("--joints", options->joints_file,
                       "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");
+  command
+      ->add_option("--plant", options->plant_file,
+                   "Run against a plant that is not the model: PLANT.toml read over the "
+                   "scenario (it names what differs), lock-step, its sensors feeding the "
+                   "controller (feedback.mode); the summary adds the plant's true errors")
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--plant-set", options->plant_overrides,
+                   "Override one value of the plant's scenario: section.key=value (repeatable); "
+                   "without --plant the plant is the scenario with these changes")
+      ->take_all();
   command->add_option("--out", options->out_dir, "Output folder (default: run.output_dir)");
   command->add_flag("--vtk", options->vtk, "Also write VTK frames to DIR/vtk (ParaView)");
   command->add_option("--vtk-every", options->vtk_every, "Steps between VTK frames")
