@@ -108,7 +108,8 @@ void MeasurementFeedback::record(const fem::InsertionModel& model, const fem::In
   if (!enabled()) {
     return;
   }
-  tip_.record_model(t_s, data.needle.tip());
+  const fem::BeamNodeState& tip = data.needle.nodes.back();
+  tip_.record_model(t_s, tip.x, tip.R * model.needle.elements.back().R0.col(0));
   for (int i = 0; i < marker_count_; ++i) {
     const auto at = static_cast<std::size_t>(i);
     markers_[at].record_model(t_s,

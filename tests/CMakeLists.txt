@@ -36,7 +36,7 @@ needlesteer_test(config_tests
 target_compile_definitions(config_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(cli_tests
-  SOURCES cli_test.cpp run_cli_test.cpp controller_run_test.cpp
+  SOURCES cli_test.cpp run_cli_test.cpp controller_run_test.cpp closed_loop_run_test.cpp
   LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
@@ -67,6 +67,10 @@ needlesteer_test(insertion_tests
   SOURCES insertion_test.cpp
   LIBS needlesteer_sim needlesteer_config)
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+needlesteer_test(registration_tests
+  SOURCES registration_test.cpp
+  LIBS needlesteer_inverse needlesteer_config)
 
 needlesteer_test(runtime_tests
   SOURCES compliance_source_test.cpp lockfree_test.cpp

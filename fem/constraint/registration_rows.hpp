@@ -1,8 +1,12 @@
 #pragma once
 // The rows that register the model to measurements (ARCHITECTURE.md section 5b): a measured
-// point pulls its model point, through three bilateral rows along the world axes,
-//     tip     delta_k = e_k . (x_tip - p_target)       on the needle's tip node;
-//     marker  delta_k = e_k . (p_target - x_marker)    on a material point of the gel;
+// point pulls its model point through bilateral rows,
+//     tip     delta_k = t_k . (x_tip - p_target)       on the needle's tip node, t_1, t_2 across
+//                                                     the tip's axis (along it the steel needle
+//                                                     does not stretch: no force there explains
+//                                                     an offset, and one would buckle it);
+//     marker  delta_k = e_k . (p_target - x_marker)    on a material point of the gel, along the
+//                                                     world axes;
 // solved with chi, phi and psi, so that the whole model (needle bent, gel deformed, anchors
 // slipping or not) agrees with the measured positions, and held as fixed forces by the inverse
 // step's other solves (fem/inverse/inverse_step.hpp). The targets are the measurements weighed by
@@ -36,9 +40,9 @@ struct RegistrationTargets {
 inline constexpr int kTipRegistrationId = -1;
 inline int marker_registration_id(int marker) { return -2 - marker; }
 
-/// Appends the rows of every target (the tip node's index is the needle's last).
+/// Appends the rows of every target (the tip node's index is the needle's last; u_WTip its axis).
 void add_registration_rows(ConstraintRows& rows, const RegistrationTargets& targets,
                            const TetMesh& mesh, const Eigen::Matrix3Xd& x_gel, int tip_node,
-                           const Eigen::Vector3d& p_WTip);
+                           const Eigen::Vector3d& p_WTip, const Eigen::Vector3d& u_WTip);
 
 }  // namespace needlesteer::fem

@@ -39,28 +39,30 @@ TrackedPoint::TrackedPoint(const TrackedPointSettings& settings)
       variance_m2_(kInitialVariance_m2),
       last_accepted_t_s_(-std::numeric_limits<double>::infinity()) {}
 
-void TrackedPoint::record_model(double t_s, const Eigen::Vector3d& p_model_W) {
+void TrackedPoint::record_model(double t_s, const Eigen::Vector3d& p_model_W,
+                                const Eigen::Vector3d& u_axis_W) {
   newest_ = (newest_ + 1) % kHistory;
-  history_[static_cast<std::size_t>(newest_)] = {t_s, p_model_W};
+  history_[static_cast<std::size_t>(newest_)] = {t_s, p_model_W, u_axis_W};
   count_ = std::min(count_ + 1, kHistory);
 }
 
-// Linear between the recorded positions around t_s; the oldest (newest) before (after) them.
-Eigen::Vector3d TrackedPoint::model_at(double t_s) const {
+// Linear between the recorded positions around t_s (the axis of the later); the oldest (newest)
+// before (after) them.
+TrackedPoint::Sample TrackedPoint::model_at(double t_s) const {
   Sample later = history_[static_cast<std::size_t>(newest_)];
   if (t_s >= later.t_s) {
-    return later.p_W;
+    return later;
   }
   for (int back = 1; back < count_; ++back) {
     const Sample& earlier =
         history_[static_cast<std::size_t>((newest_ - back + kHistory) % kHistory)];
     if (earlier.t_s <= t_s) {
       const double s = (t_s - earlier.t_s) / (later.t_s - earlier.t_s);
-      return earlier.p_W + s * (later.p_W - earlier.p_W);
+      return {t_s, earlier.p_W + s * (later.p_W - earlier.p_W), later.u_axis_W};
     }
     later = earlier;
   }
-  return later.p_W;
+  return later;
 }
 
 MeasurementVerdict TrackedPoint::refuse(MeasurementVerdict verdict) {
@@ -79,7 +81,9 @@ MeasurementVerdict TrackedPoint::measure(double t_s, const Eigen::Vector3d& p_me
   if (t_s <= last_accepted_t_s_ || t_s < now_s - settings_.max_age_s || count_ == 0) {
     return refuse(MeasurementVerdict::stale);
   }
-  const Eigen::Vector3d innovation = p_measured_W - model_at(t_s);
+  const Sample model = model_at(t_s);
+  Eigen::Vector3d innovation = p_measured_W - model.p_W;
+  innovation -= innovation.dot(model.u_axis_W) * model.u_axis_W;
   if (accepted_ > 0 && (innovation - innovation_).norm() > settings_.outlier_jump_m) {
     return refuse(MeasurementVerdict::outlier);
   }

@@ -5,7 +5,7 @@
 // of the discrepancy between the two, with the FE model as its process model:
 //   innovation   nu = p_measured(t) - p_model(t), the model's position at the measurement's time
 //                (its recent positions are kept, so a late measurement is compared with the state
-//                it describes);
+//                it describes); for the tip, across the needle only (record_model);
 //   gain         K = P / (P + R): P the discrepancy's variance, grown by q dt between measurements
 //                (q from model_drift), R the sensor's (noise^2 / 3 per axis);
 //   correction   K nu, added to the model's position: the target the registration rows pull the
@@ -64,8 +64,11 @@ class TrackedPoint {
   explicit TrackedPoint(const TrackedPointSettings& settings = {});
 
   /// Where the model has the point at t_s (after each committed step, for the time its command is
-  /// reached). Times must increase.
-  void record_model(double t_s, const Eigen::Vector3d& p_model_W);
+  /// reached). Times must increase. u_axis_W: a unit direction along which the point is not
+  /// registered (the needle's tip axis: no force on the tip explains an axial offset, the steel
+  /// does not stretch), zero for none.
+  void record_model(double t_s, const Eigen::Vector3d& p_model_W,
+                    const Eigen::Vector3d& u_axis_W = Eigen::Vector3d::Zero());
   /// A measurement of the point at t_s (its time stamp); now_s is the reader's clock.
   MeasurementVerdict measure(double t_s, const Eigen::Vector3d& p_measured_W, double now_s);
   /// The registration target of this step: the model's position now plus the corrections of the
@@ -87,10 +90,11 @@ class TrackedPoint {
   struct Sample {
     double t_s = 0.0;
     Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d u_axis_W = Eigen::Vector3d::Zero();
   };
   static constexpr int kHistory = 64;  ///< 1.6 s at 40 Hz: longer than any accepted latency
 
-  [[nodiscard]] Eigen::Vector3d model_at(double t_s) const;
+  [[nodiscard]] Sample model_at(double t_s) const;
   MeasurementVerdict refuse(MeasurementVerdict verdict);
 
   TrackedPointSettings settings_;

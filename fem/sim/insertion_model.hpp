@@ -91,6 +91,12 @@ struct InsertionData {
   double inserted_length_m = 0.0;  ///< shaft beyond the shallowest anchor, after the last step
   int steps = 0;
 
+  /// The gel's compliance against its scenario's (1 / the stiffness factor of an online estimate,
+  /// runtime/measurement_feedback.hpp): E scales the gel's tangent and internal forces alike, so
+  /// its free motion is unchanged and its compliance, and the motion of the constraint forces,
+  /// scale by this (W_gel, K_v^-1 H_v^T lambda).
+  double gel_compliance_scale = 1.0;
+
   // Linearisation (free motion).
   /// The async mode's gel linearisation the next step uses (the compliance worker's newest);
   /// null: the step linearises the gel itself (sync).

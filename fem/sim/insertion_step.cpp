@@ -136,8 +136,10 @@ void detect_collisions(const InsertionModel& model, InsertionData& data,
                        model.interaction.shaft_friction_N);
   }
   data.held_blocks_from = static_cast<int>(rows.blocks().size());
+  const BeamNodeState& tip = data.needle.nodes.back();
   add_registration_rows(rows, data.registration, model.gel.mesh, data.x_gel,
-                        model.needle.node_count() - 1, data.needle.tip());
+                        model.needle.node_count() - 1, tip.x,
+                        tip.R * model.needle.elements.back().R0.col(0));
   rows.finish(model.needle.node_count(), model.gel.mesh.node_count());
 }
 
@@ -151,7 +153,7 @@ void compute_compliance(const InsertionModel& model, InsertionData& data, StepRe
     gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_tangent.factor,
                    data.gel_workspace, data.W_gel);
   }
-  data.W += data.W_gel;
+  data.W += data.gel_compliance_scale * data.W_gel;
 }
 
 // delta_free = delta0 + H x_free for every row (chi's for the robot pose of detect_collisions).
@@ -176,7 +178,7 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& 
   data.dx_needle = data.dx_needle_free;
   data.dx_needle.noalias() += data.needle_workspace.X() * data.lambda;
   data.dx_gel = data.dx_gel_free;
-  data.dx_gel.noalias() += data.gel_workspace.X() * data.lambda;
+  data.dx_gel.noalias() += data.gel_compliance_scale * (data.gel_workspace.X() * data.lambda);
   if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() || !data.lambda.allFinite()) {
     report.fault = "the constraint solve produced a non-finite motion";
     return false;
@@ -316,7 +318,8 @@ Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData
       const int f =
           model.gel.free_index[3 * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
       if (f >= 0) {
-        x[c] += data.dx_gel_free[f] + data.gel_workspace.X().row(f).dot(lambda);
+        x[c] += data.dx_gel_free[f] +
+                data.gel_compliance_scale * data.gel_workspace.X().row(f).dot(lambda);
       }
     }
     p += point.barycentric[k] * x;

@@ -1,0 +1,97 @@
+// The closed loop offline (issue 19): `needlesteer run --plant` lock-step against a plant that is
+// not the model, on a short insertion (the first 30 % of the default path, 600-node gel): the
+// seeded run reproduces to the last digit, the plant's true errors are in the summary, and the
+// loop closed on the tracked tip beats the open loop on a gel 30 % softer than the model.
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "run_program.hpp"
+#include "scenario_file.hpp"
+
+using needlesteer::testing::kTool;
+using needlesteer::testing::run_program;
+using needlesteer::testing::TemporaryFolder;
+
+namespace {
+
+const std::string kShort =
+    " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
+// A noisy, late tracker that drops readings: everything the seed decides.
+const std::string kNoisyPlant =
+    " --plant-set plant.tip_tracker.noise_rms_m=0.0003 --plant-set "
+    "plant.tip_tracker.latency_s=0.025"
+    " --plant-set plant.tip_tracker.dropout_probability=0.1 --plant-set plant.joint_noise_rad=1e-5"
+    " --plant-set plant.seed=7";
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json run(const TemporaryFolder& out, const std::string& arguments) {
+  const auto result =
+      run_program(kTool + " run" + kShort + arguments + " --out " + out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  return nlohmann::json::parse(read_file(out.path() / "summary.json"));
+}
+
+}  // namespace
+
+TEST_CASE("needlesteer run --plant: a seeded closed-loop run reproduces to the last digit",
+          "[closed_loop]") {
+  const TemporaryFolder first;
+  const TemporaryFolder second;
+  const std::string arguments = " --set feedback.mode=tip" + kNoisyPlant;
+  const nlohmann::json a = run(first, arguments);
+  const nlohmann::json b = run(second, arguments);
+  CHECK(a["plant_target_error_mean_mm"] == b["plant_target_error_mean_mm"]);
+  CHECK(read_file(first.path() / "trace.csv") == read_file(second.path() / "trace.csv"));
+  // 10 % of the readings lost, none refused; the model is registered to the others.
+  CHECK(a["measurements_accepted"].get<int>() > 200);
+  CHECK(a["measurements_refused"].get<int>() == 0);
+  // Another seed, another noise: the run differs.
+  const TemporaryFolder third;
+  const nlohmann::json c = run(third, arguments + " --plant-set plant.seed=8");
+  CHECK(c["plant_target_error_mean_mm"] != a["plant_target_error_mean_mm"]);
+}
+
+TEST_CASE("needlesteer run --plant-set: a matched, noiseless plant's true errors are the model's",
+          "[closed_loop]") {
+  const TemporaryFolder out;
+  const nlohmann::json s = run(out, " --plant-set plant.seed=3");
+  // The plant is the same simulation driven by the same joints: its tip is the model's.
+  CHECK(s["plant_target_error_mean_mm"].get<double>() ==
+        Approx(s["target_error_mean_mm"].get<double>()).margin(1e-9));
+  CHECK(s["plant_obstacle_hits"] == 0);
+  CHECK(s["feedback_mode"] == "none");
+}
+
+TEST_CASE("needlesteer run --plant: closed on the tip, a softer gel than modelled is followed",
+          "[closed_loop]") {
+  const std::string softer = " --plant-set gel.young_modulus_Pa=14e3";
+  const TemporaryFolder open;
+  const TemporaryFolder closed;
+  const nlohmann::json o = run(open, softer);
+  const nlohmann::json c = run(closed, softer + " --set feedback.mode=tip");
+  const double open_mm = o["plant_target_error_mean_mm"].get<double>();
+  const double closed_mm = c["plant_target_error_mean_mm"].get<double>();
+  INFO("open loop " << open_mm << " mm, closed loop " << closed_mm << " mm");
+  CHECK(closed_mm < open_mm);
+  CHECK(closed_mm < 0.5);
+}
+
+TEST_CASE("needlesteer run --plant: a plant file that does not exist is refused by name",
+          "[closed_loop]") {
+  const TemporaryFolder out;
+  const auto result =
+      run_program(kTool + " run --plant /nonexistent/plant.toml --out " + out.path().string());
+  CHECK(result.status != 0);
+  CHECK_THAT(result.err, Catch::Matchers::Contains("/nonexistent/plant.toml"));
+}
