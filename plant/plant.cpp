@@ -106,7 +106,9 @@ PlantReadings Plant::sense(double t_s) {
   }
   if (due(config_.tip_tracker, tip_due_s_, t_s) &&
       !tip_noise_.drops(config_.tip_tracker.dropout_probability)) {
+    // Sampled latency_s ago: the state then (the newest at or before), stamped then.
     fem::TipMeasurement tip = truth_at(t_s - config_.tip_tracker.latency_s).tip;
+    tip.t_s = t_s - config_.tip_tracker.latency_s;
     tip.p_WTip += tip_noise_.position_error(config_.tip_tracker.noise_rms_m);
     tip.u_WTip = tip_noise_.turned(tip.u_WTip, config_.tip_axis_noise_rad);
     readings.tip = tip;
@@ -114,6 +116,7 @@ PlantReadings Plant::sense(double t_s) {
   if (marker_count_ > 0 && due(config_.markers, markers_due_s_, t_s) &&
       !marker_noise_.drops(config_.markers.dropout_probability)) {
     fem::MarkerMeasurement markers = truth_at(t_s - config_.markers.latency_s).markers;
+    markers.t_s = t_s - config_.markers.latency_s;
     for (int i = 0; i < markers.count; ++i) {
       markers.p_W[static_cast<std::size_t>(i)] +=
           marker_noise_.position_error(config_.markers.noise_rms_m);

@@ -9,16 +9,19 @@
 #include <fstream>
 #include <sstream>
 
+#include "csv_table.hpp"
 #include "run_program.hpp"
 #include "scenario_file.hpp"
 
+using needlesteer::testing::CsvTable;
 using needlesteer::testing::kTool;
+using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-const std::string kShort =
+const std::string kShortWithPlant =
     " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
 // A noisy, late tracker that drops readings: everything the seed decides.
 const std::string kNoisyPlant =
@@ -27,19 +30,36 @@ const std::string kNoisyPlant =
     " --plant-set plant.tip_tracker.dropout_probability=0.1 --plant-set plant.joint_noise_rad=1e-5"
     " --plant-set plant.seed=7";
 
-std::string read_file(const std::filesystem::path& file) {
+std::string read_whole_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
 
-nlohmann::json run(const TemporaryFolder& out, const std::string& arguments) {
+// trace.csv without the columns of wall-clock times (every column but *_ms), row by row.
+std::vector<std::vector<std::string>> untimed_trace(const TemporaryFolder& out) {
+  const CsvTable trace = read_csv(out.path() / "trace.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : trace.rows) {
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      const std::string& name = trace.header.at(i);
+      if (name.size() < 3 || name.substr(name.size() - 3) != "_ms") {
+        kept.push_back(row[i]);
+      }
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+nlohmann::json run_with_plant(const TemporaryFolder& out, const std::string& arguments) {
   const auto result =
-      run_program(kTool + " run" + kShort + arguments + " --out " + out.path().string());
+      run_program(kTool + " run" + kShortWithPlant + arguments + " --out " + out.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);
-  return nlohmann::json::parse(read_file(out.path() / "summary.json"));
+  return nlohmann::json::parse(read_whole_file(out.path() / "summary.json"));
 }
 
 }  // namespace
@@ -49,23 +69,26 @@ TEST_CASE("needlesteer run --plant: a seeded closed-loop run reproduces to the l
   const TemporaryFolder first;
   const TemporaryFolder second;
   const std::string arguments = " --set feedback.mode=tip" + kNoisyPlant;
-  const nlohmann::json a = run(first, arguments);
-  const nlohmann::json b = run(second, arguments);
+  const nlohmann::json a = run_with_plant(first, arguments);
+  const nlohmann::json b = run_with_plant(second, arguments);
   CHECK(a["plant_target_error_mean_mm"] == b["plant_target_error_mean_mm"]);
-  CHECK(read_file(first.path() / "trace.csv") == read_file(second.path() / "trace.csv"));
+  const auto trace = untimed_trace(first);
+  CHECK(trace.size() == 260);
+  CHECK(trace == untimed_trace(second));
   // 10 % of the readings lost, none refused; the model is registered to the others.
   CHECK(a["measurements_accepted"].get<int>() > 200);
+  INFO(a["measurement_refusal_reason"]);
   CHECK(a["measurements_refused"].get<int>() == 0);
   // Another seed, another noise: the run differs.
   const TemporaryFolder third;
-  const nlohmann::json c = run(third, arguments + " --plant-set plant.seed=8");
+  const nlohmann::json c = run_with_plant(third, arguments + " --plant-set plant.seed=8");
   CHECK(c["plant_target_error_mean_mm"] != a["plant_target_error_mean_mm"]);
 }
 
 TEST_CASE("needlesteer run --plant-set: a matched, noiseless plant's true errors are the model's",
           "[closed_loop]") {
   const TemporaryFolder out;
-  const nlohmann::json s = run(out, " --plant-set plant.seed=3");
+  const nlohmann::json s = run_with_plant(out, " --plant-set plant.seed=3");
   // The plant is the same simulation driven by the same joints: its tip is the model's.
   CHECK(s["plant_target_error_mean_mm"].get<double>() ==
         Approx(s["target_error_mean_mm"].get<double>()).margin(1e-9));
@@ -73,18 +96,23 @@ TEST_CASE("needlesteer run --plant-set: a matched, noiseless plant's true errors
   CHECK(s["feedback_mode"] == "none");
 }
 
-TEST_CASE("needlesteer run --plant: closed on the tip, a softer gel than modelled is followed",
+TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel is followed closer",
           "[closed_loop]") {
-  const std::string softer = " --plant-set gel.young_modulus_Pa=14e3";
+  // The gel 2 mm off (+x) where the model believes it: open loop the tip goes where the model's
+  // path is (2.1 mm mean at this size); the markers register the model's gel towards the true one.
+  const std::string misplaced = " --plant-set 'gel.position_m=[0.262, -0.03, 0.0]'";
   const TemporaryFolder open;
   const TemporaryFolder closed;
-  const nlohmann::json o = run(open, softer);
-  const nlohmann::json c = run(closed, softer + " --set feedback.mode=tip");
+  const nlohmann::json o = run_with_plant(open, misplaced);
+  const nlohmann::json c =
+      run_with_plant(closed, misplaced + " --set feedback.mode=tip_and_markers");
   const double open_mm = o["plant_target_error_mean_mm"].get<double>();
   const double closed_mm = c["plant_target_error_mean_mm"].get<double>();
   INFO("open loop " << open_mm << " mm, closed loop " << closed_mm << " mm");
-  CHECK(closed_mm < open_mm);
-  CHECK(closed_mm < 0.5);
+  CHECK(open_mm > 1.8);
+  CHECK(closed_mm < 0.85 * open_mm);
+  CHECK(c["plant_final_target_error_mm"].get<double>() <
+        0.5 * o["plant_final_target_error_mm"].get<double>());
 }
 
 TEST_CASE("needlesteer run --plant: a plant file that does not exist is refused by name",

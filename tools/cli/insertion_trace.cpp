@@ -92,6 +92,7 @@ void ConstraintTraceWriter::write(int step, const fem::InsertionData& data) {
 void RunStatistics::add(const StepRecord& record) {
   const fem::StepReport& report = record.report;
   steps_ = record.step;
+  held_steps_ += record.held ? 1 : 0;
   if (report.punctured_now && !puncture_step_) {
     puncture_step_ = record.step;
     puncture_tip_depth_m_ = report.tip_depth_m;
@@ -179,6 +180,7 @@ nlohmann::json RunStatistics::to_json() const {
           {"needle_max_stress_MPa", needle_max_stress_Pa_ * 1e-6},
           {"path_max_displacement_mm", path_max_displacement_m_ * 1e3},
           {"steps", steps_},
+          {"held_steps", held_steps_},
           {"nlcp_iterations_max", nlcp_iterations_max_},
           {"nlcp_violation_max_m", nlcp_violation_max_m_},
           {"nlcp_unconverged_steps", nlcp_unconverged_},

@@ -94,6 +94,7 @@ class RunStatistics {
   double obstacle_min_clearance_m_ = 1e9;
   std::optional<int> puncture_step_;
   int steps_ = 0;
+  int held_steps_ = 0;  ///< closed loop: held on a stale measurement
   int anchors_max_ = 0;
   int nlcp_iterations_max_ = 0;
   int nlcp_unconverged_ = 0;

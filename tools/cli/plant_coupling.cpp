@@ -46,6 +46,7 @@ void PlantCoupling::summarize(nlohmann::json& summary,
                                                                           : "tip_and_markers";
   summary["measurements_accepted"] = feedback.accepted;
   summary["measurements_refused"] = feedback.refused;
+  summary["measurement_refusal_reason"] = feedback.last_refusal;
 }
 
 }  // namespace needlesteer::cli
