@@ -31,6 +31,7 @@ InsertionSession::InsertionSession(const config::Scenario& scenario, Controller 
       options_(config::inverse_options(scenario)),
       q_rad_(start_.ik.q_rad),
       feedback_(scenario, model_) {
+  feedback_.attach(data_);
   compliance_.start(data_, compliance_clock_s());
   feedback_.record(model_, data_, now_s_);
   inject_test_fault();

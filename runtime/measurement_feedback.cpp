@@ -87,6 +87,14 @@ const char* MeasurementFeedback::stale_reason(double now_s) const {
   return nullptr;
 }
 
+void MeasurementFeedback::attach(fem::InsertionData& data) const {
+  fem::RegistrationTargets& targets = data.registration;
+  targets.marker_count = uses_markers(mode_) ? marker_count_ : 0;
+  for (int i = 0; i < targets.marker_count; ++i) {
+    targets.markers[static_cast<std::size_t>(i)] = marker_points_[static_cast<std::size_t>(i)];
+  }
+}
+
 void MeasurementFeedback::set_targets(const fem::InsertionModel& model, fem::InsertionData& data) {
   fem::RegistrationTargets& targets = data.registration;
   targets.clear_targets();
@@ -94,10 +102,8 @@ void MeasurementFeedback::set_targets(const fem::InsertionModel& model, fem::Ins
     return;
   }
   targets.p_WTip = tip_.target(data.needle.tip());
-  targets.marker_count = uses_markers(mode_) ? marker_count_ : 0;
   for (int i = 0; i < targets.marker_count; ++i) {
     const auto at = static_cast<std::size_t>(i);
-    targets.markers[at] = marker_points_[at];
     targets.p_WMarker[at] =
         markers_[at].target(fem::anchor_position(model.gel.mesh, data.x_gel, marker_points_[at]));
   }

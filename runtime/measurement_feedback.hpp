@@ -37,6 +37,9 @@ class MeasurementFeedback {
   /// A reason (static text) when the loop cannot close at now_s: no tip measurement yet, or the
   /// newest accepted is older than feedback.max_age_s; nullptr when it can.
   [[nodiscard]] const char* stale_reason(double now_s) const;
+  /// The markers' material points into data.registration, once, before the first linearisation
+  /// (the async worker computes their compliance from then on).
+  void attach(fem::InsertionData& data) const;
   /// This step's registration targets into data.registration (the corrections consumed).
   void set_targets(const fem::InsertionModel& model, fem::InsertionData& data);
   /// The model's tip and markers as the last committed step (or hold) left them, for the time t_s

@@ -20,7 +20,7 @@ constexpr int kPointsAhead = 4;
 // with room for the constraints of a step that adds one.
 std::size_t point_capacity(const InsertionModel& model) {
   const double spacing_m = std::max(model.interaction.anchor_spacing_m, 1e-4);
-  return static_cast<std::size_t>(model.needle.length_m / spacing_m) + 8;
+  return static_cast<std::size_t>(model.needle.length_m / spacing_m) + 8 + kMaxMarkers;
 }
 
 Eigen::Vector3d rest_position(const InsertionModel& model, const PointWeights& point) {
@@ -89,6 +89,12 @@ void fill_request(const InsertionModel& model, const InsertionData& data, double
   }
   if (data.contact && request.points.size() < request.max_points) {
     request.points.push_back(contact_anchor(model, *data.contact, -1));
+  }
+  // The registered markers' material points (their rows' compliance, closed loop).
+  for (int i = 0; i < data.registration.marker_count; ++i) {
+    if (request.points.size() < request.max_points) {
+      request.points.push_back(data.registration.markers[static_cast<std::size_t>(i)]);
+    }
   }
   request.p_WTip = data.needle.tip();
   request.u_WTip = data.needle.nodes.back().R * model.needle.elements.back().R0.col(0);

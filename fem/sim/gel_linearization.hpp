@@ -4,8 +4,9 @@
 //  - the free motion x_free = x_L + K_v(x_L)^-1 (-f_int(x_L)), as positions over the free dofs;
 //  - the compliance columns G_p = K_v(x_L)^-1 B_p^T of the gel material points the constraints act
 //    on (B_p interpolates the point from its tetrahedron's nodes): the anchors, the tip contact,
-//    the entry point, and the material points at the tip and ahead of it along its axis up to one
-//    anchor spacing, where the next anchors will be made (the worker works ahead).
+//    the registered markers (closed loop), the entry point, and the material points at the tip and
+//    ahead of it along its axis up to one anchor spacing, where the next anchors will be made (the
+//    worker works ahead).
 // A constraint row r on point p with world direction d has H_r = -d^T B_p (constraint_rows.hpp),
 // so its column K_v^-1 H_r^T = -G_p d and W_gel = H_gel X (eq. 10) need no solve with K_v, and
 // the corrective motion x_free + X lambda is the quasi-static gel linearised about x_L under the
@@ -28,7 +29,7 @@ struct LinearizationRequest {
   int step = 0;         ///< data.steps of the committed state
   double time_s = 0.0;  ///< when it was committed (the caller's clock)
   Eigen::Matrix3Xd x_gel;
-  std::vector<Anchor> points;  ///< the anchors and the tip contact's material point
+  std::vector<Anchor> points;  ///< the anchors, the tip contact's and the markers' material points
   std::size_t max_points = 0;  ///< points' reserved capacity (more are left out)
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_WTip = Eigen::Vector3d::UnitZ();  ///< the tip's axis, pointing forward
