@@ -58,11 +58,10 @@ fem::MeasurementVerdict MeasurementFeedback::measure_markers(const fem::MarkerMe
   if (!uses_markers(mode_)) {
     return fem::MeasurementVerdict::unused;
   }
-  fem::MeasurementVerdict first_refusal = fem::MeasurementVerdict::accepted;
   if (markers.count != marker_count_) {
-    first_refusal = fem::MeasurementVerdict::not_finite;  // not the scenario's markers
-    return count(first_refusal);
+    return count(fem::MeasurementVerdict::wrong_count);
   }
+  fem::MeasurementVerdict first_refusal = fem::MeasurementVerdict::accepted;
   for (int i = 0; i < marker_count_; ++i) {
     const auto at = static_cast<std::size_t>(i);
     const fem::MeasurementVerdict verdict =

@@ -28,6 +28,8 @@ const char* verdict_text(MeasurementVerdict verdict) {
       return "stale time stamp";
     case MeasurementVerdict::outlier:
       return "outlier: a jump the model's motion does not explain";
+    case MeasurementVerdict::wrong_count:
+      return "not the scenario's markers (another count than gel.markers_m)";
     case MeasurementVerdict::unused:
       return "unused: open loop";
   }

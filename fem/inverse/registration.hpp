@@ -53,7 +53,8 @@ enum class MeasurementVerdict {
   from_the_future,
   stale,  ///< older than max_age_s, or not newer than the newest accepted
   outlier,
-  unused,  ///< the controller runs open loop (feedback.mode = "none")
+  wrong_count,  ///< markers: not as many as the scenario's gel.markers_m
+  unused,       ///< the controller runs open loop (feedback.mode = "none")
 };
 
 /// A phrase for the status ("outlier: jumped beyond the model's motion", ...).
