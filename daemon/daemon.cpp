@@ -1,9 +1,6 @@
 #include "daemon/daemon.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
 #include <csignal>
 #include <ctime>
 #include <thread>
@@ -14,19 +11,12 @@
 #include "daemon/realtime.hpp"
 #include "daemon/secure_participant.hpp"
 #include "daemon/service_notify.hpp"
+#include "ipc/dds_settings.hpp"
 
 namespace needlesteer::daemon {
 
 ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
-  ipc::DdsSettings settings;
-  settings.domain_id = static_cast<std::uint32_t>(daemon.dds_domain);
-  settings.config = daemon.dds_config_file.empty()
-                        ? ipc::loopback_config()
-                        : ipc::config_file_uri(daemon.dds_config_file.string());
-  settings.robot_namespace = daemon.robot_namespace;
-  std::array<char, 256> host{};
-  gethostname(host.data(), host.size() - 1);
-  settings.identity = fmt::format("needlesteerd pid {} on {}", getpid(), host.data());
+  ipc::DdsSettings settings = ipc::dds_settings(daemon, "needlesteerd");
   settings.config = ipc::with_security(settings.config, security_files(daemon.security));
   return settings;
 }

@@ -17,6 +17,22 @@ bool accept_command(const Command& sample, fem::FaultText& reason);
 /// a limit may read a little past it; further, the driver or the robot is broken).
 bool accept_joint_state(const JointState& sample, const robot::JointLimits& limits,
                         double tolerance_rad, fem::FaultText& reason);
+/// A tip tracker's reading: a stamp that is a wall-clock time (after the epoch, nanosec below
+/// 1e9), the position finite and within kMaxMeasurementDistance_m of the world origin, the
+/// direction finite and a unit vector within kUnitTolerance. Whether the stamp is recent, and the
+/// reading plausible against the model, is the registration's to judge (a check here would need
+/// the reader's clock: these are functions of the bytes alone).
+bool accept_tip_measurement(const TipMeasurement& sample, fem::FaultText& reason);
+/// Tracked markers: the stamp as a tip's, count in [0, kMaxMarkers] and those positions finite
+/// and within kMaxMeasurementDistance_m of the world origin.
+bool accept_marker_measurement(const MarkerMeasurement& sample, fem::FaultText& reason);
+
+/// How far from the world origin a measured point may be (a robot cell is smaller).
+inline constexpr double kMaxMeasurementDistance_m = 10.0;
+/// How far from 1 a measured direction's length may be (a unit vector sent as doubles is within
+/// 1e-15; one normalised in float within 1e-7).
+inline constexpr double kUnitTolerance = 1e-3;
+
 /// point_count in [2, kMaxTrajectoryPoints] and those points finite (the scenario's rules, inside
 /// the gel and long enough, are the session loader's).
 bool accept_trajectory(const Trajectory& sample, fem::FaultText& reason);

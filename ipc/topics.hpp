@@ -10,10 +10,13 @@
 
 namespace needlesteer::ipc {
 
+using Time = builtin_interfaces_msg_dds__Time_;
 using Trajectory = needlesteer_msg_dds__Trajectory_;
 using Setpoint = needlesteer_msg_dds__Setpoint_;
 using Command = needlesteer_msg_dds__Command_;
 using JointState = needlesteer_msg_dds__JointState_;
+using TipMeasurement = needlesteer_msg_dds__TipMeasurement_;
+using MarkerMeasurement = needlesteer_msg_dds__MarkerMeasurement_;
 using JointCommand = needlesteer_msg_dds__JointCommand_;
 using TipError = needlesteer_msg_dds__TipError_;
 using Status = needlesteer_msg_dds__Status_;
@@ -21,6 +24,9 @@ using Status = needlesteer_msg_dds__Status_;
 /// The most waypoints a Trajectory sample carries.
 inline constexpr int kMaxTrajectoryPoints = 64;
 static_assert(sizeof(Trajectory::points_g_m) / sizeof(double) == 3 * kMaxTrajectoryPoints);
+/// The most gel markers a MarkerMeasurement sample carries (fem::kMaxMarkers).
+inline constexpr int kMaxMarkers = 8;
+static_assert(sizeof(MarkerMeasurement::positions_w_m) / sizeof(double) == 3 * kMaxMarkers);
 
 /// Command::action.
 enum class Action : std::uint8_t { start = 1, pause = 2, resume = 3, abort = 4, reset = 5 };
@@ -64,6 +70,22 @@ struct Topic<JointState> {  // a sensor stream: the newest sample is what matter
   static constexpr const char* name = "needlesteer/joint_state";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msg_dds__JointState__desc;
+  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+};
+
+template <>
+struct Topic<TipMeasurement> {  // a sensor stream, as joint_state
+  static constexpr const char* name = "needlesteer/tip_measurement";
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msg_dds__TipMeasurement__desc;
+  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+};
+
+template <>
+struct Topic<MarkerMeasurement> {  // a sensor stream, as joint_state
+  static constexpr const char* name = "needlesteer/marker_measurement";
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msg_dds__MarkerMeasurement__desc;
   static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
 };
 

@@ -1,15 +1,19 @@
 // The DDS layer (ipc/): ROS 2 names, each topic's QoS at work, the fixed-size samples' round trip
-// on loopback, and a bad configuration's message.
+// on loopback (the closed loop's measurements among them), the reader's checks, the stamps, and a
+// bad configuration's message.
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <thread>
 
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
+#include "ipc/measurement_samples.hpp"
 #include "ipc/sample_checks.hpp"
+#include "ipc/stamp.hpp"
 #include "robot/serial_chain.hpp"
 
 using namespace needlesteer;
@@ -186,4 +190,121 @@ TEST_CASE("The robot's namespace is in every topic's name, and must be a ROS 2 n
     settings.robot_namespace = bad;
     CHECK_THROWS_AS(ipc::Participant(settings), ipc::DdsError);
   }
+}
+
+TEST_CASE("Stamps: seconds and nanoseconds of the wall clock, both ways", "[ipc]") {
+  const ipc::Time stamp = ipc::to_stamp(1'765'000'000.123456789);
+  CHECK(stamp.sec == 1'765'000'000);
+  // A double holds the epoch's seconds to about 0.24 us: the nanoseconds round to within it.
+  CHECK(std::abs(static_cast<double>(stamp.nanosec) - 123'456'789.0) < 300.0);
+  CHECK(ipc::stamp_s({.sec = 12, .nanosec = 500'000'000}) == 12.5);
+  CHECK(ipc::to_stamp(12.5).nanosec == 500'000'000);
+  // The wall clock: after 2025, and as stamp and seconds the same instant (within a second).
+  const double now_s = ipc::wall_clock_s();
+  CHECK(now_s > 1.7e9);
+  CHECK(std::abs(ipc::stamp_s(ipc::wall_stamp()) - now_s) < 1.0);
+}
+
+TEST_CASE("The measurements' topics: ROS 2 names, a sensor stream's QoS, samples unchanged",
+          "[ipc]") {
+  const ipc::Participant plant(testing::test_dds_settings());
+  const ipc::Participant daemon(testing::test_dds_settings());
+  ipc::Writer<ipc::TipMeasurement> tip_writer(plant);
+  ipc::Writer<ipc::MarkerMeasurement> marker_writer(plant);
+  ipc::Reader<ipc::TipMeasurement> tip_reader(daemon);
+  ipc::Reader<ipc::MarkerMeasurement> marker_reader(daemon);
+  CHECK(topic_name(tip_writer.get()) == "rt/needlesteer/tip_measurement");
+  CHECK(type_name(tip_writer.get()) == "needlesteer::msg::dds_::TipMeasurement_");
+  CHECK(topic_name(marker_reader.get()) == "rt/needlesteer/marker_measurement");
+  CHECK(type_name(marker_reader.get()) == "needlesteer::msg::dds_::MarkerMeasurement_");
+  CHECK_FALSE(ipc::Topic<ipc::TipMeasurement>::qos.reliable);  // as joint_state: the newest counts
+  CHECK_FALSE(ipc::Topic<ipc::MarkerMeasurement>::qos.transient_local);
+  REQUIRE(wait_matched(tip_writer, 1, &ipc::Writer<ipc::TipMeasurement>::matched_readers));
+  REQUIRE(wait_matched(marker_writer, 1, &ipc::Writer<ipc::MarkerMeasurement>::matched_readers));
+
+  // fem's measurements to samples and back (ipc/measurement_samples.hpp), over loopback.
+  const fem::TipMeasurement tip{1'765'000'000.25, {0.041, 0.03, 0.082}, {0.0, 0.6, -0.8}};
+  fem::MarkerMeasurement markers;
+  markers.t_s = 1'765'000'000.5;
+  markers.count = 3;
+  for (int i = 0; i < 3; ++i) {
+    markers.p_W[static_cast<std::size_t>(i)] = {0.025 + 0.01 * i, 0.015, 0.1 - 1e-4 * i};
+  }
+  REQUIRE(tip_writer.write(ipc::to_sample(tip, 17)));
+  REQUIRE(marker_writer.write(ipc::to_sample(markers, 18)));
+  ipc::TipMeasurement tip_sample{};
+  ipc::MarkerMeasurement marker_sample{};
+  REQUIRE(tip_reader.wait_newest(tip_sample, 5s) == 1);
+  REQUIRE(marker_reader.wait_newest(marker_sample, 5s) == 1);
+  CHECK(tip_sample.sequence_number == 17);
+  CHECK(marker_sample.sequence_number == 18);
+  CHECK(marker_sample.count == 3);
+  const fem::TipMeasurement tip_back = ipc::from_sample(tip_sample);
+  CHECK(tip_back.t_s == Approx(tip.t_s).margin(1e-6));
+  CHECK(tip_back.p_WTip == tip.p_WTip);
+  CHECK(tip_back.u_WTip == tip.u_WTip);
+  const fem::MarkerMeasurement markers_back = ipc::from_sample(marker_sample);
+  CHECK(markers_back.t_s == Approx(markers.t_s).margin(1e-6));
+  REQUIRE(markers_back.count == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(markers_back.p_W[i] == markers.p_W[i]);
+  }
+}
+
+TEST_CASE("The reader's checks refuse measurements unstamped, not finite, far off or not unit",
+          "[ipc]") {
+  fem::FaultText reason;
+  ipc::TipMeasurement tip =
+      ipc::to_sample(fem::TipMeasurement{1'765'000'000.0, {0.04, 0.03, 0.09}, {0.0, 0.0, -1.0}}, 4);
+  CHECK(ipc::accept_tip_measurement(tip, reason));
+  const auto refused = [&](const ipc::TipMeasurement& sample) {
+    const bool accepted = ipc::accept_tip_measurement(sample, reason);
+    return accepted ? std::string("accepted") : std::string(reason.c_str());
+  };
+  ipc::TipMeasurement bad = tip;
+  bad.stamp = {};
+  CHECK(refused(bad) ==
+        "tip_measurement 4 refused: stamp = 0 s 0 ns, not a wall-clock time (the time the reading "
+        "describes, after the epoch)");
+  bad.stamp = {.sec = 5, .nanosec = 1'000'000'000};  // not a valid nanosecond count
+  CHECK_THAT(refused(bad), Contains("stamp = 5 s 1000000000 ns, not a wall-clock time"));
+  bad = tip;
+  bad.position_w_m[1] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(refused(bad) == "tip_measurement 4 refused: position's y = nan m, not finite");
+  bad.position_w_m[1] = -std::numeric_limits<double>::infinity();
+  CHECK(refused(bad) == "tip_measurement 4 refused: position's y = -inf m, not finite");
+  bad.position_w_m[1] = 12.0;
+  CHECK(refused(bad) ==
+        "tip_measurement 4 refused: position is 12.000 m from the world origin, allowed within "
+        "10 m");
+  bad = tip;
+  bad.direction_w[2] = -0.99;  // |u| = 0.99
+  CHECK_THAT(refused(bad),
+             Contains("direction = [0, 0, -0.99], length 0.99, allowed a unit vector"));
+  bad.direction_w[2] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THAT(refused(bad), Contains("length nan, allowed a unit vector"));
+  bad.direction_w[2] = -1.0 + 5e-4;  // within the tolerance
+  CHECK(refused(bad) == "accepted");
+
+  ipc::MarkerMeasurement markers{};
+  markers.stamp = tip.stamp;
+  markers.sequence_number = 9;
+  markers.count = 0;  // none tracked is a valid reading
+  CHECK(ipc::accept_marker_measurement(markers, reason));
+  markers.count = 8;
+  CHECK(ipc::accept_marker_measurement(markers, reason));
+  markers.count = 9;
+  CHECK_FALSE(ipc::accept_marker_measurement(markers, reason));
+  CHECK(std::string(reason.c_str()) == "marker_measurement 9 refused: count = 9, allowed 0 to 8");
+  markers.count = 3;
+  markers.positions_w_m[3 * 2 + 0] = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(ipc::accept_marker_measurement(markers, reason));
+  CHECK(std::string(reason.c_str()) ==
+        "marker_measurement 9 refused: marker 2's x = inf m, not "
+        "finite");
+  markers.count = 2;  // the bad one is past the count: not read
+  CHECK(ipc::accept_marker_measurement(markers, reason));
+  markers.stamp.sec = -3;
+  CHECK_FALSE(ipc::accept_marker_measurement(markers, reason));
+  CHECK_THAT(std::string(reason.c_str()), Contains("marker_measurement 9 refused: stamp = -3 s"));
 }

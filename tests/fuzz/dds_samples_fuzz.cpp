@@ -1,10 +1,12 @@
 // Fuzz target: the DDS reader's checks of every input sample (ipc/sample_checks.hpp) on any bytes.
-// The first byte picks the sample type (setpoint, command, joint state, trajectory); the rest are
+// The first byte picks the sample type (setpoint, command, joint state, trajectory, tip
+// measurement, marker measurement); the rest are
 // its bytes as they would arrive (the types are fixed-size: no pointer to follow). A sample the
 // checks accept must hold what the control loop relies on; one they refuse must say why.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "fuzz_target.hpp"
 #include "ipc/sample_checks.hpp"
@@ -42,6 +44,53 @@ bool trajectory_holds(const ipc::Trajectory& trajectory) {
                      [](double x) { return std::isfinite(x); });
 }
 
+bool stamp_holds(const ipc::Time& stamp) { return stamp.sec > 0 && stamp.nanosec < 1'000'000'000; }
+
+// Whether x <= limit; nullopt within rounding of the limit, where the checks' sums and this
+// oracle's may round apart (clang contracts them into fused multiply-adds as it sees fit).
+std::optional<bool> within(double x, double limit) {
+  if (std::abs(x - limit) <= 1e-12 * limit) {
+    return std::nullopt;
+  }
+  return x <= limit;  // false for a NaN
+}
+
+// Both known true: true; one known false: false; else not known.
+std::optional<bool> both(std::optional<bool> a, std::optional<bool> b) {
+  if ((a && !*a) || (b && !*b)) {
+    return false;
+  }
+  if (!a || !b) {
+    return std::nullopt;
+  }
+  return true;
+}
+
+std::optional<bool> point_holds(const double* p) {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+    return false;
+  }
+  return within(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), ipc::kMaxMeasurementDistance_m);
+}
+
+std::optional<bool> tip_holds(const ipc::TipMeasurement& tip) {
+  const double* u = tip.direction_w;
+  const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  return both(both(stamp_holds(tip.stamp), point_holds(tip.position_w_m)),
+              within(std::abs(length - 1.0), ipc::kUnitTolerance));
+}
+
+std::optional<bool> markers_hold(const ipc::MarkerMeasurement& markers) {
+  if (!stamp_holds(markers.stamp) || markers.count > ipc::kMaxMarkers) {
+    return false;
+  }
+  std::optional<bool> holds = true;
+  for (unsigned i = 0; i < markers.count; ++i) {
+    holds = both(holds, point_holds(&markers.positions_w_m[3 * i]));
+  }
+  return holds;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -53,7 +102,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   needlesteer::fem::FaultText reason;
   bool accepted = false;
-  switch (data[0] % 4) {
+  switch (data[0] % 6) {
     case 0: {
       const auto setpoint = sample_from<ipc::Setpoint>(data + 1, size - 1);
       accepted = ipc::accept_setpoint(setpoint, reason);
@@ -73,10 +122,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       require(accepted == joint_state_holds(state, kLimits, kTolerance_rad));
       break;
     }
-    default: {
+    case 3: {
       const auto trajectory = sample_from<ipc::Trajectory>(data + 1, size - 1);
       accepted = ipc::accept_trajectory(trajectory, reason);
       require(accepted == trajectory_holds(trajectory));
+      break;
+    }
+    case 4: {
+      const auto tip = sample_from<ipc::TipMeasurement>(data + 1, size - 1);
+      accepted = ipc::accept_tip_measurement(tip, reason);
+      const std::optional<bool> holds = tip_holds(tip);
+      require(!holds || accepted == *holds);
+      break;
+    }
+    default: {
+      const auto markers = sample_from<ipc::MarkerMeasurement>(data + 1, size - 1);
+      accepted = ipc::accept_marker_measurement(markers, reason);
+      const std::optional<bool> holds = markers_hold(markers);
+      require(!holds || accepted == *holds);
       break;
     }
   }

@@ -1,0 +1,24 @@
+#include "ipc/dds_settings.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <string>
+
+namespace needlesteer::ipc {
+
+DdsSettings dds_settings(const config::DaemonConfig& daemon, std::string_view program) {
+  DdsSettings settings;
+  settings.domain_id = static_cast<std::uint32_t>(daemon.dds_domain);
+  settings.config = daemon.dds_config_file.empty()
+                        ? loopback_config()
+                        : config_file_uri(daemon.dds_config_file.string());
+  settings.robot_namespace = daemon.robot_namespace;
+  std::array<char, 256> host{};
+  gethostname(host.data(), host.size() - 1);
+  settings.identity =
+      std::string(program) + " pid " + std::to_string(getpid()) + " on " + host.data();
+  return settings;
+}
+
+}  // namespace needlesteer::ipc
