@@ -2,9 +2,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
-# The state machine and the cycle schedule: pure (its states are ipc/state.hpp's).
+# The state machine: pure (its states are ipc/state.hpp's).
 needlesteer_library(needlesteer_daemon_state
-  SOURCES cycle_clock.cpp daemon_state.cpp
+  SOURCES daemon_state.cpp
   PUBLIC needlesteer_ipc)
 
 needlesteer_library(needlesteer_daemon

@@ -3,7 +3,6 @@
 #include <ctime>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -31,13 +30,6 @@ builtin_interfaces_msg_dds__Time_ wall_stamp() {
   return {static_cast<std::int32_t>(now.tv_sec), static_cast<std::uint32_t>(now.tv_nsec)};
 }
 
-void sleep_until(std::int64_t deadline_ns) {
-  const timespec deadline{static_cast<time_t>(deadline_ns / kSecond_ns),
-                          static_cast<long>(deadline_ns % kSecond_ns)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
-  }
-}
-
 template <std::size_t N>
 void copy3(const Eigen::Vector3d& v, double (&out)[N]) {  // NOLINT(modernize-avoid-c-arrays)
   static_assert(N == 3);
@@ -47,12 +39,6 @@ void copy3(const Eigen::Vector3d& v, double (&out)[N]) {  // NOLINT(modernize-av
 }
 
 }  // namespace
-
-std::int64_t monotonic_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * kSecond_ns + now.tv_nsec;
-}
 
 ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
                          ControlInputs& inputs, ControlOutputs& outputs, SessionExchange* exchange)
@@ -71,7 +57,7 @@ ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings
 void ControlLoop::run(const std::atomic<bool>& stop) {
   clock_ = CycleClock(monotonic_ns(), period_ns(settings_.rate_Hz));
   while (!stop.load(std::memory_order_relaxed)) {
-    sleep_until(clock_.deadline_ns());
+    runtime::sleep_until(clock_.deadline_ns());
     try {
       cycle(monotonic_ns());
     } catch (const std::exception& error) {  // the thread's last boundary (the step has its own)
@@ -364,7 +350,8 @@ CycleResult ControlLoop::advance(double c) {
     return approach_start(c);
   }
   if (settings_.test_step_delay_s > 0.0) {  // a slow step, injected by the deadline tests
-    sleep_until(monotonic_ns() + static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
+    runtime::sleep_until(monotonic_ns() +
+                         static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
   CycleResult result = session_->cycle(c);
   if (!result.ok()) {

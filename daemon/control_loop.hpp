@@ -8,12 +8,12 @@
 #include <atomic>
 #include <cstdint>
 
-#include "daemon/cycle_clock.hpp"
 #include "daemon/daemon_state.hpp"
 #include "daemon/recent_times.hpp"
 #include "daemon/session_exchange.hpp"
 #include "ipc/topics.hpp"
 #include "runtime/command_guard.hpp"
+#include "runtime/cycle_clock.hpp"
 #include "runtime/insertion_session.hpp"
 #include "runtime/joint_approach.hpp"
 #include "runtime/latest_value.hpp"
@@ -21,8 +21,11 @@
 
 namespace needlesteer::daemon {
 
+using runtime::CycleClock;
+using runtime::CycleCounts;
 using runtime::CycleResult;
 using runtime::InsertionSession;
+using runtime::monotonic_ns;
 
 /// A setpoint as the control thread sees it: c and when it arrived (CLOCK_MONOTONIC).
 struct TimedSetpoint {
@@ -93,9 +96,6 @@ struct LoopSettings {
   /// when the state changes.
   int status_every_cycles = 1;
 };
-
-/// CLOCK_MONOTONIC now, in nanoseconds. Real-time safe.
-std::int64_t monotonic_ns();
 
 class ControlLoop {
  public:

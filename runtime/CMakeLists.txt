@@ -1,8 +1,9 @@
 # What owns threads and lock-free hand-overs (ARCHITECTURE.md section 6): the compliance source of
-# the async mode and its worker thread, the in-process queue and mailbox, and the insertion
-# session every program runs (needlesteer run, needlesteerd). Below ipc/: no DDS here.
+# the async mode and its worker thread, the in-process queue and mailbox, a fixed-rate loop's
+# schedule (needlesteerd's control thread, the plant process), and the insertion session every
+# program runs (needlesteer run, needlesteerd). Below ipc/: no DDS here.
 needlesteer_library(needlesteer_runtime
-  SOURCES command_guard.cpp compliance_source.cpp insertion_session.cpp joint_approach.cpp
-          measurement_feedback.cpp
+  SOURCES command_guard.cpp compliance_source.cpp cycle_clock.cpp insertion_session.cpp
+          joint_approach.cpp measurement_feedback.cpp
   PUBLIC needlesteer_inverse needlesteer_sim needlesteer_config
   PRIVATE Threads::Threads)

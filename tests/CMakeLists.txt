@@ -89,7 +89,7 @@ target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
-  LIBS needlesteer_daemon_state)
+  LIBS needlesteer_daemon_state needlesteer_runtime)
 
 needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp

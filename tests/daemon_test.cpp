@@ -2,14 +2,14 @@
 // cycle's schedule on absolute deadlines (overruns counted, missed deadlines skipped).
 #include <catch2/catch.hpp>
 
-#include "daemon/cycle_clock.hpp"
 #include "daemon/daemon_state.hpp"
 #include "daemon/recent_times.hpp"
+#include "runtime/cycle_clock.hpp"
 
-using needlesteer::daemon::CycleClock;
 using needlesteer::daemon::Event;
 using needlesteer::daemon::State;
 using needlesteer::daemon::StateMachine;
+using needlesteer::runtime::CycleClock;
 
 TEST_CASE("State machine: an insertion from IDLE to DONE", "[daemon]") {
   StateMachine machine;

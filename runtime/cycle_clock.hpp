@@ -1,12 +1,19 @@
 #pragma once
-// The control thread's schedule (ARCHITECTURE.md section 3): cycles on absolute deadlines start +
-// k period, so that the rate does not drift with the work's duration. A cycle whose work ends
-// after the next deadline is an overrun; the deadlines it missed are skipped, never caught up in
-// a burst: the next cycle starts at the first deadline still ahead. Pure arithmetic on
-// nanoseconds of CLOCK_MONOTONIC, so that it is tested without waiting.
+// A fixed-rate loop's schedule (ARCHITECTURE.md section 3: the daemon's control thread, and the
+// plant process's loop): cycles on absolute deadlines start + k period, so that the rate does not
+// drift with the work's duration. A cycle whose work ends after the next deadline is an overrun;
+// the deadlines it missed are skipped, never caught up in a burst: the next cycle starts at the
+// first deadline still ahead. Pure arithmetic on nanoseconds of CLOCK_MONOTONIC, so that it is
+// tested without waiting.
 #include <cstdint>
 
-namespace needlesteer::daemon {
+namespace needlesteer::runtime {
+
+/// CLOCK_MONOTONIC now, in nanoseconds. Real-time safe.
+std::int64_t monotonic_ns();
+/// Sleeps until the absolute CLOCK_MONOTONIC time deadline_ns (clock_nanosleep TIMER_ABSTIME,
+/// resumed after a signal). Real-time safe.
+void sleep_until(std::int64_t deadline_ns);
 
 struct CycleCounts {
   std::uint64_t cycles = 0;    ///< cycles run
@@ -35,4 +42,4 @@ class CycleClock {
   CycleCounts counts_;
 };
 
-}  // namespace needlesteer::daemon
+}  // namespace needlesteer::runtime
