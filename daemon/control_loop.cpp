@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ipc/stamp.hpp"
+#include "ipc/state.hpp"
+
 namespace needlesteer::daemon {
 
 namespace {
@@ -21,13 +24,6 @@ const fem::FaultText kOverrunFault(
 
 std::int64_t period_ns(double rate_Hz) {
   return static_cast<std::int64_t>(static_cast<double>(kSecond_ns) / rate_Hz);
-}
-
-// Samples carry wall-clock stamps, as ROS 2 messages do.
-builtin_interfaces_msg_dds__Time_ wall_stamp() {
-  timespec now{};
-  clock_gettime(CLOCK_REALTIME, &now);
-  return {static_cast<std::int32_t>(now.tv_sec), static_cast<std::uint32_t>(now.tv_nsec)};
 }
 
 template <std::size_t N>
@@ -80,6 +76,7 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   check_setpoint(now_ns);
   check_overruns();
   check_joint_state(now_ns);
+  check_measurements();
   check_thread_faults();
   const std::int64_t start_ns = monotonic_ns();
   CycleResult result = guarded_advance(limited_progress(now_ns));
@@ -251,6 +248,31 @@ void ControlLoop::check_joint_state(std::int64_t now_ns) {
   fault(fault_text_);
 }
 
+// Closed loop (feedback.mode): the session's clock is the wall clock the measurements are stamped
+// in. The new measurements go to the registration while the insertion runs from its start pose
+// (stepping, or holding there); before, the robot is not where the session's model is, and a
+// reading would register the model to a robot elsewhere (the newest waits in its mailbox, and the
+// start takes it). A HOLD for a stale measurement ends once a fresh one is accepted.
+void ControlLoop::check_measurements() {
+  session_->set_time(ipc::wall_clock_s());
+  if (!registering()) {
+    return;
+  }
+  if (inputs_.tip_measurement.read_new(tip_)) {
+    session_->measure_tip(tip_);  // the session counts the refusals, with the reason
+  }
+  if (inputs_.marker_measurement.read_new(markers_)) {
+    session_->measure_markers(markers_);
+  }
+  if (machine_.measurement_stale() && session_->feedback_hold_reason() == nullptr) {
+    machine_.handle(Event::measurement_fresh);
+  }
+}
+
+bool ControlLoop::registering() const {
+  return at_start_ && (machine_.stepping() || machine_.state() == State::hold);
+}
+
 // Not stepping, the command holds where the robot is. A driver that measures it elsewhere when the
 // daemon starts or resets (moved by hand, or there before) moves the hold there, which is no
 // motion, so that no command pulls the robot back in one cycle and the next approach starts where
@@ -354,6 +376,13 @@ CycleResult ControlLoop::advance(double c) {
                          static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
   CycleResult result = session_->cycle(c);
+  if (result.hold_reason != nullptr) {  // closed loop: no fresh measurement, the session held
+    measurement_hold_reason_ = result.hold_reason;
+    machine_.handle(Event::measurement_stale);
+    result.q_rad = guard_.last_q_rad();  // as every HOLD: the last command, standing
+    result.qdot_rad_s.setZero();
+    return result;
+  }
   if (!result.ok()) {
     fault(result.step.fault);
     return result;
@@ -413,7 +442,7 @@ void ControlLoop::guard(CycleResult& result) {
 void ControlLoop::publish(const CycleResult& result, double step_s) {
   CycleSamples samples;
   samples.send_command = others_.count == 0;
-  samples.command.stamp = wall_stamp();
+  samples.command.stamp = ipc::wall_stamp();  // wall-clock stamps, as ROS 2 messages carry
   samples.command.sequence_number = sequence_;
   samples.command.state = static_cast<std::uint8_t>(machine_.state());
   samples.command.setpoint_sequence_number = setpoint_.sequence_number;
@@ -449,7 +478,7 @@ void ControlLoop::publish(const CycleResult& result, double step_s) {
 
 void ControlLoop::update_status(const CycleResult& result) {
   ipc::Status status{};
-  status.stamp = wall_stamp();
+  status.stamp = ipc::wall_stamp();
   status.state = static_cast<std::uint8_t>(machine_.state());
   status_state_ = machine_.state();
   static_assert(sizeof status.fault_reason == fem::FaultText::kCapacity + 1);
@@ -482,7 +511,53 @@ void ControlLoop::update_status(const CycleResult& result) {
   status.rejected_sample_count = rejections_.count;
   std::memcpy(status.rejected_sample_reason, rejections_.reason.c_str(),
               sizeof status.rejected_sample_reason);
+  describe_hold(status);
+  describe_feedback(status);
   outputs_.status.publish(status);
+}
+
+// Every reason the state holds for, in the order they are cleared by (resume, a setpoint, a
+// measurement), cut at the field's end.
+void ControlLoop::describe_hold(ipc::Status& status) const {
+  if (machine_.state() != State::hold) {
+    return;
+  }
+  const std::array<const char*, 3> reasons{
+      machine_.paused() ? "paused by the operator" : nullptr,
+      machine_.setpoint_stale()
+          ? "the setpoint is older than daemon.setpoint_max_age_s (no client drives it)"
+          : nullptr,
+      machine_.measurement_stale() ? measurement_hold_reason_ : nullptr};
+  std::size_t used = 0;
+  for (const char* reason : reasons) {
+    if (reason != nullptr && used < sizeof status.hold_reason) {
+      const int n = std::snprintf(status.hold_reason + used, sizeof status.hold_reason - used,
+                                  "%s%s", used > 0 ? "; " : "", reason);
+      used += n > 0 ? static_cast<std::size_t>(n) : 0;
+    }
+  }
+}
+
+// The closed loop's figures, this insertion's (runtime/measurement_feedback.hpp).
+void ControlLoop::describe_feedback(ipc::Status& status) const {
+  const runtime::FeedbackStatus feedback = session_->feedback_status();
+  switch (feedback.mode) {
+    case config::FeedbackMode::none:
+      status.feedback_mode = static_cast<std::uint8_t>(ipc::FeedbackMode::none);
+      break;
+    case config::FeedbackMode::tip:
+      status.feedback_mode = static_cast<std::uint8_t>(ipc::FeedbackMode::tip);
+      break;
+    case config::FeedbackMode::tip_and_markers:
+      status.feedback_mode = static_cast<std::uint8_t>(ipc::FeedbackMode::tip_and_markers);
+      break;
+  }
+  status.measurement_age_s = feedback.tip_age_s;
+  status.measurements_accepted = static_cast<std::uint32_t>(feedback.accepted);
+  status.measurements_refused = static_cast<std::uint32_t>(feedback.refused);
+  std::snprintf(status.measurement_refusal_reason, sizeof status.measurement_refusal_reason, "%s",
+                feedback.last_refusal);
+  status.registration_innovation_m = feedback.innovation_m;
 }
 
 }  // namespace needlesteer::daemon

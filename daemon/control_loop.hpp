@@ -1,9 +1,10 @@
 #pragma once
 // The control thread (ARCHITECTURE.md section 3): one cycle per period on absolute deadlines of
-// CLOCK_MONOTONIC. Each cycle reads the newest setpoint and the operator's actions from lock-free
-// mailboxes, advances the state machine, runs the inverse step while inserting (or holds the last
-// command), and hands the cycle's samples to the publisher thread through a lock-free queue. No
-// DDS call, no lock, no logging and no allocation in the cycle (reset aside, docs/DAEMON.md).
+// CLOCK_MONOTONIC. Each cycle reads the newest setpoint, the operator's actions, the measured
+// joints and (closed loop) the tip and marker measurements from lock-free mailboxes, advances the
+// state machine, runs the inverse step while inserting (or holds the last command), and hands the
+// cycle's samples to the publisher thread through a lock-free queue. No DDS call, no lock, no
+// logging and no allocation in the cycle (reset aside, docs/DAEMON.md).
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include "daemon/daemon_state.hpp"
 #include "daemon/recent_times.hpp"
 #include "daemon/session_exchange.hpp"
+#include "fem/inverse/registration.hpp"
 #include "ipc/topics.hpp"
 #include "runtime/command_guard.hpp"
 #include "runtime/cycle_clock.hpp"
@@ -58,6 +60,10 @@ struct ControlInputs {  // ordered by alignment (the cache-line aligned queue fi
   runtime::SpscQueue<ipc::Action, 16> actions;
   runtime::LatestValue<TimedJointState> joint_state;
   runtime::LatestValue<TimedSetpoint> setpoint;
+  /// Closed loop: the newest tip tracker's and gel markers' readings the reader accepted (their
+  /// times the wall-clock seconds they describe).
+  runtime::LatestValue<fem::TipMeasurement> tip_measurement;
+  runtime::LatestValue<fem::MarkerMeasurement> marker_measurement;
   /// What the DDS input and publisher threads caught in their bodies: a FAULT with that reason.
   runtime::LatestValue<fem::FaultText> input_thread_fault;
   runtime::LatestValue<fem::FaultText> publisher_thread_fault;
@@ -122,6 +128,8 @@ class ControlLoop {
   void check_setpoint(std::int64_t now_ns);
   void check_overruns();
   void check_joint_state(std::int64_t now_ns);
+  void check_measurements();
+  [[nodiscard]] bool registering() const;
   void follow_measured_robot();
   void check_other_controllers();
   double limited_progress(std::int64_t now_ns);
@@ -136,15 +144,21 @@ class ControlLoop {
   void fault(const fem::FaultText& reason);
   void publish(const CycleResult& result, double step_s);
   void update_status(const CycleResult& result);
+  void describe_hold(ipc::Status& status) const;
+  void describe_feedback(ipc::Status& status) const;
 
   // Ordered by alignment (the fixed-size Eigen vectors first), so the class is not padded.
   TimedJointState joint_state_;
-  runtime::CommandGuard guard_;  ///< the last check of every command (ARCHITECTURE.md 5c)
+  fem::TipMeasurement tip_;         ///< the newest tip measurement taken from the mailbox
+  fem::MarkerMeasurement markers_;  ///< the same for the markers
+  runtime::CommandGuard guard_;     ///< the last check of every command (ARCHITECTURE.md 5c)
   runtime::JointApproach approach_;
   /// The last commands by sequence number modulo the size: what a measured state answers.
   std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_commands_{};
   InsertionSession* session_;
   SessionExchange* exchange_;
+  /// Closed loop: why the last step held for its measurement (static text, the session's).
+  const char* measurement_hold_reason_ = "";
   ControlInputs& inputs_;
   ControlOutputs& outputs_;
   fem::FaultText fault_;  ///< the published reason of the FAULT (or abort)

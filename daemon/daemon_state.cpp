@@ -5,9 +5,19 @@
 namespace needlesteer::daemon {
 
 std::string_view to_string(Event event) {
-  static constexpr std::array<std::string_view, 11> kNames = {
-      "trajectory",     "start",          "pause",       "resume",      "abort", "reset",
-      "setpoint_stale", "setpoint_fresh", "entered_gel", "reached_end", "fault"};
+  static constexpr std::array<std::string_view, 13> kNames = {"trajectory",
+                                                              "start",
+                                                              "pause",
+                                                              "resume",
+                                                              "abort",
+                                                              "reset",
+                                                              "setpoint_stale",
+                                                              "setpoint_fresh",
+                                                              "measurement_stale",
+                                                              "measurement_fresh",
+                                                              "entered_gel",
+                                                              "reached_end",
+                                                              "fault"};
   return kNames.at(static_cast<std::size_t>(event));
 }
 
@@ -28,7 +38,7 @@ bool StateMachine::handle(Event event) {
       }
       if (event == Event::start && state_ == State::ready) {
         state_ = State::approach;
-        in_gel_ = paused_ = stale_ = false;
+        in_gel_ = paused_ = stale_ = measurement_stale_ = false;
         return true;
       }
       return false;
@@ -47,7 +57,7 @@ bool StateMachine::handle(Event event) {
   return false;
 }
 
-// The running states: puncture, the end, and the two reasons to hold.
+// The running states: puncture, the end, and the three reasons to hold.
 bool StateMachine::handle_hold_reason(Event event) {
   switch (event) {
     case Event::entered_gel:
@@ -83,6 +93,18 @@ bool StateMachine::handle_hold_reason(Event event) {
       }
       stale_ = false;
       break;
+    case Event::measurement_stale:
+      if (measurement_stale_) {
+        return false;
+      }
+      measurement_stale_ = true;
+      break;
+    case Event::measurement_fresh:
+      if (!measurement_stale_) {
+        return false;
+      }
+      measurement_stale_ = false;
+      break;
     default:
       return false;
   }
@@ -91,7 +113,7 @@ bool StateMachine::handle_hold_reason(Event event) {
 }
 
 void StateMachine::leave_hold_if_clear() {
-  if (paused_ || stale_) {
+  if (paused_ || stale_ || measurement_stale_) {
     state_ = State::hold;
   } else {
     state_ = in_gel_ ? State::inserting : State::approach;

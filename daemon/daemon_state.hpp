@@ -2,9 +2,10 @@
 // The daemon's state machine (ARCHITECTURE.md section 3):
 //   IDLE (no trajectory) -> READY (trajectory loaded) -> APPROACH (start: the tip outside the
 //   gel) -> INSERTING (the tip in the gel) -> DONE (the end of the path reached);
-//   HOLD: paused by the operator, or the setpoint older than its allowed age; the robot holds
-//   its last command, and the state returns to APPROACH or INSERTING on resume or a fresh
-//   setpoint (both needed when both caused it);
+//   HOLD: paused by the operator, the setpoint older than its allowed age, or (closed loop) the
+//   tip measurement older than its allowed age; the robot holds its last command, and the state
+//   returns to APPROACH or INSERTING on resume, a fresh setpoint, a fresh measurement (all needed
+//   when several caused it);
 //   FAULT: a numerical failure, a limit, a stale linearisation, or abort: the robot holds its
 //   last safe command and the reason is published; only reset leaves it.
 // Reset returns to READY (IDLE without a trajectory): the controller restarts from the start pose.
@@ -20,17 +21,19 @@ namespace needlesteer::daemon {
 using ipc::State;
 
 enum class Event : std::uint8_t {
-  trajectory,      ///< a valid trajectory was received
-  start,           ///< operator: start the insertion
-  pause,           ///< operator
-  resume,          ///< operator
-  abort,           ///< operator: stop here, FAULT until reset
-  reset,           ///< operator: back to READY from DONE or FAULT
-  setpoint_stale,  ///< the newest setpoint is older than its allowed age
-  setpoint_fresh,  ///< a setpoint within its allowed age again
-  entered_gel,     ///< the controller's step punctured the surface
-  reached_end,     ///< c = 1 and the step's target reached
-  fault            ///< the controller's step failed (the reason travels separately)
+  trajectory,         ///< a valid trajectory was received
+  start,              ///< operator: start the insertion
+  pause,              ///< operator
+  resume,             ///< operator
+  abort,              ///< operator: stop here, FAULT until reset
+  reset,              ///< operator: back to READY from DONE or FAULT
+  setpoint_stale,     ///< the newest setpoint is older than its allowed age
+  setpoint_fresh,     ///< a setpoint within its allowed age again
+  measurement_stale,  ///< closed loop: the step held, its tip measurement too old (or none yet)
+  measurement_fresh,  ///< closed loop: a tip measurement within its allowed age again
+  entered_gel,        ///< the controller's step punctured the surface
+  reached_end,        ///< c = 1 and the step's target reached
+  fault               ///< the controller's step failed (the reason travels separately)
 };
 
 using ipc::to_string;
@@ -47,6 +50,11 @@ class StateMachine {
   /// false when it has no meaning in this state (a start without trajectory, a resume unpaused).
   bool handle(Event event);
 
+  // Why it holds (each reason stays until its own event clears it).
+  [[nodiscard]] bool paused() const { return paused_; }
+  [[nodiscard]] bool setpoint_stale() const { return stale_; }
+  [[nodiscard]] bool measurement_stale() const { return measurement_stale_; }
+
  private:
   bool handle_hold_reason(Event event);
   void leave_hold_if_clear();
@@ -55,6 +63,7 @@ class StateMachine {
   bool in_gel_ = false;  ///< where HOLD returns to
   bool paused_ = false;
   bool stale_ = false;
+  bool measurement_stale_ = false;
 };
 
 }  // namespace needlesteer::daemon

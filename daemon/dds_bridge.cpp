@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "ipc/measurement_samples.hpp"
 #include "ipc/sample_checks.hpp"
 
 namespace needlesteer::daemon {
@@ -22,6 +23,8 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
       setpoint_(participant),
       command_(participant),
       joint_state_(participant),
+      tip_measurement_(participant),
+      marker_measurement_(participant),
       joint_command_writers_(participant,
                              participant.topic_name(ipc::Topic<ipc::JointCommand>::name)),
       waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
@@ -30,6 +33,9 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
   ipc::checked(dds_waitset_attach(waitset_.get(), trajectory_.get(), 2), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), joint_state_.get(), 3), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), joint_command_writers_.get(), 4),
+               "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), tip_measurement_.get(), 5), "DDS waitset attach");
+  ipc::checked(dds_waitset_attach(waitset_.get(), marker_measurement_.get(), 6),
                "DDS waitset attach");
 }
 
@@ -78,6 +84,7 @@ void DdsInputs::take_inputs() {
       refuse(reason_);
     }
   });
+  take_measurements();
   setpoint_.take_each([&](const ipc::Setpoint& setpoint) {
     if (ipc::accept_setpoint(setpoint, reason_)) {
       inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
@@ -88,6 +95,26 @@ void DdsInputs::take_inputs() {
   command_.take_each([&](const ipc::Command& command) {
     if (ipc::accept_command(command, reason_)) {
       inputs_.actions.push(static_cast<ipc::Action>(command.action));
+    } else {
+      refuse(reason_);
+    }
+  });
+}
+
+// The closed loop's measurements, checked: their stamps are the wall-clock times they describe,
+// whose age the registration judges against its own clock (the reader's checks are of the bytes
+// alone).
+void DdsInputs::take_measurements() {
+  tip_measurement_.take_each([&](const ipc::TipMeasurement& tip) {
+    if (ipc::accept_tip_measurement(tip, reason_)) {
+      inputs_.tip_measurement.publish(ipc::from_sample(tip));
+    } else {
+      refuse(reason_);
+    }
+  });
+  marker_measurement_.take_each([&](const ipc::MarkerMeasurement& markers) {
+    if (ipc::accept_marker_measurement(markers, reason_)) {
+      inputs_.marker_measurement.publish(ipc::from_sample(markers));
     } else {
       refuse(reason_);
     }

@@ -1,7 +1,8 @@
 #pragma once
 // The daemon's two DDS threads (ARCHITECTURE.md section 3), so that the control thread makes no
-// DDS call: the input thread waits for setpoints and commands and hands them over through the
-// lock-free mailboxes (trajectories go to the session loader); the publisher thread drains the
+// DDS call: the input thread waits for setpoints, commands, measured joints and the tip and
+// marker measurements and hands them over through the lock-free mailboxes (trajectories go to the
+// session loader); the publisher thread drains the
 // control thread's queue into the writers and publishes the status at its own rate.
 #include <atomic>
 #include <chrono>
@@ -33,6 +34,7 @@ class DdsInputs {
  private:
   void take_samples();
   void take_inputs();
+  void take_measurements();
   void watch_other_controllers();
   void refuse(const fem::FaultText& reason);
 
@@ -43,6 +45,8 @@ class DdsInputs {
   ipc::Reader<ipc::Setpoint> setpoint_;
   ipc::Reader<ipc::Command> command_;
   ipc::Reader<ipc::JointState> joint_state_;
+  ipc::Reader<ipc::TipMeasurement> tip_measurement_;
+  ipc::Reader<ipc::MarkerMeasurement> marker_measurement_;
   ipc::PublicationMonitor joint_command_writers_;
   ipc::Entity waitset_;
   SampleRejections rejections_;

@@ -107,6 +107,9 @@ class InsertionSession {
     return feedback_.measure_markers(markers, now_s_);
   }
   [[nodiscard]] FeedbackStatus feedback_status() const { return feedback_.status(now_s_); }
+  /// Why cycle() would hold now (static text: no fresh tip measurement); nullptr when it would
+  /// step. The daemon's HOLD for a stale measurement ends when this is null.
+  [[nodiscard]] const char* feedback_hold_reason() const { return feedback_.stale_reason(now_s_); }
 
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
   /// Where the robot starts (and a reset returns to).

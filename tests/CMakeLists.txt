@@ -93,7 +93,7 @@ needlesteer_test(daemon_tests
 
 needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon needlesteer_plant)
 
 # The fault boundaries and the reset, on whole control cycles (SERIAL: the reset's cycles are
 # timed against the period).

@@ -2,15 +2,20 @@
 // cycles of the daemon (actions, setpoint, state machine, the inverse step in the async compliance
 // mode, the samples for the publisher, the status) through the approach, the puncture and new
 // anchors, counted by the malloc hook on the calling thread only: the compliance worker allocates
-// freely, in its own thread.
+// freely, in its own thread. Closed loop too: a plant's tip readings registered each cycle (its
+// marker readings taken from their mailbox as well).
 #include <chrono>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "allocation_counter.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/control_loop.hpp"
+#include "ipc/stamp.hpp"
+#include "plant/plant.hpp"
 
 using namespace needlesteer;
 
@@ -43,5 +48,60 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   }
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(most_rows >= 6 + 3 * 4);  // chi and at least 4 anchors: new constraints were made
+  CHECK(after_first == 0);
+}
+
+TEST_CASE("A closed-loop control cycle, a plant's tip registered each cycle, allocates nothing",
+          "[realtime]") {
+  const std::vector<std::string> overrides{
+      "gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
+      "compliance.max_age_s=5", "feedback.mode=tip"};
+  const config::Scenario scenario = config::load_scenario(std::nullopt, overrides);
+  daemon::InsertionSession session(scenario);
+  // The measurements come from a plant of the same scenario, on the wall clock (the daemon's),
+  // a reading each cycle (their rate above the loop's here).
+  std::vector<std::string> plant_overrides = overrides;
+  plant_overrides.insert(plant_overrides.end(),
+                         {"plant.tip_tracker.rate_Hz=1000", "plant.markers.rate_Hz=1000"});
+  plant::Plant plant(config::load_scenario(std::nullopt, plant_overrides), &session.start());
+  daemon::ControlInputs inputs;
+  daemon::ControlOutputs outputs;
+  daemon::ControlLoop loop(session, {.rate_Hz = 40.0, .setpoint_max_age_s = 5.0}, inputs, outputs);
+  inputs.actions.push(ipc::Action::start);
+  // The plant reaches each command a period after the cycle that sent it (as the daemon's model
+  // has it), and is read then, before the next cycle.
+  constexpr double kPeriod_s = 0.025;
+  plant.follow(ipc::wall_clock_s(), session.q_rad(), 0.0);
+  plant::PlantReadings readings = plant.sense(ipc::wall_clock_s());
+  std::size_t after_first = 0;
+  ipc::Status status{};
+  for (std::uint32_t k = 1; k <= 240; ++k) {
+    inputs.setpoint.publish({0.0025 * k, k, daemon::monotonic_ns()});
+    if (readings.tip) {
+      inputs.tip_measurement.publish(*readings.tip);
+    }
+    if (readings.markers) {
+      inputs.marker_measurement.publish(*readings.markers);
+    }
+    const double cycle_s = ipc::wall_clock_s();
+    const testing::ThreadAllocationScope scope;
+    loop.cycle(daemon::monotonic_ns());
+    after_first += k > 1 ? scope.allocations() : 0;
+    daemon::CycleSamples samples;
+    robot::JointVector q_command_rad = session.q_rad();
+    while (outputs.cycles.pop(samples)) {
+      q_command_rad = Eigen::Map<const robot::JointVector>(samples.command.position_rad);
+    }
+    outputs.status.read_new(status);
+    plant.follow(cycle_s + kPeriod_s, q_command_rad, 0.0025 * k);
+    std::this_thread::sleep_for(std::chrono::duration<double>(cycle_s + kPeriod_s -
+                                                              ipc::wall_clock_s()));
+    readings = plant.sense(cycle_s + kPeriod_s);
+  }
+  CAPTURE(status.fault_reason, status.measurement_refusal_reason);
+  CHECK(loop.machine().state() == daemon::State::inserting);
+  CHECK(status.measurements_accepted >= 230);  // the tip's, one a cycle
+  CHECK(status.measurements_refused == 0);
+  CHECK(status.registration_innovation_m < 1e-3);  // a plant of the model's own scenario
   CHECK(after_first == 0);
 }

@@ -54,6 +54,36 @@ TEST_CASE("State machine: HOLD until every reason to hold is gone", "[daemon]") 
   CHECK(machine.state() == State::inserting);
 }
 
+TEST_CASE("State machine: a stale measurement holds with the others, until a fresh one",
+          "[daemon]") {
+  StateMachine machine;
+  machine.handle(Event::trajectory);
+  CHECK_FALSE(machine.handle(Event::measurement_stale));  // nothing runs in READY
+  machine.handle(Event::start);
+  machine.handle(Event::entered_gel);
+  CHECK(machine.handle(Event::measurement_stale));
+  CHECK(machine.state() == State::hold);
+  CHECK(machine.measurement_stale());
+  CHECK_FALSE(machine.handle(Event::measurement_stale));  // already
+  CHECK(machine.handle(Event::setpoint_stale));
+  CHECK(machine.handle(Event::measurement_fresh));
+  CHECK(machine.state() == State::hold);  // the setpoint still stale
+  CHECK_FALSE(machine.measurement_stale());
+  CHECK(machine.setpoint_stale());
+  CHECK(machine.handle(Event::setpoint_fresh));
+  CHECK(machine.state() == State::inserting);
+  CHECK_FALSE(machine.handle(Event::measurement_fresh));  // not held for it
+  // A new start clears every reason: an abort in a measurement HOLD, then reset and start.
+  machine.handle(Event::measurement_stale);
+  CHECK(machine.handle(Event::abort));
+  machine.handle(Event::reset);
+  machine.handle(Event::start);
+  CHECK(machine.state() == State::approach);
+  CHECK_FALSE(machine.measurement_stale());
+  CHECK(to_string(Event::measurement_fresh) == "measurement_fresh");
+  CHECK(to_string(Event::fault) == "fault");
+}
+
 TEST_CASE("State machine: FAULT and abort hold until reset", "[daemon]") {
   StateMachine machine;
   CHECK_FALSE(machine.handle(Event::abort));  // nothing to abort in IDLE

@@ -1,16 +1,21 @@
 // The guards of docs/SAFETY.md on whole control cycles of the daemon, in the test's process: the
 // command guard and the approach on their own; then no NaN measurement becomes a command, a new
 // start pose is approached at limited speed, a setpoint jump is rate-limited and counted, DONE
-// only at the path's end, one controller per robot, and a driver gone before an insertion.
+// only at the path's end, one controller per robot, a driver gone before an insertion, and (closed
+// loop) no fresh tip measurement is HOLD.
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include <catch2/catch.hpp>
 
 #include "config/start_pose.hpp"
 #include "control_loop_fixture.hpp"
+#include "ipc/stamp.hpp"
+#include "ipc/state.hpp"
 #include "robot/serial_chain.hpp"
 #include "runtime/command_guard.hpp"
 #include "runtime/joint_approach.hpp"
@@ -265,4 +270,67 @@ TEST_CASE("A driver gone before an insertion leaves the robot virtual, a silent 
   CHECK_THAT(
       std::string(silent.status.fault_reason),
       Contains("a robot driver is matched on joint_state but has sent no valid measurement"));
+}
+
+namespace {
+
+// A tip tracker on the model itself: the session's own tip, stamped now on the wall clock (the
+// clock the daemon judges the measurements' age by).
+void measure_model_tip(LoopFixture& run) {
+  const runtime::InsertionSession& session = run.exchange.first();
+  run.inputs.tip_measurement.publish(
+      {ipc::wall_clock_s(), session.data().needle.tip(), Eigen::Vector3d::UnitZ()});
+}
+
+}  // namespace
+
+TEST_CASE("Closed loop: no fresh tip measurement is HOLD with its reason, a fresh one resumes",
+          "[safety]") {
+  LoopFixture run(small_scenario({"feedback.mode=tip"}));  // feedback.max_age_s = 0.2
+  run.send_setpoint(0.0);
+  run.inputs.actions.push(ipc::Action::start);
+  run.cycle();  // no measurement yet: the session holds, the state machine with it
+  CHECK(run.state() == daemon::State::hold);
+  CHECK(std::string(run.status.hold_reason) ==
+        "closed loop: no tip measurement yet (feedback.mode needs the tracker)");
+  CHECK(run.status.feedback_mode == static_cast<std::uint8_t>(ipc::FeedbackMode::tip));
+  CHECK(std::isinf(run.status.measurement_age_s));
+  // A measurement: registered at once, the insertion runs.
+  double c = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    measure_model_tip(run);
+    run.send_setpoint(c += 0.002);
+    run.cycle();
+    CHECK(run.loop.machine().stepping());  // APPROACH, then INSERTING once it punctures
+  }
+  CHECK(run.status.measurements_accepted == 40);
+  CHECK(run.status.measurements_refused == 0);
+  CHECK(run.status.measurement_age_s < 0.1);
+  CHECK(std::string(run.status.hold_reason).empty());
+  // The tracker stops: once its newest is older than feedback.max_age_s, HOLD, the command held.
+  const robot::JointVector before = run.commanded();
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  run.send_setpoint(c);
+  run.cycle();
+  CHECK(run.state() == daemon::State::hold);
+  CHECK(std::string(run.status.hold_reason) ==
+        "closed loop: the tip measurement is stale (older than feedback.max_age_s)");
+  CHECK(run.status.measurement_age_s > 0.2);
+  CHECK(run.commanded() == before);
+  CHECK(Eigen::Map<const robot::JointVector>(run.samples.command.velocity_rad_s).isZero());
+  // Paused as well: both reasons shown, and both must clear.
+  run.inputs.actions.push(ipc::Action::pause);
+  run.cycle();
+  CHECK(std::string(run.status.hold_reason) ==
+        "paused by the operator; closed loop: the tip measurement is stale (older than "
+        "feedback.max_age_s)");
+  measure_model_tip(run);
+  run.cycle();
+  CHECK(run.state() == daemon::State::hold);  // still paused
+  CHECK(std::string(run.status.hold_reason) == "paused by the operator");
+  run.inputs.actions.push(ipc::Action::resume);
+  measure_model_tip(run);
+  run.cycle();
+  CHECK(run.loop.machine().stepping());
+  CHECK(run.status.measurements_accepted == 42);
 }
