@@ -3,30 +3,46 @@
 #include <dds/ddsc/dds_loan_api.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
 #include <spdlog/fmt/fmt.h>
 
+#include "ipc/stamp.hpp"
 #include "ipc/state.hpp"
 
 namespace needlesteer::needlectl {
 
-namespace {
-
-builtin_interfaces_msg_dds__Time_ now_stamp() {
-  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
-  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
-  return {static_cast<std::int32_t>(seconds.count()),
-          static_cast<std::uint32_t>(
-              std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - seconds).count())};
-}
-
-}  // namespace
-
 std::string state_name(std::uint8_t state) {
   return state <= 6 ? std::string(ipc::to_string(static_cast<ipc::State>(state)))
                     : "state " + std::to_string(state);
+}
+
+std::string state_line(const ipc::Status& status) {
+  std::string line = state_name(status.state);
+  for (const char* reason : {status.fault_reason, status.hold_reason}) {
+    if (reason[0] != '\0') {
+      line += std::string(": ") + reason;
+    }
+  }
+  return line;
+}
+
+std::string feedback_line(const ipc::Status& s) {
+  const auto mode = static_cast<ipc::FeedbackMode>(s.feedback_mode);
+  if (mode == ipc::FeedbackMode::none) {
+    return "";
+  }
+  const std::string age = std::isfinite(s.measurement_age_s)
+                              ? fmt::format("measurement {:.1f} ms old", s.measurement_age_s * 1e3)
+                              : std::string("no measurement yet");
+  return fmt::format(
+      "feedback {}: {}, {} accepted, {} refused{}; registration innovation {:.3f} mm\n",
+      ipc::to_string(mode), age, s.measurements_accepted, s.measurements_refused,
+      s.measurements_refused > 0 ? std::string(" (last: ") + s.measurement_refusal_reason + ")"
+                                 : std::string(),
+      s.registration_innovation_m * 1e3);
 }
 
 Client::Client(const ipc::DdsSettings& settings, std::chrono::milliseconds max_silence)
@@ -78,7 +94,7 @@ bool Client::wait_for_daemon(std::chrono::milliseconds timeout) {
 
 void Client::send(ipc::Action action) {
   ipc::Command command{};
-  command.stamp = now_stamp();
+  command.stamp = ipc::wall_stamp();
   command.sequence_number = commands_sent_++;
   command.action = static_cast<std::uint8_t>(action);
   command_.write(command);
@@ -86,7 +102,7 @@ void Client::send(ipc::Action action) {
 
 void Client::send_setpoint(double progress) {
   ipc::Setpoint setpoint{};
-  setpoint.stamp = now_stamp();
+  setpoint.stamp = ipc::wall_stamp();
   setpoint.sequence_number = setpoints_sent_++;
   setpoint.progress = progress;
   setpoint_.write(setpoint);
@@ -99,7 +115,7 @@ std::uint32_t Client::send_trajectory(const std::vector<std::array<double, 3>>& 
                                 std::to_string(points_G_m.size()));
   }
   ipc::Trajectory trajectory{};
-  trajectory.stamp = now_stamp();
+  trajectory.stamp = ipc::wall_stamp();
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
       std::chrono::system_clock::now().time_since_epoch());
   trajectory.sequence_number = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(ms.count()));

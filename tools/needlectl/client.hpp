@@ -51,5 +51,10 @@ class Client {
 
 /// The state's name (Status::state, JointCommand::state).
 std::string state_name(std::uint8_t state);
+/// The state with why it is so: "FAULT: <reason>", "HOLD: <reason>", "INSERTING".
+std::string state_line(const ipc::Status& status);
+/// The closed loop's line ("feedback tip: measurement 12.5 ms old, ..."); "" when the daemon
+/// runs open loop (feedback.mode = "none").
+std::string feedback_line(const ipc::Status& status);
 
 }  // namespace needlesteer::needlectl

@@ -131,11 +131,12 @@ std::string describe(const InsertSummary& summary) {
   return fmt::format(
       "{} in {:.1f} s{}: tip error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm ({} cycles in "
       "the gel)\ndaemon: {} cycles, {} overruns, {} skipped; step time p50 {:.1f} ms, p99 {:.1f} "
-      "ms, max {:.1f} ms\n",
+      "ms, max {:.1f} ms\n{}",
       summary.done ? "DONE" : "stopped", summary.duration_s,
       summary.shared_memory ? " over shared memory" : "", summary.error_mean_m * 1e3,
       summary.error_max_m * 1e3, summary.final_error_m * 1e3, summary.samples, s.cycles, s.overruns,
-      s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3);
+      s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3,
+      feedback_line(s));
 }
 
 void write_insert_results(const InsertSummary& summary, double speed_mm_s,
@@ -169,6 +170,10 @@ void write_insert_results(const InsertSummary& summary, double speed_mm_s,
       {"step_time_ms_max", s.step_time_max_s * 1e3},
       {"progress_limited_cycles", s.progress_limited_cycles},
       {"refused_samples", s.rejected_sample_count},
+      {"feedback_mode", ipc::to_string(static_cast<ipc::FeedbackMode>(s.feedback_mode))},
+      {"measurements_accepted", s.measurements_accepted},
+      {"measurements_refused", s.measurements_refused},
+      {"measurement_refusal_reason", s.measurement_refusal_reason},
   };
   std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
 }

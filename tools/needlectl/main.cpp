@@ -57,16 +57,15 @@ ipc::Status daemon_status(needlectl::Client& client, const Options& options) {
 
 void print_status(const ipc::Status& s) {
   std::cout << fmt::format(
-      "state {}{}\ncycles {}, overruns {}, skipped {}\nstep time p50 {:.1f} ms, p99 {:.1f} ms, "
+      "state {}\ncycles {}, overruns {}, skipped {}\nstep time p50 {:.1f} ms, p99 {:.1f} ms, "
       "max {:.1f} ms\nconstraints {}, path length {:.1f} mm, progress {:.3f} ({} cycles "
-      "rate-limited)\nrefused samples {}{}\n",
-      needlectl::state_name(s.state),
-      s.fault_reason[0] != '\0' ? std::string(": ") + s.fault_reason : std::string(), s.cycles,
-      s.overruns, s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3,
-      s.step_time_max_s * 1e3, s.constraint_count, s.path_length_m * 1e3, s.progress,
-      s.progress_limited_cycles, s.rejected_sample_count,
+      "rate-limited)\nrefused samples {}{}\n{}",
+      needlectl::state_line(s), s.cycles, s.overruns, s.skipped_cycles, s.step_time_p50_s * 1e3,
+      s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3, s.constraint_count, s.path_length_m * 1e3,
+      s.progress, s.progress_limited_cycles, s.rejected_sample_count,
       s.rejected_sample_count > 0 ? std::string(" (last: ") + s.rejected_sample_reason + ")"
-                                  : std::string());
+                                  : std::string(),
+      needlectl::feedback_line(s));
 }
 
 void watch(needlectl::Client& client, int count) {
