@@ -15,97 +15,39 @@
 #include <regex>
 #include <thread>
 
-#include "daemon_process.hpp"
-#include "dds_test_domain.hpp"
+#include "echo_driver.hpp"
 #include "ipc/endpoint.hpp"
 #include "robot/serial_chain.hpp"
 #include "run_program.hpp"
-#include "scenario_file.hpp"
+#include "running_daemon.hpp"
 
 using namespace needlesteer;
 using namespace std::chrono_literals;
 using needlesteer::testing::ChildProcess;
+using needlesteer::testing::client_settings;
+using needlesteer::testing::EchoDriver;
+using needlesteer::testing::kCtl;
+using needlesteer::testing::kNodes;
 using needlesteer::testing::kTool;
-using needlesteer::testing::NotifySocket;
 using needlesteer::testing::run_program;
+using needlesteer::testing::RunningDaemon;
 using needlesteer::testing::TemporaryFolder;
+using needlesteer::testing::write_file;
 
 namespace {
 
-const std::string kDaemon = NEEDLESTEERD;
-const std::string kCtl = NEEDLECTL;
 const std::string kRoudi = IOX_ROUDI;
-// A coarse gel keeps the tests short: the model builds in a second, and the offline sync run the
-// daemon is compared with takes seconds.
-const std::string kNodes = "gel.target_nodes=300";
 
 // The waypoints of config/scenarios/simple.toml (the built-in scenario's path), gel frame (m).
 const char* const kSimplePathCsv =
     "x_m,y_m,z_m\n0.040,0.030,0.100\n0.041,0.030,0.085\n0.043,0.030,0.070\n"
     "0.046,0.030,0.055\n0.050,0.030,0.040\n0.055,0.030,0.025\n";
 
-std::filesystem::path write_file(const TemporaryFolder& folder, const std::string& name,
-                                 const std::string& text) {
-  std::filesystem::path file = folder.path() / name;
-  std::ofstream(file) << text;
-  return file;
-}
-
-struct RunningDaemon {
-  RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
-                const std::string& watchdog_usec = "400000")
-      : domain(testing::test_dds_settings().domain_id),
-        notify(folder.path() / "notify.sock"),
-        process(arguments(sets, domain),
-                {{"NOTIFY_SOCKET", notify.path().string()},
-                 {"WATCHDOG_USEC", watchdog_usec},
-                 {"WATCHDOG_PID", "self"}},
-                folder.path() / "needlesteerd.log") {}
-
-  static std::vector<std::string> arguments(const std::vector<std::string>& sets,
-                                            std::uint32_t domain) {
-    std::vector<std::string> argv{kDaemon, "--set", kNodes, "--set",
-                                  "daemon.dds_domain=" + std::to_string(domain)};
-    for (const std::string& set : sets) {
-      argv.insert(argv.end(), {"--set", set});
-    }
-    return argv;
-  }
-
-  // A message starting with `prefix` sent from now on, within timeout.
-  bool wait_for(const std::string& prefix, std::chrono::milliseconds timeout,
-                NotifySocket::Clock::time_point since = NotifySocket::Clock::time_point::min()) {
-    return notify.wait_for(prefix, since, timeout);
-  }
-
-  // The number of WATCHDOG=1 messages sent over `window` from now.
-  int watchdogs_within(std::chrono::milliseconds window) {
-    const auto from = NotifySocket::Clock::now();
-    std::this_thread::sleep_for(window);
-    return notify.count("WATCHDOG=1", from, from + window);
-  }
-
-  [[nodiscard]] std::string ctl(const std::string& arguments) const {
-    return kCtl + " --domain " + std::to_string(domain) + " " + arguments;
-  }
-
-  std::uint32_t domain;
-  NotifySocket notify;
-  ChildProcess process;
-};
-
 double number_after(const std::string& text, const std::string& label) {
   std::smatch match;
   const std::regex pattern(label + " ([0-9.]+)");
   REQUIRE(std::regex_search(text, match, pattern));
   return std::stod(match[1]);
-}
-
-ipc::DdsSettings client_settings(std::uint32_t domain,
-                                 const char* config = "config/dds/loopback.xml") {
-  ipc::DdsSettings settings = testing::test_dds_settings(config);
-  settings.domain_id = domain;
-  return settings;
 }
 
 }  // namespace
@@ -291,53 +233,6 @@ TEST_CASE(
   CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log",
                                "FAULT: the compliance worker failed", 1s));
 }
-
-namespace {
-
-// A robot driver in the test: publishes as measured joint state each joint command it receives,
-// joint 1 shifted by offset_rad.
-class EchoDriver {
- public:
-  explicit EchoDriver(std::uint32_t domain)
-      : participant_(client_settings(domain)),
-        commands_(participant_),
-        states_(participant_),
-        thread_([this] { run(); }) {}
-  ~EchoDriver() {
-    stop_ = true;
-    thread_.join();
-  }
-  EchoDriver(const EchoDriver&) = delete;
-  EchoDriver& operator=(const EchoDriver&) = delete;
-
-  std::atomic<double> offset_rad{0.0};
-  std::atomic<int> echoed{0};
-
- private:
-  void run() {
-    while (!stop_) {
-      commands_.take_each([this](const ipc::JointCommand& command) {
-        ipc::JointState state{};
-        state.stamp = command.stamp;
-        state.command_sequence_number = command.sequence_number;
-        std::copy(std::begin(command.position_rad), std::end(command.position_rad),
-                  std::begin(state.position_rad));
-        state.position_rad[0] += offset_rad.load();
-        states_.write(state);
-        ++echoed;
-      });
-      std::this_thread::sleep_for(2ms);
-    }
-  }
-
-  ipc::Participant participant_;
-  ipc::Reader<ipc::JointCommand> commands_;
-  ipc::Writer<ipc::JointState> states_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
-}  // namespace
 
 TEST_CASE(
     "needlesteerd: with a robot driver the measured joints drive the step, and far off is a FAULT",

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,9 +24,11 @@ struct ProgramResult {
 };
 
 inline ProgramResult run_program(const std::string& command_line) {
+  // A file of each call's own: a test may run two programs at once (an insertion and a status).
+  static std::atomic<int> calls{0};
   const std::filesystem::path err_file =
       std::filesystem::temp_directory_path() /
-      ("needlesteer-stderr-" + std::to_string(::getpid()) + ".txt");
+      ("needlesteer-stderr-" + std::to_string(::getpid()) + "-" + std::to_string(++calls) + ".txt");
   const std::string shell = command_line + " 2>" + err_file.string();
   ProgramResult result;
   FILE* pipe = ::popen(shell.c_str(), "r");

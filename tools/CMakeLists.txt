@@ -15,8 +15,9 @@ endif()
 needlesteer_program(needlesteer FOLDER needlesteer
   SOURCES needlesteer/main.cpp needlesteer/kinematics_command.cpp
           needlesteer/start_pose_command.cpp needlesteer/equilibrium_command.cpp
-          needlesteer/run_command.cpp needlesteer/sweep_command.cpp
-  LIBS needlesteer_cli)
+          needlesteer/run_command.cpp needlesteer/sweep_command.cpp needlesteer/plant_command.cpp
+          needlesteer/plant_node.cpp
+  LIBS needlesteer_cli needlesteer_ipc)
 
 # needlectl: the DDS client of needlesteerd.
 needlesteer_program(needlectl FOLDER needlectl

@@ -23,4 +23,7 @@ app::Command add_run_command(CLI::App& app);
 /// [--out DIR]`
 app::Command add_sweep_command(CLI::App& app);
 
+/// `needlesteer plant [SCENARIO] [--set k=v]... [--summary FILE.json]`
+app::Command add_plant_command(CLI::App& app);
+
 }  // namespace needlesteer::tools

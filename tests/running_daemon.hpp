@@ -1,0 +1,82 @@
+#pragma once
+// needlesteerd run by an end-to-end test: a child process on loopback DDS in a domain of the
+// test's own (tests/dds_test_domain.hpp), on a coarse gel, with a notification socket for what it
+// tells systemd; and the settings of a client of it.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "daemon_process.hpp"
+#include "dds_test_domain.hpp"
+#include "scenario_file.hpp"
+
+namespace needlesteer::testing {
+
+inline const std::string kDaemon = NEEDLESTEERD;
+inline const std::string kCtl = NEEDLECTL;
+// A coarse gel keeps the tests short: the model builds in a second, and the offline sync run the
+// daemon is compared with takes seconds.
+inline const std::string kNodes = "gel.target_nodes=300";
+
+inline std::filesystem::path write_file(const TemporaryFolder& folder, const std::string& name,
+                                        const std::string& text) {
+  std::filesystem::path file = folder.path() / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+struct RunningDaemon {
+  RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
+                const std::string& watchdog_usec = "400000")
+      : domain(testing::test_dds_settings().domain_id),
+        notify(folder.path() / "notify.sock"),
+        process(arguments(sets, domain),
+                {{"NOTIFY_SOCKET", notify.path().string()},
+                 {"WATCHDOG_USEC", watchdog_usec},
+                 {"WATCHDOG_PID", "self"}},
+                folder.path() / "needlesteerd.log") {}
+
+  static std::vector<std::string> arguments(const std::vector<std::string>& sets,
+                                            std::uint32_t domain) {
+    std::vector<std::string> argv{kDaemon, "--set", kNodes, "--set",
+                                  "daemon.dds_domain=" + std::to_string(domain)};
+    for (const std::string& set : sets) {
+      argv.insert(argv.end(), {"--set", set});
+    }
+    return argv;
+  }
+
+  // A message starting with `prefix` sent from now on, within timeout.
+  bool wait_for(const std::string& prefix, std::chrono::milliseconds timeout,
+                NotifySocket::Clock::time_point since = NotifySocket::Clock::time_point::min()) {
+    return notify.wait_for(prefix, since, timeout);
+  }
+
+  // The number of WATCHDOG=1 messages sent over `window` from now.
+  int watchdogs_within(std::chrono::milliseconds window) {
+    const auto from = NotifySocket::Clock::now();
+    std::this_thread::sleep_for(window);
+    return notify.count("WATCHDOG=1", from, from + window);
+  }
+
+  [[nodiscard]] std::string ctl(const std::string& arguments) const {
+    return kCtl + " --domain " + std::to_string(domain) + " " + arguments;
+  }
+
+  std::uint32_t domain;
+  NotifySocket notify;
+  ChildProcess process;
+};
+
+inline ipc::DdsSettings client_settings(std::uint32_t domain,
+                                        const char* config = "config/dds/loopback.xml") {
+  ipc::DdsSettings settings = testing::test_dds_settings(config);
+  settings.domain_id = domain;
+  return settings;
+}
+
+}  // namespace needlesteer::testing
