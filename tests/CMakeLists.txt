@@ -89,11 +89,11 @@ target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
-  LIBS needlesteer_daemon_state)
+  LIBS needlesteer_daemon_state needlesteer_runtime)
 
 needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon needlesteer_plant)
 
 # The fault boundaries and the reset, on whole control cycles (SERIAL: the reset's cycles are
 # timed against the period).
@@ -106,7 +106,7 @@ needlesteer_test(safety_tests
   LIBS needlesteer_daemon)
 
 needlesteer_test(daemon_e2e_tests SERIAL
-  SOURCES daemon_e2e_test.cpp
+  SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp
   LIBS needlesteer_ipc nlohmann_json::nlohmann_json)
 target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
