@@ -53,9 +53,9 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
 
 TEST_CASE("A closed-loop control cycle, a plant's tip registered each cycle, allocates nothing",
           "[realtime]") {
-  const std::vector<std::string> overrides{
-      "gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
-      "compliance.max_age_s=5", "feedback.mode=tip"};
+  const std::vector<std::string> overrides{"gel.target_nodes=600", "compliance.mode=async",
+                                           "compliance.refresh_every_steps=0",
+                                           "compliance.max_age_s=5", "feedback.mode=tip"};
   const config::Scenario scenario = config::load_scenario(std::nullopt, overrides);
   daemon::InsertionSession session(scenario);
   // The measurements come from a plant of the same scenario, on the wall clock (the daemon's),
@@ -94,8 +94,8 @@ TEST_CASE("A closed-loop control cycle, a plant's tip registered each cycle, all
     }
     outputs.status.read_new(status);
     plant.follow(cycle_s + kPeriod_s, q_command_rad, 0.0025 * k);
-    std::this_thread::sleep_for(std::chrono::duration<double>(cycle_s + kPeriod_s -
-                                                              ipc::wall_clock_s()));
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(cycle_s + kPeriod_s - ipc::wall_clock_s()));
     readings = plant.sense(cycle_s + kPeriod_s);
   }
   CAPTURE(status.fault_reason, status.measurement_refusal_reason);
