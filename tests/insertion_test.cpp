@@ -283,6 +283,6 @@ TEST_CASE("A needle that would hold more anchors than a step has room for is ref
                                    config::make_gel_mesh(scenario.gel, "")),
       Catch::Matchers::StartsWith("interaction.anchor_spacing_m = 0.002: the needle "
                                   "(needle.length_m = ") &&
-          Catch::Matchers::Contains("a step holds at most 39 (allowed: anchor_spacing_m >= "
-                                    "needle.length_m / 38"));
+          Catch::Matchers::Contains("a step holds at most 30 (allowed: anchor_spacing_m >= "
+                                    "needle.length_m / 29"));
 }
