@@ -149,12 +149,12 @@ class ControlLoop {
 
   // Ordered by alignment (the fixed-size Eigen vectors first), so the class is not padded.
   TimedJointState joint_state_;
-  fem::TipMeasurement tip_;         ///< the newest tip measurement taken from the mailbox
-  fem::MarkerMeasurement markers_;  ///< the same for the markers
-  runtime::CommandGuard guard_;     ///< the last check of every command (ARCHITECTURE.md 5c)
+  runtime::CommandGuard guard_;  ///< the last check of every command (ARCHITECTURE.md 5c)
   runtime::JointApproach approach_;
   /// The last commands by sequence number modulo the size: what a measured state answers.
   std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_commands_{};
+  fem::TipMeasurement tip_;         ///< the newest tip measurement taken from the mailbox
+  fem::MarkerMeasurement markers_;  ///< the same for the markers
   InsertionSession* session_;
   SessionExchange* exchange_;
   /// Closed loop: why the last step held for its measurement (static text, the session's).

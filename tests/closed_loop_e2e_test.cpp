@@ -67,7 +67,7 @@ struct RunningPlant {
     return argv;
   }
 
-  bool ready() { return testing::wait_for_text(log, "plant ready", 60s); }
+  [[nodiscard]] bool ready() const { return testing::wait_for_text(log, "plant ready", 60s); }
 
   // SIGTERM: a clean stop (exit 0), then its summary.
   nlohmann::json stop() {

@@ -2,8 +2,8 @@
 // cycles of the daemon (actions, setpoint, state machine, the inverse step in the async compliance
 // mode, the samples for the publisher, the status) through the approach, the puncture and new
 // anchors, counted by the malloc hook on the calling thread only: the compliance worker allocates
-// freely, in its own thread. Closed loop too: a plant's tip readings registered each cycle (its
-// marker readings taken from their mailbox as well).
+// freely, in its own thread. Closed loop too: a plant's tip and marker readings registered each
+// cycle.
 #include <chrono>
 #include <string>
 #include <thread>
@@ -51,11 +51,11 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   CHECK(after_first == 0);
 }
 
-TEST_CASE("A closed-loop control cycle, a plant's tip registered each cycle, allocates nothing",
+TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates nothing",
           "[realtime]") {
   const std::vector<std::string> overrides{
       "gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
-      "compliance.max_age_s=5", "feedback.mode=tip"};
+      "compliance.max_age_s=5", "feedback.mode=tip_and_markers"};
   const config::Scenario scenario = config::load_scenario(std::nullopt, overrides);
   daemon::InsertionSession session(scenario);
   // The measurements come from a plant of the same scenario, on the wall clock (the daemon's),
@@ -94,14 +94,14 @@ TEST_CASE("A closed-loop control cycle, a plant's tip registered each cycle, all
     }
     outputs.status.read_new(status);
     plant.follow(cycle_s + kPeriod_s, q_command_rad, 0.0025 * k);
-    std::this_thread::sleep_for(std::chrono::duration<double>(cycle_s + kPeriod_s -
-                                                              ipc::wall_clock_s()));
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(cycle_s + kPeriod_s - ipc::wall_clock_s()));
     readings = plant.sense(cycle_s + kPeriod_s);
   }
   CAPTURE(status.fault_reason, status.measurement_refusal_reason);
   CHECK(loop.machine().state() == daemon::State::inserting);
-  CHECK(status.measurements_accepted >= 230);  // the tip's, one a cycle
-  CHECK(status.measurements_refused == 0);
+  CHECK(status.measurements_accepted >= 230);      // the tip's, one a cycle
+  CHECK(status.measurements_refused == 0);         // the markers' among them
   CHECK(status.registration_innovation_m < 1e-3);  // a plant of the model's own scenario
   CHECK(after_first == 0);
 }
