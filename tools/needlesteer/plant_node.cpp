@@ -114,12 +114,16 @@ void PlantNode::publish(const plant::PlantReadings& readings, double t_s, double
   state.command_sequence_number = command_sequence_;
   Eigen::Map<robot::JointVector>(state.position_rad) = readings.q_rad;
   joint_state_.write(state);
-  if (readings.tip) {
+  // A reading of a state already read is nothing new (the simulation's state of that time was
+  // read last cycle: the latency fell between two of its steps): a tracker would not repeat it.
+  if (readings.tip && readings.tip->t_s > last_tip_t_s_) {
+    last_tip_t_s_ = readings.tip->t_s;
     fem::TipMeasurement tip = *readings.tip;
     tip.t_s = wall_time_of(tip.t_s);
     tip_.write(ipc::to_sample(tip, ++tip_sequence_));
   }
-  if (readings.markers) {
+  if (readings.markers && readings.markers->t_s > last_markers_t_s_) {
+    last_markers_t_s_ = readings.markers->t_s;
     fem::MarkerMeasurement markers = *readings.markers;
     markers.t_s = wall_time_of(markers.t_s);
     markers_.write(ipc::to_sample(markers, ++marker_sequence_));

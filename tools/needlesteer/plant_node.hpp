@@ -64,6 +64,8 @@ class PlantNode {
   runtime::CycleCounts counts_;
   std::uint32_t tip_sequence_ = 0;
   std::uint32_t marker_sequence_ = 0;
+  double last_tip_t_s_ = -1.0;  ///< the plant's time of the newest tip reading published
+  double last_markers_t_s_ = -1.0;
   unsigned hits_ = 0;  ///< bit i: obstacle i was entered
   int faults_ = 0;
   std::string first_fault_;
