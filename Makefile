@@ -11,7 +11,7 @@ UNITY ?= ON
 # Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
 PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build demo evaluation figures test lint format sanitize clean
+.PHONY: all deps configure build demo closed-loop-demo evaluation figures test lint format sanitize clean
 
 all: build
 
@@ -31,6 +31,12 @@ build: configure
 # (errors.png, trajectory.png) in results/demo (scripts/demo).
 demo: build
 	@PYTHON=$(PYTHON) bash scripts/demo $(BUILD_DIR)
+
+# The daemon against a plant that is not its model (`needlesteer plant`, its gel 30 % softer, a
+# noisy and late tip tracker), open loop and closed on the tip, over DDS: the plant's true errors
+# of both side by side (scripts/closed-loop-demo; 1000 nodes, under two minutes after the build).
+closed-loop-demo: build
+	@PYTHON=$(PYTHON) bash scripts/closed-loop-demo $(BUILD_DIR)
 
 # The tables and figures of docs/EVALUATION.md (about 17 minutes on 2 cores).
 evaluation: build
