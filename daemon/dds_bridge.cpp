@@ -15,7 +15,8 @@
 namespace needlesteer::daemon {
 
 DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
-                     SessionLoader& loader, JointStateRules joint_state_rules)
+                     SessionLoader& loader, JointStateRules joint_state_rules,
+                     config::FeedbackMode feedback)
     : inputs_(inputs),
       loader_(loader),
       joint_state_rules_(std::move(joint_state_rules)),
@@ -23,8 +24,6 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
       setpoint_(participant),
       command_(participant),
       joint_state_(participant),
-      tip_measurement_(participant),
-      marker_measurement_(participant),
       joint_command_writers_(participant,
                              participant.topic_name(ipc::Topic<ipc::JointCommand>::name)),
       waitset_(ipc::checked(dds_create_waitset(participant.get()), "DDS waitset")) {
@@ -34,9 +33,16 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
   ipc::checked(dds_waitset_attach(waitset_.get(), joint_state_.get(), 3), "DDS waitset attach");
   ipc::checked(dds_waitset_attach(waitset_.get(), joint_command_writers_.get(), 4),
                "DDS waitset attach");
-  ipc::checked(dds_waitset_attach(waitset_.get(), tip_measurement_.get(), 5), "DDS waitset attach");
-  ipc::checked(dds_waitset_attach(waitset_.get(), marker_measurement_.get(), 6),
-               "DDS waitset attach");
+  if (feedback != config::FeedbackMode::none) {
+    tip_measurement_.emplace(participant);
+    ipc::checked(dds_waitset_attach(waitset_.get(), tip_measurement_->get(), 5),
+                 "DDS waitset attach");
+  }
+  if (feedback == config::FeedbackMode::tip_and_markers) {
+    marker_measurement_.emplace(participant);
+    ipc::checked(dds_waitset_attach(waitset_.get(), marker_measurement_->get(), 6),
+                 "DDS waitset attach");
+  }
 }
 
 namespace {
@@ -105,20 +111,24 @@ void DdsInputs::take_inputs() {
 // whose age the registration judges against its own clock (the reader's checks are of the bytes
 // alone).
 void DdsInputs::take_measurements() {
-  tip_measurement_.take_each([&](const ipc::TipMeasurement& tip) {
-    if (ipc::accept_tip_measurement(tip, reason_)) {
-      inputs_.tip_measurement.publish(ipc::from_sample(tip));
-    } else {
-      refuse(reason_);
-    }
-  });
-  marker_measurement_.take_each([&](const ipc::MarkerMeasurement& markers) {
-    if (ipc::accept_marker_measurement(markers, reason_)) {
-      inputs_.marker_measurement.publish(ipc::from_sample(markers));
-    } else {
-      refuse(reason_);
-    }
-  });
+  if (tip_measurement_) {
+    tip_measurement_->take_each([&](const ipc::TipMeasurement& tip) {
+      if (ipc::accept_tip_measurement(tip, reason_)) {
+        inputs_.tip_measurement.publish(ipc::from_sample(tip));
+      } else {
+        refuse(reason_);
+      }
+    });
+  }
+  if (marker_measurement_) {
+    marker_measurement_->take_each([&](const ipc::MarkerMeasurement& markers) {
+      if (ipc::accept_marker_measurement(markers, reason_)) {
+        inputs_.marker_measurement.publish(ipc::from_sample(markers));
+      } else {
+        refuse(reason_);
+      }
+    });
+  }
 }
 
 void DdsInputs::refuse(const fem::FaultText& reason) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
@@ -25,8 +26,10 @@ class DdsInputs {
  public:
   /// Every sample is checked before it is handed over (ipc/sample_checks.hpp); a refused one is
   /// counted, with its reason, for the status. Discovery tells of other joint-command writers.
+  /// The measurements' topics are read only when the loop closes on them (feedback, the
+  /// scenario's feedback.mode): an open-loop daemon needs no grant for them under DDS Security.
   DdsInputs(const ipc::Participant& participant, ControlInputs& inputs, SessionLoader& loader,
-            JointStateRules joint_state_rules);
+            JointStateRules joint_state_rules, config::FeedbackMode feedback);
   /// The thread's body: until `stop` (wakes at least every 100 ms to look). A fault boundary:
   /// what a round throws is logged and handed to the control loop (FAULT), and the thread goes on.
   void run(const std::atomic<bool>& stop);
@@ -45,8 +48,8 @@ class DdsInputs {
   ipc::Reader<ipc::Setpoint> setpoint_;
   ipc::Reader<ipc::Command> command_;
   ipc::Reader<ipc::JointState> joint_state_;
-  ipc::Reader<ipc::TipMeasurement> tip_measurement_;
-  ipc::Reader<ipc::MarkerMeasurement> marker_measurement_;
+  std::optional<ipc::Reader<ipc::TipMeasurement>> tip_measurement_;
+  std::optional<ipc::Reader<ipc::MarkerMeasurement>> marker_measurement_;
   ipc::PublicationMonitor joint_command_writers_;
   ipc::Entity waitset_;
   SampleRejections rejections_;

@@ -260,7 +260,10 @@ struct Attacker {
 TEST_CASE("needlesteerd: bad measurements are refused with the reason, the insertion undisturbed",
           "[daemon][dds][closed_loop][safety]") {
   const TemporaryFolder folder;
-  RunningDaemon daemon(folder, kClosedLoop);
+  // With markers, so that the daemon reads their topic too (the registration gets none).
+  std::vector<std::string> sets = kClosedLoop;
+  sets.emplace_back("feedback.mode=tip_and_markers");
+  RunningDaemon daemon(folder, sets);
   REQUIRE(daemon.wait_for("READY=1", 60s));
   EchoDriver tracker(daemon.domain);
   tracker.tracking = true;
