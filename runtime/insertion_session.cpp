@@ -69,6 +69,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
     options_.dq_rad = std::numeric_limits<double>::quiet_NaN();
   }
   result.constraint_solves = 1;
+  feedback_.register_gel_pose(data_);
   feedback_.set_targets(model_, data_);
   switch (controller_) {
     case Controller::inverse: {
@@ -146,8 +147,10 @@ CycleResult InsertionSession::hold(double c) {
 
 void InsertionSession::measure(double c, CycleResult& result) const {
   result.objective = fem::committed_objective(model_, data_, path_, c, options_);
-  result.p_WTip = data_.needle.tip();
-  result.p_WTarget = result.p_WTip + result.objective.e;
+  // In the robot's world: the model's frame differs once the markers registered the gel.
+  const Eigen::Isometry3d X_WM = data_.X_MW.inverse();
+  result.p_WTip = X_WM * data_.needle.tip();
+  result.p_WTarget = X_WM * (data_.needle.tip() + result.objective.e);
   result.in_gel = data_.phase == fem::ContactPhase::punctured;
   result.inserted_length_m = data_.inserted_length_m;
 }

@@ -1,6 +1,9 @@
 #include "runtime/measurement_feedback.hpp"
 
 #include <limits>
+#include <optional>
+
+#include <Eigen/Geometry>
 
 #include "fem/inverse/embedded_path.hpp"
 
@@ -19,22 +22,48 @@ bool uses_markers(config::FeedbackMode mode) {
   return mode == config::FeedbackMode::tip_and_markers;
 }
 
+// The gel's pose is registered from the first reading of the markers on, and refined by every
+// later one: the approach is short (5 mm standoff: a few periods), and one reading's noise,
+// averaged over the markers, is already a fraction of the misplacement it corrects.
+constexpr int kGelPoseReadings = 1;
+
+fem::MarkerMeasurement in_model_frame(const fem::MarkerMeasurement& markers,
+                                      const Eigen::Isometry3d& X_MW) {
+  fem::MarkerMeasurement out = markers;
+  for (int i = 0; i < markers.count; ++i) {
+    out.p_W[static_cast<std::size_t>(i)] = X_MW * markers.p_W[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+void move_rigidly(fem::NeedleState& needle, const Eigen::Isometry3d& D) {
+  for (fem::BeamNodeState& node : needle.nodes) {
+    node.x = D * node.x;
+    node.R = D.linear() * node.R;
+  }
+}
+
 }  // namespace
 
 MeasurementFeedback::MeasurementFeedback(const config::Scenario& scenario,
                                          const fem::InsertionModel& model)
-    : mode_(scenario.feedback.mode),
+    : tip_(settings(scenario.feedback, scenario.feedback.tip_noise_rms_m)),
+      gel_pose_(marker_rest_M_, 0),
       max_age_s_(scenario.feedback.max_age_s),
-      tip_(settings(scenario.feedback, scenario.feedback.tip_noise_rms_m)) {
+      outlier_jump_m_(scenario.feedback.outlier_jump_m),
+      last_pose_reading_t_s_(-std::numeric_limits<double>::infinity()),
+      mode_(scenario.feedback.mode) {
   markers_.fill(
       fem::TrackedPoint(settings(scenario.feedback, scenario.feedback.marker_noise_rms_m)));
   for (const Eigen::Vector3d& p_G : scenario.gel.markers_G_m) {
     const fem::MaterialPoint point =
         fem::embed_point(model.gel.mesh, model.gel_rest_W, scenario.gel.X_WG * p_G);
-    marker_points_[static_cast<std::size_t>(marker_count_)] = {
-        fem::marker_registration_id(marker_count_), point.tet, point.barycentric};
+    const auto at = static_cast<std::size_t>(marker_count_);
+    marker_points_[at] = {fem::marker_registration_id(marker_count_), point.tet, point.barycentric};
+    marker_rest_M_[at] = fem::anchor_position(model.gel.mesh, model.gel_rest_W, marker_points_[at]);
     ++marker_count_;
   }
+  gel_pose_ = fem::GelPoseEstimate(marker_rest_M_, marker_count_);
 }
 
 fem::MeasurementVerdict MeasurementFeedback::count(fem::MeasurementVerdict verdict) {
@@ -50,7 +79,7 @@ fem::MeasurementVerdict MeasurementFeedback::measure_tip(const fem::TipMeasureme
   if (!enabled()) {
     return fem::MeasurementVerdict::unused;
   }
-  return count(tip_.measure(tip.t_s, tip.p_WTip, now_s));
+  return count(tip_.measure(tip.t_s, X_MW_ * tip.p_WTip, now_s));
 }
 
 fem::MeasurementVerdict MeasurementFeedback::measure_markers(const fem::MarkerMeasurement& markers,
@@ -61,16 +90,59 @@ fem::MeasurementVerdict MeasurementFeedback::measure_markers(const fem::MarkerMe
   if (markers.count != marker_count_) {
     return count(fem::MeasurementVerdict::wrong_count);
   }
+  if (!gel_pose_frozen_) {
+    return count(measure_gel_pose(markers, now_s));
+  }
+  const fem::MarkerMeasurement markers_M = in_model_frame(markers, X_MW_);
   fem::MeasurementVerdict first_refusal = fem::MeasurementVerdict::accepted;
   for (int i = 0; i < marker_count_; ++i) {
     const auto at = static_cast<std::size_t>(i);
     const fem::MeasurementVerdict verdict =
-        count(markers_[at].measure(markers.t_s, markers.p_W[at], now_s));
+        count(markers_[at].measure(markers.t_s, markers_M.p_W[at], now_s));
     if (first_refusal == fem::MeasurementVerdict::accepted) {
       first_refusal = verdict;
     }
   }
   return first_refusal;
+}
+
+fem::MeasurementVerdict MeasurementFeedback::measure_gel_pose(const fem::MarkerMeasurement& markers,
+                                                              double now_s) {
+  for (int i = 0; i < marker_count_; ++i) {
+    const Eigen::Vector3d& p_W = markers.p_W[static_cast<std::size_t>(i)];
+    const fem::MeasurementVerdict verdict =
+        fem::check_reading(markers.t_s, p_W, now_s, last_pose_reading_t_s_, max_age_s_);
+    if (verdict != fem::MeasurementVerdict::accepted) {
+      return verdict;
+    }
+    // The gel stands still: a reading far from the mean of the others is the sensor's mistake.
+    if (gel_pose_.readings() > 0 && (p_W - gel_pose_.mean_W(i)).norm() > outlier_jump_m_) {
+      return fem::MeasurementVerdict::outlier;
+    }
+  }
+  gel_pose_.add(markers);
+  last_pose_reading_t_s_ = markers.t_s;
+  return fem::MeasurementVerdict::accepted;
+}
+
+void MeasurementFeedback::register_gel_pose(fem::InsertionData& data) {
+  if (!uses_markers(mode_) || gel_pose_frozen_) {
+    return;
+  }
+  if (data.phase != fem::ContactPhase::approach) {
+    gel_pose_frozen_ = true;  // the gel deforms from now on: its markers register that instead
+    return;
+  }
+  const std::optional<Eigen::Isometry3d> X_WM = gel_pose_.X_WM(kGelPoseReadings);
+  if (!X_WM) {
+    return;
+  }
+  const Eigen::Isometry3d X_MW = X_WM->inverse();
+  const Eigen::Isometry3d D = X_MW * X_MW_.inverse();  // the model's robot (and needle) moves so
+  move_rigidly(data.needle, D);
+  tip_.move_history(D);
+  X_MW_ = X_MW;
+  data.X_MW = X_MW;
 }
 
 const char* MeasurementFeedback::stale_reason(double now_s) const {
@@ -132,6 +204,13 @@ FeedbackStatus MeasurementFeedback::status(double now_s) const {
   s.last_refusal = last_refusal_;
   s.gain = tip_.gain();
   s.innovation_m = tip_.innovation().norm();
+  // At the markers' centroid: X_MW's own translation is the robot base's, far from the gel.
+  Eigen::Vector3d centroid_M = Eigen::Vector3d::Zero();
+  for (int i = 0; i < marker_count_; ++i) {
+    centroid_M += marker_rest_M_[static_cast<std::size_t>(i)] / marker_count_;
+  }
+  s.gel_shift_m = (X_MW_.inverse() * centroid_M - centroid_M).norm();
+  s.gel_turn_rad = Eigen::AngleAxisd(X_MW_.linear()).angle();
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "config/scenario.hpp"
+#include "fem/inverse/gel_pose.hpp"
 #include "fem/inverse/registration.hpp"
 #include "fem/sim/insertion_model.hpp"
 
@@ -21,6 +22,8 @@ struct FeedbackStatus {
   const char* last_refusal = "";  ///< why the newest refused one was ("" none)
   double gain = 0.0;              ///< the tip's registration gain
   double innovation_m = 0.0;      ///< |measured - modelled tip| after the newest correction
+  double gel_shift_m = 0.0;       ///< how far the markers moved the gel from the scenario's place
+  double gel_turn_rad = 0.0;      ///< and turned it
 };
 
 class MeasurementFeedback {
@@ -40,6 +43,10 @@ class MeasurementFeedback {
   /// The markers' material points into data.registration, once, before the first linearisation
   /// (the async worker computes their compliance from then on).
   void attach(fem::InsertionData& data) const;
+  /// Before the needle touches the gel (tip_and_markers): the gel's pose from the markers read so
+  /// far, the robot placed in the model's frame by it (data.X_MW; the needle carried along).
+  /// Frozen from the first contact on: then the markers register the gel's deformation.
+  void register_gel_pose(fem::InsertionData& data);
   /// This step's registration targets into data.registration (the corrections consumed).
   void set_targets(const fem::InsertionModel& model, fem::InsertionData& data);
   /// The model's tip and markers as the last committed step (or hold) left them, for the time t_s
@@ -50,15 +57,24 @@ class MeasurementFeedback {
 
  private:
   fem::MeasurementVerdict count(fem::MeasurementVerdict verdict);
+  /// A reading of the markers at rest, for the gel's pose: checked, then averaged.
+  fem::MeasurementVerdict measure_gel_pose(const fem::MarkerMeasurement& markers, double now_s);
 
-  config::FeedbackMode mode_;
-  double max_age_s_;
+  // Largest alignment first (no padding).
+  Eigen::Isometry3d X_MW_ = Eigen::Isometry3d::Identity();  ///< as in fem::InsertionData
   fem::TrackedPoint tip_;
-  int marker_count_ = 0;
   std::array<fem::TrackedPoint, fem::kMaxMarkers> markers_;
   std::array<fem::Anchor, fem::kMaxMarkers> marker_points_{};
-  int refused_ = 0;
+  std::array<Eigen::Vector3d, fem::kMaxMarkers> marker_rest_M_{};
+  fem::GelPoseEstimate gel_pose_;
+  double max_age_s_;
+  double outlier_jump_m_;
+  double last_pose_reading_t_s_;
   const char* last_refusal_ = "";
+  config::FeedbackMode mode_;
+  int marker_count_ = 0;
+  int refused_ = 0;
+  bool gel_pose_frozen_ = false;
 };
 
 }  // namespace needlesteer::runtime

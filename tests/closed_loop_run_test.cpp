@@ -18,6 +18,7 @@ using needlesteer::testing::kTool;
 using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
+using Catch::Matchers::WithinAbs;
 
 namespace {
 
@@ -99,7 +100,9 @@ TEST_CASE("needlesteer run --plant-set: a matched, noiseless plant's true errors
 TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel is followed closer",
           "[closed_loop]") {
   // The gel 2 mm off (+x) where the model believes it: open loop the tip goes where the model's
-  // path is (2.1 mm mean at this size); the markers register the model's gel towards the true one.
+  // path is (1.7 mm mean at this size); the markers, read before the needle touches the gel,
+  // register its pose (2.000 mm), and the insertion is then the matched plant's (0.13 mm mean,
+  // 0.21 here: the start pose aims at the believed entry).
   const std::string misplaced = " --plant-set 'gel.position_m=[0.262, -0.03, 0.0]'";
   const TemporaryFolder open;
   const TemporaryFolder closed;
@@ -109,10 +112,10 @@ TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel i
   const double open_mm = o["plant_target_error_mean_mm"].get<double>();
   const double closed_mm = c["plant_target_error_mean_mm"].get<double>();
   INFO("open loop " << open_mm << " mm, closed loop " << closed_mm << " mm");
-  CHECK(open_mm > 1.8);
-  CHECK(closed_mm < 0.85 * open_mm);
-  CHECK(c["plant_final_target_error_mm"].get<double>() <
-        0.5 * o["plant_final_target_error_mm"].get<double>());
+  CHECK(open_mm > 1.5);
+  CHECK(closed_mm < 0.3);
+  CHECK_THAT(c["gel_registered_shift_mm"].get<double>(), WithinAbs(2.0, 0.01));
+  CHECK(c["plant_final_target_error_mm"].get<double>() < 0.1);
 }
 
 TEST_CASE("needlesteer run --plant: a plant file that does not exist is refused by name",

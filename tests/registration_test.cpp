@@ -10,6 +10,7 @@
 #include "config/fem_adapter.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
+#include "fem/inverse/gel_pose.hpp"
 #include "fem/inverse/registration.hpp"
 #include "fem/sim/insertion_step.hpp"
 
@@ -163,4 +164,62 @@ TEST_CASE("Tracked point: NaN, infinite, future, stale and jumping measurements 
         fem::MeasurementVerdict::accepted);
   CHECK(point.consecutive_refusals() == 0);
   CHECK(point.accepted() == 2);
+}
+
+namespace {
+
+// Four markers on a 40 mm square (a gel's top face) and one off it.
+std::array<Eigen::Vector3d, fem::kMaxMarkers> square_markers_M() {
+  std::array<Eigen::Vector3d, fem::kMaxMarkers> p{};
+  p[0] = {0.22, -0.05, 0.04};
+  p[1] = {0.26, -0.05, 0.04};
+  p[2] = {0.26, -0.01, 0.04};
+  p[3] = {0.22, -0.01, 0.04};
+  p[4] = {0.24, -0.03, 0.00};
+  return p;
+}
+
+fem::MarkerMeasurement placed(const std::array<Eigen::Vector3d, fem::kMaxMarkers>& p_M, int count,
+                              const Eigen::Isometry3d& X_WM, const Eigen::Vector3d& noise_W) {
+  fem::MarkerMeasurement m;
+  m.count = count;
+  for (int i = 0; i < count; ++i) {
+    m.p_W[static_cast<std::size_t>(i)] = X_WM * p_M[static_cast<std::size_t>(i)] + noise_W;
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("Gel pose: the markers' mean readings give the gel's rotation and translation",
+          "[registration]") {
+  const auto p_M = square_markers_M();
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  X_WM.linear() = Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.2, 0.1, 1.0).normalized()).matrix();
+  X_WM.translation() = Eigen::Vector3d(0.003, -0.001, 0.0005);
+  fem::GelPoseEstimate estimate(p_M, 5);
+  // Readings whose noise averages out: +n and -n alternately.
+  const Eigen::Vector3d n(3e-4, -2e-4, 1e-4);
+  for (int k = 0; k < 8; ++k) {
+    REQUIRE_FALSE(estimate.X_WM(9).has_value());
+    estimate.add(placed(p_M, 5, X_WM, k % 2 == 0 ? n : Eigen::Vector3d(-n)));
+  }
+  const std::optional<Eigen::Isometry3d> found = estimate.X_WM(8);
+  REQUIRE(found.has_value());
+  CHECK((found->translation() - X_WM.translation()).norm() < 1e-12);
+  CHECK((found->linear() - X_WM.linear()).norm() < 1e-12);
+}
+
+TEST_CASE("Gel pose: with fewer than three markers, the translation of their mean",
+          "[registration]") {
+  const auto p_M = square_markers_M();
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  X_WM.translation() = Eigen::Vector3d(-0.002, 0.001, 0.0);
+  fem::GelPoseEstimate estimate(p_M, 2);
+  estimate.add(placed(p_M, 2, X_WM, Eigen::Vector3d(1e-4, 0.0, 0.0)));
+  const std::optional<Eigen::Isometry3d> found = estimate.X_WM(1);
+  REQUIRE(found.has_value());
+  CHECK((found->translation() - Eigen::Vector3d(-0.0019, 0.001, 0.0)).norm() < 1e-12);
+  CHECK(found->linear().isIdentity(0.0));
+  CHECK_FALSE(fem::GelPoseEstimate(p_M, 0).X_WM(1).has_value());
 }

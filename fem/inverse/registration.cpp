@@ -36,6 +36,20 @@ const char* verdict_text(MeasurementVerdict verdict) {
   return "?";
 }
 
+MeasurementVerdict check_reading(double t_s, const Eigen::Vector3d& p_W, double now_s,
+                                 double last_t_s, double max_age_s) {
+  if (!std::isfinite(t_s) || !p_W.allFinite()) {
+    return MeasurementVerdict::not_finite;
+  }
+  if (t_s > now_s + kClockSkew_s) {
+    return MeasurementVerdict::from_the_future;
+  }
+  if (t_s <= last_t_s || t_s < now_s - max_age_s) {
+    return MeasurementVerdict::stale;
+  }
+  return MeasurementVerdict::accepted;
+}
+
 TrackedPoint::TrackedPoint(const TrackedPointSettings& settings)
     : settings_(settings),
       variance_m2_(kInitialVariance_m2),
@@ -46,6 +60,13 @@ void TrackedPoint::record_model(double t_s, const Eigen::Vector3d& p_model_W,
   newest_ = (newest_ + 1) % kHistory;
   history_[static_cast<std::size_t>(newest_)] = {t_s, p_model_W, u_axis_W};
   count_ = std::min(count_ + 1, kHistory);
+}
+
+void TrackedPoint::move_history(const Eigen::Isometry3d& D) {
+  for (Sample& sample : history_) {
+    sample.p_W = D * sample.p_W;
+    sample.u_axis_W = D.linear() * sample.u_axis_W;
+  }
 }
 
 // Linear between the recorded positions around t_s (the axis of the later); the oldest (newest)
@@ -74,14 +95,13 @@ MeasurementVerdict TrackedPoint::refuse(MeasurementVerdict verdict) {
 
 MeasurementVerdict TrackedPoint::measure(double t_s, const Eigen::Vector3d& p_measured_W,
                                          double now_s) {
-  if (!std::isfinite(t_s) || !p_measured_W.allFinite()) {
-    return refuse(MeasurementVerdict::not_finite);
+  const MeasurementVerdict verdict =
+      check_reading(t_s, p_measured_W, now_s, last_accepted_t_s_, settings_.max_age_s);
+  if (verdict != MeasurementVerdict::accepted) {
+    return refuse(verdict);
   }
-  if (t_s > now_s + kClockSkew_s) {
-    return refuse(MeasurementVerdict::from_the_future);
-  }
-  if (t_s <= last_accepted_t_s_ || t_s < now_s - settings_.max_age_s || count_ == 0) {
-    return refuse(MeasurementVerdict::stale);
+  if (count_ == 0) {
+    return refuse(MeasurementVerdict::stale);  // nothing of the model to compare with yet
   }
   const Sample model = model_at(t_s);
   Eigen::Vector3d innovation = p_measured_W - model.p_W;

@@ -20,7 +20,7 @@
 #include <array>
 #include <optional>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "fem/constraint/constraint_space.hpp"
 
@@ -60,6 +60,12 @@ enum class MeasurementVerdict {
 /// A phrase for the status ("outlier: jumped beyond the model's motion", ...).
 const char* verdict_text(MeasurementVerdict verdict);
 
+/// What every measurement must be before it is weighed: finite, not from the future (now_s the
+/// reader's clock), newer than the newest accepted (last_t_s) and not older than max_age_s.
+/// accepted when it is.
+MeasurementVerdict check_reading(double t_s, const Eigen::Vector3d& p_W, double now_s,
+                                 double last_t_s, double max_age_s);
+
 class TrackedPoint {
  public:
   explicit TrackedPoint(const TrackedPointSettings& settings = {});
@@ -70,6 +76,9 @@ class TrackedPoint {
   /// does not stretch), zero for none.
   void record_model(double t_s, const Eigen::Vector3d& p_model_W,
                     const Eigen::Vector3d& u_axis_W = Eigen::Vector3d::Zero());
+  /// The model's recorded positions carried by D (the frame they are in was registered anew:
+  /// fem/inverse/gel_pose.hpp), so that later measurements, read in the new frame, meet them.
+  void move_history(const Eigen::Isometry3d& D);
   /// A measurement of the point at t_s (its time stamp); now_s is the reader's clock.
   MeasurementVerdict measure(double t_s, const Eigen::Vector3d& p_measured_W, double now_s);
   /// The registration target of this step: the model's position now plus the corrections of the

@@ -72,6 +72,11 @@ InsertionModel make_insertion_model(const InsertionParameters& parameters, TetMe
   return model;
 }
 
+Eigen::Isometry3d needle_base(const InsertionModel& model, const InsertionData& data,
+                              const robot::JointVector& q_rad) {
+  return data.X_MW * model.needle_base(q_rad);
+}
+
 InsertionData::InsertionData(const InsertionModel& model)
     : needle(rest_state(model.needle)),
       needle_next(needle),

@@ -81,16 +81,21 @@ using ConstraintForces = std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>
 
 struct InsertionData {
   // State.
+  /// The robot's world W in the model's frame, where the model's gel is where the scenario put it
+  /// (p_model = X_MW p_W). The identity, until the gel's tracked markers register the gel
+  /// elsewhere before the needle touches it (fem/inverse/gel_pose.hpp): the model then keeps its
+  /// gel and places the robot, whose every reading is in W, through this.
+  Eigen::Isometry3d X_MW = Eigen::Isometry3d::Identity();
   NeedleState needle;
-  NeedleState needle_next;  ///< the needle a step would leave, checked before it is committed
-  Eigen::Matrix3Xd x_gel;   ///< gel node positions in W
+  NeedleState needle_next;      ///< the needle a step would leave, checked before it is committed
+  Eigen::Matrix3Xd x_gel;       ///< gel node positions in W
+  std::vector<Anchor> anchors;  ///< in creation order: the entry anchor first
   ContactPhase phase = ContactPhase::approach;
-  std::vector<Anchor> anchors;     ///< in creation order: the entry anchor first
   int next_anchor_id = 2;          ///< 0 is chi, 1 is phi
   ConstraintForces forces;         ///< last step's multipliers
   double inserted_length_m = 0.0;  ///< shaft beyond the shallowest anchor, after the last step
   int steps = 0;
-
+  int held_blocks_from = 0;  ///< the registration's blocks start here (RegistrationTargets)
   /// The gel's compliance against its scenario's (1 / the stiffness factor of an online estimate,
   /// runtime/measurement_feedback.hpp): E scales the gel's tangent and internal forces alike, so
   /// its free motion is unchanged and its compliance, and the motion of the constraint forces,
@@ -118,7 +123,6 @@ struct InsertionData {
   /// Where the measurements put the model this step (set by the caller before it; none: open
   /// loop). Their rows come last, after the first `held_blocks_from` blocks.
   RegistrationTargets registration;
-  int held_blocks_from = 0;
   ComplianceWorkspace needle_workspace;
   ComplianceWorkspace gel_workspace;
   ConstraintMatrix W;
@@ -129,5 +133,10 @@ struct InsertionData {
 
   explicit InsertionData(const InsertionModel& model);
 };
+
+/// The needle base pose for joints q in the model's frame: model.needle_base(q) carried by
+/// data.X_MW.
+Eigen::Isometry3d needle_base(const InsertionModel& model, const InsertionData& data,
+                              const robot::JointVector& q_rad);
 
 }  // namespace needlesteer::fem

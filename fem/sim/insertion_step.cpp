@@ -267,7 +267,7 @@ bool linearize(const InsertionModel& model, InsertionData& data, const robot::Jo
     return false;
   }
   report.times.fm_ms = lap_ms(lap);
-  detect_collisions(model, data, model.needle_base(q_robot));
+  detect_collisions(model, data, needle_base(model, data, q_robot));
   report.constraint_rows = data.rows.rows();
   report.times.cd_ms = lap_ms(lap);
   compute_compliance(model, data, report);
@@ -281,9 +281,10 @@ NlcpResult solve_for_robot(const InsertionModel& model, InsertionData& data,
                            const robot::JointVector& q_robot, ConstraintVector& lambda,
                            Registration registration) {
   // Only chi's violation depends on the robot (its H is the identity on the base node).
-  data.delta_free.head<6>() = base_violation(data.needle.nodes[0], model.needle_base(q_robot),
-                                             model.needle.X_WB_rest.linear()) +
-                              data.dx_needle_free.head<6>();
+  data.delta_free.head<6>() =
+      base_violation(data.needle.nodes[0], needle_base(model, data, q_robot),
+                     model.needle.X_WB_rest.linear()) +
+      data.dx_needle_free.head<6>();
   std::span<const ConstraintBlock> blocks = data.rows.blocks();
   if (registration == Registration::held) {
     blocks = blocks.first(static_cast<std::size_t>(data.held_blocks_from));

@@ -1,6 +1,7 @@
 #include "tools/cli/plant_coupling.hpp"
 
 #include <bit>
+#include <numbers>
 
 namespace needlesteer::cli {
 
@@ -47,6 +48,8 @@ void PlantCoupling::summarize(nlohmann::json& summary,
   summary["measurements_accepted"] = feedback.accepted;
   summary["measurements_refused"] = feedback.refused;
   summary["measurement_refusal_reason"] = feedback.last_refusal;
+  summary["gel_registered_shift_mm"] = feedback.gel_shift_m * 1e3;
+  summary["gel_registered_turn_deg"] = feedback.gel_turn_rad * 180.0 / std::numbers::pi;
 }
 
 }  // namespace needlesteer::cli
