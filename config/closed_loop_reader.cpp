@@ -18,6 +18,8 @@ FeedbackConfig read_feedback(TableReader table, const GelConfig& gel) {
       table.number("model_drift_m_per_sqrt_s", Range::left_open(0.0, 1.0));
   feedback.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
   feedback.outlier_jump_m = table.number("outlier_jump_m", Range::left_open(0.0, 1.0));
+  feedback.stiffness_adaptation_rate =
+      table.number("stiffness_adaptation_rate", Range::closed(0.0, 0.2));
   if (feedback.mode == FeedbackMode::tip_and_markers && gel.markers_G_m.empty()) {
     table.fail("mode", "\"tip_and_markers\" needs gel.markers_m (the tracked markers)");
   }

@@ -188,6 +188,9 @@ struct FeedbackConfig {
   double max_age_s = 0.0;  ///< HOLD while the newest accepted tip measurement is older
   /// A measurement that jumps this far beyond the model's motion is refused (counted).
   double outlier_jump_m = 0.0;
+  /// tip_and_markers: the gel's stiffness estimated online from the markers' registration forces,
+  /// by at most this relative change per step (0: not estimated; docs/controller.md).
+  double stiffness_adaptation_rate = 0.0;
 };
 
 /// One simulated sensor of the plant: a reading every 1 / rate_Hz, describing the state latency_s

@@ -105,6 +105,7 @@ void InsertionSession::commit(double c, CycleResult& result) {
   options_.limits.last_step_rad = result.q_rad - q_rad_;  // the next step's acceleration bound
   q_rad_ = result.q_rad;
   result.stepped = true;
+  feedback_.adapt_gel_stiffness(model_, data_);
   feedback_.record(model_, data_, now_s_ + 1.0 / scenario_.run.rate_Hz);
   measure(c, result);
   result.counted = counts_toward_errors(result.step);

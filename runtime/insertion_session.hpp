@@ -106,7 +106,11 @@ class InsertionSession {
   fem::MeasurementVerdict measure_markers(const fem::MarkerMeasurement& markers) {
     return feedback_.measure_markers(markers, now_s_);
   }
-  [[nodiscard]] FeedbackStatus feedback_status() const { return feedback_.status(now_s_); }
+  [[nodiscard]] FeedbackStatus feedback_status() const {
+    FeedbackStatus status = feedback_.status(now_s_);
+    status.gel_stiffness_factor = 1.0 / data_.gel_compliance_scale;
+    return status;
+  }
   /// Why cycle() would hold now (static text: no fresh tip measurement); nullptr when it would
   /// step. The daemon's HOLD for a stale measurement ends when this is null.
   [[nodiscard]] const char* feedback_hold_reason() const { return feedback_.stale_reason(now_s_); }

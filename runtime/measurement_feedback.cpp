@@ -1,5 +1,7 @@
 #include "runtime/measurement_feedback.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -27,6 +29,15 @@ bool uses_markers(config::FeedbackMode mode) {
 // averaged over the markers, is already a fraction of the misplacement it corrects.
 constexpr int kGelPoseReadings = 1;
 
+// The online stiffness estimate stays within a factor of 4 of the scenario's (materials.md: a
+// phantom's modulus is known to tens of percent, not to a factor of 4).
+constexpr double kLeastComplianceScale = 0.25;
+constexpr double kMostComplianceScale = 4.0;
+// A step's ratio counts once the markers' displacements exceed 3 times their noise (RMS), and
+// within a factor of 2 (one noisy step must not move the estimate far).
+constexpr double kStiffnessSignal = 9.0;
+constexpr double kLogRatioBound = 0.693;
+
 fem::MarkerMeasurement in_model_frame(const fem::MarkerMeasurement& markers,
                                       const Eigen::Isometry3d& X_MW) {
   fem::MarkerMeasurement out = markers;
@@ -52,6 +63,8 @@ MeasurementFeedback::MeasurementFeedback(const config::Scenario& scenario,
       max_age_s_(scenario.feedback.max_age_s),
       outlier_jump_m_(scenario.feedback.outlier_jump_m),
       last_pose_reading_t_s_(-std::numeric_limits<double>::infinity()),
+      stiffness_rate_(scenario.feedback.stiffness_adaptation_rate),
+      marker_noise_rms_m_(scenario.feedback.marker_noise_rms_m),
       mode_(scenario.feedback.mode) {
   markers_.fill(
       fem::TrackedPoint(settings(scenario.feedback, scenario.feedback.marker_noise_rms_m)));
@@ -133,7 +146,8 @@ void MeasurementFeedback::register_gel_pose(fem::InsertionData& data) {
     gel_pose_frozen_ = true;  // the gel deforms from now on: its markers register that instead
     return;
   }
-  const std::optional<Eigen::Isometry3d> X_WM = gel_pose_.X_WM(kGelPoseReadings);
+  const std::optional<Eigen::Isometry3d> X_WM =
+      gel_pose_.X_WM(kGelPoseReadings, marker_noise_rms_m_);
   if (!X_WM) {
     return;
   }
@@ -143,6 +157,47 @@ void MeasurementFeedback::register_gel_pose(fem::InsertionData& data) {
   tip_.move_history(D);
   X_MW_ = X_MW;
   data.X_MW = X_MW;
+}
+
+void MeasurementFeedback::adapt_gel_stiffness(const fem::InsertionModel& model,
+                                              fem::InsertionData& data) const {
+  if (!uses_markers(mode_) || stiffness_rate_ <= 0.0 ||
+      data.phase != fem::ContactPhase::punctured) {
+    return;
+  }
+  // Where the gel's deformation is driven by the needle's forces, its displacement scales with its
+  // compliance. The markers' rows hold the model's gel where the real one is: a marker's
+  // displacement from rest, u, is the real one, and u - m, m the motion its own row's pull adds
+  // (m = -W_ii lambda_i: the rows are along the world axes, on the gel side), is what the model's
+  // gel would do unpulled. Their ratio, in least squares over the markers, is the real gel's
+  // compliance against the model's; the model's moves towards it by the rate per step. Where the
+  // displacement is prescribed instead (the contact phase: the needle pushes the surface through
+  // a given depth) the ratio is 1 whatever the stiffness, and nothing moves.
+  double u_dot_v = 0.0;
+  double v_dot_v = 0.0;
+  for (const fem::ConstraintRecord& record : data.rows.records()) {
+    const int i = -2 - record.id;
+    if (record.kind != fem::ConstraintKind::registration || i < 0 || i >= marker_count_) {
+      continue;
+    }
+    const auto at = static_cast<std::size_t>(i);
+    const Eigen::Vector3d u_M =
+        fem::anchor_position(model.gel.mesh, data.x_gel, marker_points_[at]) - marker_rest_M_[at];
+    const Eigen::Vector3d m_M = -data.W.block<3, 3>(record.first_row, record.first_row) *
+                                data.lambda.segment<3>(record.first_row);
+    const Eigen::Vector3d v_M = u_M - m_M;
+    u_dot_v += u_M.dot(v_M);
+    v_dot_v += v_M.squaredNorm();
+  }
+  // Only displacements well above the markers' noise say anything.
+  if (v_dot_v <= marker_count_ * kStiffnessSignal * marker_noise_rms_m_ * marker_noise_rms_m_ ||
+      u_dot_v <= 0.0) {
+    return;
+  }
+  const double log_ratio = std::clamp(std::log(u_dot_v / v_dot_v), -kLogRatioBound, kLogRatioBound);
+  data.gel_compliance_scale =
+      std::clamp(data.gel_compliance_scale * std::exp(stiffness_rate_ * log_ratio),
+                 kLeastComplianceScale, kMostComplianceScale);
 }
 
 const char* MeasurementFeedback::stale_reason(double now_s) const {

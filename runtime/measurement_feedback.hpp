@@ -24,6 +24,7 @@ struct FeedbackStatus {
   double innovation_m = 0.0;      ///< |measured - modelled tip| after the newest correction
   double gel_shift_m = 0.0;       ///< how far the markers moved the gel from the scenario's place
   double gel_turn_rad = 0.0;      ///< and turned it
+  double gel_stiffness_factor = 1.0;  ///< the online estimate against the scenario's (1: none)
 };
 
 class MeasurementFeedback {
@@ -47,6 +48,10 @@ class MeasurementFeedback {
   /// far, the robot placed in the model's frame by it (data.X_MW; the needle carried along).
   /// Frozen from the first contact on: then the markers register the gel's deformation.
   void register_gel_pose(fem::InsertionData& data);
+  /// After a committed step (tip_and_markers, feedback.stiffness_adaptation_rate > 0, punctured):
+  /// the gel's compliance scale (data.gel_compliance_scale) moved so that the markers'
+  /// gel's displacement at the markers, unpulled by their rows, is the measured one.
+  void adapt_gel_stiffness(const fem::InsertionModel& model, fem::InsertionData& data) const;
   /// This step's registration targets into data.registration (the corrections consumed).
   void set_targets(const fem::InsertionModel& model, fem::InsertionData& data);
   /// The model's tip and markers as the last committed step (or hold) left them, for the time t_s
@@ -70,6 +75,8 @@ class MeasurementFeedback {
   double max_age_s_;
   double outlier_jump_m_;
   double last_pose_reading_t_s_;
+  double stiffness_rate_;
+  double marker_noise_rms_m_;
   const char* last_refusal_ = "";
   config::FeedbackMode mode_;
   int marker_count_ = 0;

@@ -8,17 +8,18 @@
 
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "csv_table.hpp"
 #include "run_program.hpp"
 #include "scenario_file.hpp"
 
+using Catch::Matchers::WithinAbs;
 using needlesteer::testing::CsvTable;
 using needlesteer::testing::kTool;
 using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
 using needlesteer::testing::TemporaryFolder;
-using Catch::Matchers::WithinAbs;
 
 namespace {
 
@@ -116,6 +117,25 @@ TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel i
   CHECK(closed_mm < 0.3);
   CHECK_THAT(c["gel_registered_shift_mm"].get<double>(), WithinAbs(2.0, 0.01));
   CHECK(c["plant_final_target_error_mm"].get<double>() < 0.1);
+}
+
+TEST_CASE("needlesteer run --plant: the online stiffness estimate finds the plant's gel",
+          "[closed_loop]") {
+  // The whole default path at 600 nodes, noiseless sensors: after the puncture the markers'
+  // displacements, against the model's unpulled ones, give the gel's stiffness against the
+  // model's (measured: 1.324 and 0.719).
+  const auto [young_modulus_Pa, factor] = GENERATE(std::pair{26e3, 1.3}, std::pair{14e3, 0.7});
+  const TemporaryFolder out;
+  const auto result = run_program(
+      kTool + " run --set gel.target_nodes=600 --set feedback.mode=tip_and_markers --set " +
+      "feedback.stiffness_adaptation_rate=0.05 --plant-set gel.young_modulus_Pa=" +
+      std::to_string(young_modulus_Pa) + " --out " + out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  const nlohmann::json summary =
+      nlohmann::json::parse(read_whole_file(out.path() / "summary.json"));
+  CHECK_THAT(summary["gel_stiffness_estimate"].get<double>(), WithinAbs(factor, 0.05));
+  CHECK(summary["plant_target_error_mean_mm"].get<double>() < 0.12);
 }
 
 TEST_CASE("needlesteer run --plant: a plant file that does not exist is refused by name",

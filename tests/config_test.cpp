@@ -138,6 +138,9 @@ TEST_CASE("Out-of-range material values name file, line, key, value and range",
                         "value < 0.5 (linear tetrahedra"));
   CHECK_THAT(load_error("[gel]\ntarget_nodes = \"many\"\n"),
              StartsWith("scenario.toml:2: gel.target_nodes = \"many\": expected an integer"));
+  CHECK(load_error("[feedback]\nstiffness_adaptation_rate = 0.5\n") ==
+        "scenario.toml:2: feedback.stiffness_adaptation_rate = 0.5: out of range: allowed 0 <= "
+        "value <= 0.2");
 }
 
 TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {

@@ -223,3 +223,29 @@ TEST_CASE("Gel pose: with fewer than three markers, the translation of their mea
   CHECK(found->linear().isIdentity(0.0));
   CHECK_FALSE(fem::GelPoseEstimate(p_M, 0).X_WM(1).has_value());
 }
+
+TEST_CASE("Gel pose: what the readings' noise alone would give is not a pose", "[registration]") {
+  const auto p_M = square_markers_M();
+  const double noise_rms_m = 1e-3;
+  // Four readings of a gel where the model has it, each off by about the noise's per-axis RMS
+  // (0.58 mm): their mean, 0.14 mm, is the noise of 16 readings, not a misplacement.
+  const std::array<Eigen::Vector3d, 4> noise{
+      Eigen::Vector3d(5.8e-4, 0.0, 0.0), Eigen::Vector3d(0.0, 5.8e-4, 0.0),
+      Eigen::Vector3d(0.0, 0.0, 5.8e-4), Eigen::Vector3d(0.0, 0.0, 0.0)};
+  fem::GelPoseEstimate at_rest(p_M, 4);
+  for (const Eigen::Vector3d& n : noise) {
+    at_rest.add(placed(p_M, 4, Eigen::Isometry3d::Identity(), n));
+  }
+  CHECK(at_rest.X_WM(1, noise_rms_m)->isApprox(Eigen::Isometry3d::Identity(), 0.0));
+  // The same readings of a gel 3 mm off: the translation stands out (20 times its noise); the
+  // rotation (none) does not.
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  X_WM.translation() = Eigen::Vector3d(0.003, 0.0, 0.0);
+  fem::GelPoseEstimate misplaced(p_M, 4);
+  for (const Eigen::Vector3d& n : noise) {
+    misplaced.add(placed(p_M, 4, X_WM, n));
+  }
+  const Eigen::Isometry3d found = *misplaced.X_WM(1, noise_rms_m);
+  CHECK(found.linear().isIdentity(0.0));
+  CHECK((found.translation() - Eigen::Vector3d(0.003145, 0.000145, 0.000145)).norm() < 1e-9);
+}

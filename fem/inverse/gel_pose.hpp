@@ -26,8 +26,13 @@ class GelPoseEstimate {
 
   /// One accepted reading of every marker (in W), all taken at rest.
   void add(const MarkerMeasurement& markers);
-  /// The gel's pose from the readings so far: none before min_readings of them.
-  [[nodiscard]] std::optional<Eigen::Isometry3d> X_WM(int min_readings) const;
+  /// The gel's pose from the readings so far: none before min_readings of them. Its translation
+  /// and its rotation each only where they stand out of the readings' noise (noise_rms_m, 3D RMS
+  /// of one marker's reading): beyond the 99 % quantile of what the noise alone would give (a
+  /// rotation from a few noisy readings of markers 30 mm apart turned the model's needle by
+  /// milliradians, and cost a matched plant 0.2 mm with a 1 mm tracker); otherwise the identity.
+  [[nodiscard]] std::optional<Eigen::Isometry3d> X_WM(int min_readings,
+                                                      double noise_rms_m = 0.0) const;
   [[nodiscard]] int readings() const { return readings_; }
   /// The mean of the readings of marker i so far (W).
   [[nodiscard]] Eigen::Vector3d mean_W(int i) const;

@@ -50,6 +50,7 @@ void PlantCoupling::summarize(nlohmann::json& summary,
   summary["measurement_refusal_reason"] = feedback.last_refusal;
   summary["gel_registered_shift_mm"] = feedback.gel_shift_m * 1e3;
   summary["gel_registered_turn_deg"] = feedback.gel_turn_rad * 180.0 / std::numbers::pi;
+  summary["gel_stiffness_estimate"] = feedback.gel_stiffness_factor;
 }
 
 }  // namespace needlesteer::cli

@@ -8,7 +8,9 @@ Each run is `needlesteer run SCENARIO --set feedback.mode=M --plant-set ...` (lo
 reproducible to the last digit). The table goes to OUT/closed_loop.md and OUT/closed_loop.json.
 
 Usage: closed_loop.py [--build build] [--out results/evaluation/closed_loop] [--jobs 2]
-                      [--nodes 1500] [--scenarios simple,complex] [--cases all|name,...]
+                      [--nodes 1500] [--scenarios simple,complex] [--cases all|name;...]
+                      [--modes none,tip,tip_and_markers] [--resume]
+--resume keeps the runs whose OUT/.../summary.json exists (a battery cut short goes on).
 """
 import argparse
 import concurrent.futures
@@ -42,7 +44,12 @@ CASES = {
     "anchor friction x2": (["interaction.shaft_friction_N=0.1"], TRACKER, ASSUMED),
     "gel 3 mm off (x)": (["gel.position_m=[0.263, -0.03, 0.0]"], TRACKER, ASSUMED),
 }
-MODES = ["none", "tip", "tip_and_markers"]
+MODES = ["none", "tip", "tip_and_markers", "tip_and_markers_stiffness"]
+# A mode's scenario keys: feedback.mode, and for the last the online stiffness estimate.
+MODE_SETS = {"none": ["feedback.mode=none"], "tip": ["feedback.mode=tip"],
+             "tip_and_markers": ["feedback.mode=tip_and_markers"],
+             "tip_and_markers_stiffness": ["feedback.mode=tip_and_markers",
+                                           "feedback.stiffness_adaptation_rate=0.05"]}
 SCENARIOS = {"simple": None, "complex": "config/scenarios/complex.toml"}
 
 
@@ -50,15 +57,16 @@ def slug(text):
     return "".join(c if c.isalnum() else "_" for c in text).strip("_")
 
 
-def run(tool, out, scenario, case, mode, nodes):
+def run(tool, out, scenario, case, mode, nodes, resume):
     plant_sets, tracker, assumed = CASES[case]
     folder = out / scenario / slug(case) / mode
+    if resume and (folder / "summary.json").exists():
+        return scenario, case, mode, json.loads((folder / "summary.json").read_text())
     args = [str(tool), "run"]
     if SCENARIOS[scenario]:
         args.append(SCENARIOS[scenario])
-    args += ["--out", str(folder), "--set", f"gel.target_nodes={nodes}",
-             "--set", f"feedback.mode={mode}"]
-    for s in assumed:
+    args += ["--out", str(folder), "--set", f"gel.target_nodes={nodes}"]
+    for s in MODE_SETS[mode] + assumed:
         args += ["--set", s]
     for s in plant_sets + tracker:
         args += ["--plant-set", s]
@@ -72,6 +80,8 @@ def run(tool, out, scenario, case, mode, nodes):
 
 
 def cell(summary):
+    if summary is None:
+        return "not run"
     if "plant_target_error_mean_mm" not in summary:
         return "failed"
     text = (f"{summary['plant_target_error_mean_mm']:.2f} / {summary['plant_target_error_max_mm']:.2f}"
@@ -87,10 +97,11 @@ def table(results, scenarios, cases):
     lines = []
     for scenario in scenarios:
         lines += [f"**{scenario}** (plant's true target error, mm: mean / max / final; hits)", "",
-                  "| plant | open loop | closed loop, tip | closed loop, tip and markers |",
-                  "|---|---|---|---|"]
+                  "| plant | open loop | closed loop, tip | closed loop, tip and markers |"
+                  " tip and markers, stiffness estimated |",
+                  "|---|---|---|---|---|"]
         for case in cases:
-            row = [cell(results.get((scenario, case, mode), {})) for mode in MODES]
+            row = [cell(results.get((scenario, case, mode))) for mode in MODES]
             lines.append(f"| {case} | " + " | ".join(row) + " |")
         lines.append("")
     return "\n".join(lines)
@@ -104,7 +115,8 @@ def main():
     parser.add_argument("--nodes", type=int, default=1500)
     parser.add_argument("--scenarios", default="simple,complex")
     parser.add_argument("--cases", default="all")
-    parser.add_argument("--modes", default=",".join(MODES))
+    parser.add_argument("--modes", default=",".join(MODES[:3]))
+    parser.add_argument("--resume", action="store_true")
     options = parser.parse_args()
     tool = pathlib.Path(options.build) / "tools" / "needlesteer"
     out = pathlib.Path(options.out)
@@ -114,7 +126,7 @@ def main():
     jobs = [(s, c, m) for s in scenarios for c in cases for m in modes]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(options.jobs) as pool:
-        futures = [pool.submit(run, tool, out, s, c, m, options.nodes) for s, c, m in jobs]
+        futures = [pool.submit(run, tool, out, s, c, m, options.nodes, options.resume) for s, c, m in jobs]
         for n, future in enumerate(concurrent.futures.as_completed(futures), start=1):
             scenario, case, mode, summary = future.result()
             results[(scenario, case, mode)] = summary
