@@ -56,13 +56,17 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
   const std::vector<std::string> overrides{
       "gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
       "compliance.max_age_s=5", "feedback.mode=tip_and_markers"};
-  const config::Scenario scenario = config::load_scenario(std::nullopt, overrides);
+  // The controller registers the gel's pose and estimates its stiffness as well.
+  std::vector<std::string> controller_overrides = overrides;
+  controller_overrides.emplace_back("feedback.stiffness_adaptation_rate=0.05");
+  const config::Scenario scenario = config::load_scenario(std::nullopt, controller_overrides);
   daemon::InsertionSession session(scenario);
-  // The measurements come from a plant of the same scenario, on the wall clock (the daemon's),
-  // a reading each cycle (their rate above the loop's here).
+  // The measurements come from a plant of the same scenario but its gel 1 mm off, on the wall
+  // clock (the daemon's), a reading each cycle (their rate above the loop's here).
   std::vector<std::string> plant_overrides = overrides;
   plant_overrides.insert(plant_overrides.end(),
-                         {"plant.tip_tracker.rate_Hz=1000", "plant.markers.rate_Hz=1000"});
+                         {"plant.tip_tracker.rate_Hz=1000", "plant.markers.rate_Hz=1000",
+                          "gel.position_m=[0.261, -0.03, 0.0]"});
   plant::Plant plant(config::load_scenario(std::nullopt, plant_overrides), &session.start());
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
@@ -102,6 +106,7 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(status.measurements_accepted >= 230);      // the tip's, one a cycle
   CHECK(status.measurements_refused == 0);         // the markers' among them
-  CHECK(status.registration_innovation_m < 1e-3);  // a plant of the model's own scenario
+  CHECK(status.registration_innovation_m < 1e-3);  // the gel's pose registered
+  CHECK_THAT(session.feedback_status().gel_shift_m, Catch::Matchers::WithinAbs(1e-3, 1e-9));
   CHECK(after_first == 0);
 }
