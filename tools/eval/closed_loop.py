@@ -9,7 +9,8 @@ reproducible to the last digit). The table goes to OUT/closed_loop.md and OUT/cl
 
 Usage: closed_loop.py [--build build] [--out results/evaluation/closed_loop] [--jobs 2]
                       [--nodes 1500] [--scenarios simple,complex] [--cases all|name;...]
-                      [--modes none,tip,tip_and_markers] [--resume]
+                      [--modes none,tip,tip_and_markers,tip_and_markers_stiffness] [--resume]
+The last mode (the online stiffness estimate) runs for STIFFNESS_CASES only.
 --resume keeps the runs whose OUT/.../summary.json exists (a battery cut short goes on).
 """
 import argparse
@@ -50,6 +51,9 @@ MODE_SETS = {"none": ["feedback.mode=none"], "tip": ["feedback.mode=tip"],
              "tip_and_markers": ["feedback.mode=tip_and_markers"],
              "tip_and_markers_stiffness": ["feedback.mode=tip_and_markers",
                                            "feedback.stiffness_adaptation_rate=0.05"]}
+# The online stiffness estimate runs where the gel's stiffness is what differs (and the matched
+# plant, where it must find 1).
+STIFFNESS_CASES = ["matched, 0.3 mm noise", "gel E x0.7", "gel E x1.3"]
 SCENARIOS = {"simple": None, "complex": "config/scenarios/complex.toml"}
 
 
@@ -101,7 +105,8 @@ def table(results, scenarios, cases):
                   " tip and markers, stiffness estimated |",
                   "|---|---|---|---|---|"]
         for case in cases:
-            row = [cell(results.get((scenario, case, mode))) for mode in MODES]
+            row = ["–" if mode == "tip_and_markers_stiffness" and case not in STIFFNESS_CASES
+                   else cell(results.get((scenario, case, mode))) for mode in MODES]
             lines.append(f"| {case} | " + " | ".join(row) + " |")
         lines.append("")
     return "\n".join(lines)
@@ -115,7 +120,7 @@ def main():
     parser.add_argument("--nodes", type=int, default=1500)
     parser.add_argument("--scenarios", default="simple,complex")
     parser.add_argument("--cases", default="all")
-    parser.add_argument("--modes", default=",".join(MODES[:3]))
+    parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--resume", action="store_true")
     options = parser.parse_args()
     tool = pathlib.Path(options.build) / "tools" / "needlesteer"
@@ -123,7 +128,8 @@ def main():
     scenarios = options.scenarios.split(",")
     cases = list(CASES) if options.cases == "all" else options.cases.split(";")
     modes = options.modes.split(",")
-    jobs = [(s, c, m) for s in scenarios for c in cases for m in modes]
+    jobs = [(s, c, m) for s in scenarios for c in cases for m in modes
+            if m != "tip_and_markers_stiffness" or c in STIFFNESS_CASES]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(options.jobs) as pool:
         futures = [pool.submit(run, tool, out, s, c, m, options.nodes, options.resume) for s, c, m in jobs]
