@@ -176,7 +176,7 @@ void MeasurementFeedback::adapt_gel_stiffness(const fem::InsertionModel& model,
   double u_dot_v = 0.0;
   double v_dot_v = 0.0;
   for (const fem::ConstraintRecord& record : data.rows.records()) {
-    const int i = -2 - record.id;
+    const int i = fem::registered_marker(record.id);
     if (record.kind != fem::ConstraintKind::registration || i < 0 || i >= marker_count_) {
       continue;
     }

@@ -62,7 +62,8 @@ class ChildProcess {
   }
   [[nodiscard]] pid_t pid() const { return pid_; }
 
-  /// SIGTERM, then the exit status (-1: killed after `patience`, or a signal ended it).
+  /// SIGTERM, then the exit status: -1 when it had to be killed after `patience`, 128 + the
+  /// signal's number when a signal ended it (as a shell says), so that a failed check tells which.
   int terminate(std::chrono::milliseconds patience = std::chrono::seconds(10)) {
     ::kill(pid_, SIGTERM);
     const auto until = std::chrono::steady_clock::now() + patience;
@@ -77,7 +78,7 @@ class ChildProcess {
       ::usleep(10000);
     }
     exited_ = true;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 
  private:

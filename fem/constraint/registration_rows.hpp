@@ -39,6 +39,8 @@ struct RegistrationTargets {
 /// Constraint ids of the registration rows: negative, never an anchor's.
 inline constexpr int kTipRegistrationId = -1;
 inline int marker_registration_id(int marker) { return -2 - marker; }
+/// The marker of a constraint id (its inverse): negative for the tip's and every other id.
+inline int registered_marker(int id) { return id <= kTipRegistrationId ? -2 - id : -1; }
 
 /// Appends the rows of every target (the tip node's index is the needle's last; u_WTip its axis).
 void add_registration_rows(ConstraintRows& rows, const RegistrationTargets& targets,

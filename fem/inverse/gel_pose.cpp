@@ -1,5 +1,6 @@
 #include "fem/inverse/gel_pose.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
