@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -23,8 +24,8 @@ bool stands_out(double squared_norm, double sigma_per_axis) {
 
 }  // namespace
 
-GelPoseEstimate::GelPoseEstimate(const std::array<Eigen::Vector3d, kMaxMarkers>& p_M, int count)
-    : p_M_(p_M), count_(count) {
+GelPoseEstimate::GelPoseEstimate(std::array<Eigen::Vector3d, kMaxMarkers> p_M, int count)
+    : p_M_(std::move(p_M)), count_(count) {
   for (Eigen::Vector3d& sum : sum_W_) {
     sum.setZero();
   }

@@ -22,7 +22,7 @@ namespace needlesteer::fem {
 class GelPoseEstimate {
  public:
   /// The markers' material points at rest, in M (the first `count` of p_M).
-  GelPoseEstimate(const std::array<Eigen::Vector3d, kMaxMarkers>& p_M, int count);
+  GelPoseEstimate(std::array<Eigen::Vector3d, kMaxMarkers> p_M, int count);
 
   /// One accepted reading of every marker (in W), all taken at rest.
   void add(const MarkerMeasurement& markers);
