@@ -82,28 +82,19 @@ void DdsInputs::take_inputs() {
   // A trajectory's checks are the loader's (its verdict goes to the status's trajectory_error).
   trajectory_.take_each([&](const ipc::Trajectory& trajectory) { loader_.submit(trajectory); });
   const JointStateRules& rules = joint_state_rules_;
-  joint_state_.take_each([&](const ipc::JointState& joint_state) {
-    if (ipc::accept_joint_state(joint_state, rules.limits, rules.tolerance_rad, reason_)) {
-      inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
-                                   joint_state.command_sequence_number, monotonic_ns()});
-    } else {
-      refuse(reason_);
-    }
+  const auto accept_joint_state = [&rules](const ipc::JointState& sample, fem::FaultText& reason) {
+    return ipc::accept_joint_state(sample, rules.limits, rules.tolerance_rad, reason);
+  };
+  take_checked(joint_state_, accept_joint_state, [&](const ipc::JointState& joint_state) {
+    inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
+                                 joint_state.command_sequence_number, monotonic_ns()});
   });
   take_measurements();
-  setpoint_.take_each([&](const ipc::Setpoint& setpoint) {
-    if (ipc::accept_setpoint(setpoint, reason_)) {
-      inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
-    } else {
-      refuse(reason_);
-    }
+  take_checked(setpoint_, ipc::accept_setpoint, [&](const ipc::Setpoint& setpoint) {
+    inputs_.setpoint.publish({setpoint.progress, setpoint.sequence_number, monotonic_ns()});
   });
-  command_.take_each([&](const ipc::Command& command) {
-    if (ipc::accept_command(command, reason_)) {
-      inputs_.actions.push(static_cast<ipc::Action>(command.action));
-    } else {
-      refuse(reason_);
-    }
+  take_checked(command_, ipc::accept_command, [&](const ipc::Command& command) {
+    inputs_.actions.push(static_cast<ipc::Action>(command.action));
   });
 }
 
@@ -112,22 +103,16 @@ void DdsInputs::take_inputs() {
 // alone).
 void DdsInputs::take_measurements() {
   if (tip_measurement_) {
-    tip_measurement_->take_each([&](const ipc::TipMeasurement& tip) {
-      if (ipc::accept_tip_measurement(tip, reason_)) {
-        inputs_.tip_measurement.publish(ipc::from_sample(tip));
-      } else {
-        refuse(reason_);
-      }
-    });
+    take_checked(*tip_measurement_, ipc::accept_tip_measurement,
+                 [&](const ipc::TipMeasurement& tip) {
+                   inputs_.tip_measurement.publish(ipc::from_sample(tip));
+                 });
   }
   if (marker_measurement_) {
-    marker_measurement_->take_each([&](const ipc::MarkerMeasurement& markers) {
-      if (ipc::accept_marker_measurement(markers, reason_)) {
-        inputs_.marker_measurement.publish(ipc::from_sample(markers));
-      } else {
-        refuse(reason_);
-      }
-    });
+    take_checked(*marker_measurement_, ipc::accept_marker_measurement,
+                 [&](const ipc::MarkerMeasurement& markers) {
+                   inputs_.marker_measurement.publish(ipc::from_sample(markers));
+                 });
   }
 }
 

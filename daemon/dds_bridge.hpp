@@ -40,6 +40,17 @@ class DdsInputs {
   void take_measurements();
   void watch_other_controllers();
   void refuse(const fem::FaultText& reason);
+  /// Each sample in arrival order: delivered when accept(sample, reason) says so, else refused.
+  template <class Sample, class Accept, class Deliver>
+  void take_checked(ipc::Reader<Sample>& reader, const Accept& accept, const Deliver& deliver) {
+    reader.take_each([&](const Sample& sample) {
+      if (accept(sample, reason_)) {
+        deliver(sample);
+      } else {
+        refuse(reason_);
+      }
+    });
+  }
 
   ControlInputs& inputs_;
   SessionLoader& loader_;

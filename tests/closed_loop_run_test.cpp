@@ -101,7 +101,7 @@ TEST_CASE("needlesteer run --plant-set: a matched, noiseless plant's true errors
 TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel is followed closer",
           "[closed_loop]") {
   // The gel 2 mm off (+x) where the model believes it: open loop the tip goes where the model's
-  // path is (1.7 mm mean at this size); the markers, read before the needle touches the gel,
+  // path is (2.1 mm mean at this size); the markers, read before the needle touches the gel,
   // register its pose (2.000 mm), and the insertion is then the matched plant's (0.13 mm mean,
   // 0.21 here: the start pose aims at the believed entry).
   const std::string misplaced = " --plant-set 'gel.position_m=[0.262, -0.03, 0.0]'";
