@@ -6,6 +6,7 @@
 
 #include "config/config_error.hpp"
 #include "config/layers.hpp"
+#include "config/path_report.hpp"
 #include "fem/mesh/box_mesh.hpp"
 #include "fem/mesh/gmsh_reader.hpp"
 
@@ -81,13 +82,12 @@ fem::InverseOptions inverse_options(const Scenario& scenario) {
   options.weights.lookahead_m = controller.lookahead_m;
   options.weights.pursuit_m = controller.pursuit_m;
   options.limits.damping = controller.damping;
+  options.limits.smoothing = controller.step_smoothing;
   options.limits.max_step_rad = controller.max_joint_step_rad;
   options.limits.period_s = 1.0 / scenario.run.rate_Hz;
   options.max_needle_stress_Pa =
       controller.max_needle_stress_ratio * scenario.needle.yield_stress_Pa;
-  options.needle_yield_curvature_per_m =
-      scenario.needle.yield_stress_Pa /
-      (scenario.needle.young_modulus_Pa * scenario.needle.outer_radius_m);
+  options.needle_yield_curvature_per_m = needle_yield_curvature_per_m(scenario.needle);
   return options;
 }
 

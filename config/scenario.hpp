@@ -68,7 +68,8 @@ struct ControllerConfig {
   /// L_p: where the path within L_p ahead bends more sharply than the needle can (elastically),
   /// the tip rows aim at the path's point L_p ahead instead (pure pursuit; 0: never).
   double pursuit_m = 0.0;
-  double damping = 0.0;  ///< damping of the pseudo-inverse (m^2 on the normal matrix)
+  double damping = 0.0;         ///< damping of the pseudo-inverse (m^2 on the normal matrix)
+  double step_smoothing = 0.0;  ///< mu: the step's change from the last one's cost (m^2)
   double max_joint_step_rad = 0.0;
   /// The steps keep the needle's bending stress below this fraction of needle.yield_stress_Pa.
   double max_needle_stress_ratio = 0.0;

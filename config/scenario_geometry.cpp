@@ -32,4 +32,13 @@ Eigen::Vector3d entry_point_G(const GelConfig& gel, const TrajectoryConfig& traj
   return first + std::max(distance, 0.0) * back;
 }
 
+double path_clearance(const Eigen::Vector3d& p_G, const TrajectoryConfig& trajectory) {
+  double clearance = std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector3d>& points = trajectory.path_G_m;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    clearance = std::min(clearance, distance_to_segment(p_G, points[i - 1], points[i]));
+  }
+  return clearance;
+}
+
 }  // namespace needlesteer::config

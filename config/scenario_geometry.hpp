@@ -22,4 +22,7 @@ Eigen::Vector3d first_tangent_G(const TrajectoryConfig& trajectory);
 /// the box surface. For a mesh gel the first point itself (it must lie on the mesh surface).
 Eigen::Vector3d entry_point_G(const GelConfig& gel, const TrajectoryConfig& trajectory);
 
+/// Distance from p_G to the path's polyline at rest (trajectory.path_G_m), in G.
+double path_clearance(const Eigen::Vector3d& p_G, const TrajectoryConfig& trajectory);
+
 }  // namespace needlesteer::config

@@ -189,6 +189,7 @@ ControllerConfig read_controller(TableReader table) {
   controller.lookahead_m = table.number("lookahead_m", Range::closed(0.0, 0.1));
   controller.pursuit_m = table.number("pursuit_m", Range::closed(0.0, 0.1));
   controller.damping = table.number("damping", Range::at_least(0.0));
+  controller.step_smoothing = table.number("step_smoothing", Range::at_least(0.0));
   controller.max_joint_step_rad = table.number("max_joint_step_rad", Range::left_open(0.0, 1.0));
   controller.max_needle_stress_ratio =
       table.number("max_needle_stress_ratio", Range::left_open(0.0, 1.0));
@@ -225,17 +226,9 @@ TrajectoryConfig read_trajectory(TableReader table, const GelConfig& gel) {
   return trajectory;
 }
 
-double path_clearance(const Eigen::Vector3d& p, const TrajectoryConfig& trajectory) {
-  double clearance = std::numeric_limits<double>::infinity();
-  const std::vector<Eigen::Vector3d>& points = trajectory.path_G_m;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    clearance = std::min(clearance, distance_to_segment(p, points[i - 1], points[i]));
-  }
-  return clearance;
-}
-
 std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
-                                     const TrajectoryConfig& trajectory) {
+                                     const TrajectoryConfig& trajectory,
+                                     const NeedleConfig& needle) {
   std::vector<Obstacle> obstacles;
   for (TableReader& table : root.tables("obstacles")) {
     Obstacle obstacle;
@@ -244,10 +237,13 @@ std::vector<Obstacle> read_obstacles(TableReader& root, const GelConfig& gel,
     if (gel.is_box() && !box_contains(gel.size_m, obstacle.center_G_m)) {
       table.fail("center_m", "outside the gel: allowed [0, gel.size_m] on every axis");
     }
+    // A needle on the path at rest would touch the obstacle with its wall.
     const double clearance = path_clearance(obstacle.center_G_m, trajectory);
-    if (clearance <= obstacle.radius_m) {
-      table.fail("radius_m", "the path passes through this obstacle: it comes within " +
-                                 format_rounded(clearance) + " m of the centre");
+    if (clearance <= obstacle.radius_m + needle.outer_radius_m) {
+      table.fail("radius_m", "a needle on the path touches this obstacle: the path comes within " +
+                                 format_rounded(clearance) +
+                                 " m of the centre, allowed more than radius_m + "
+                                 "needle.outer_radius_m");
     }
     table.finish();
     obstacles.push_back(obstacle);
@@ -449,7 +445,7 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.interaction = read_interaction(root.table("interaction"));
   scenario.controller = read_controller(root.table("controller"));
   scenario.trajectory = read_trajectory(root.table("trajectory"), scenario.gel);
-  scenario.obstacles = read_obstacles(root, scenario.gel, scenario.trajectory);
+  scenario.obstacles = read_obstacles(root, scenario.gel, scenario.trajectory, scenario.needle);
   scenario.compliance = read_compliance(root.table("compliance"));
   scenario.run = read_run(root.table("run"));
   scenario.replay = read_replay(root.table("replay"), base_dir);

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "config/config_error.hpp"
+#include "config/path_report.hpp"
 #include "config/path_spline.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/scenario_loader.hpp"
@@ -148,8 +149,13 @@ TEST_CASE("Cross-field checks name the offending key", "[config][errors]") {
         "scenario.toml:2: needle.inner_radius_m = 0.001: must be < needle.outer_radius_m = "
         "0.000635 (0 for a solid needle)");
   CHECK(load_error("[[obstacles]]\ncenter_m = [0.046, 0.03, 0.05]\nradius_m = 0.004\n") ==
-        "scenario.toml:3: obstacles[0].radius_m = 0.004: the path passes through this obstacle: "
-        "it comes within 0.001171 m of the centre");
+        "scenario.toml:3: obstacles[0].radius_m = 0.004: a needle on the path touches this "
+        "obstacle: the path comes within 0.001171 m of the centre, allowed more than radius_m + "
+        "needle.outer_radius_m");
+  // 4.5 mm from the path: clear of a 4 mm obstacle's centre line, but 18 G's wall touches it.
+  CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.0455, 0.03, 0.05]\nradius_m = 0.0040\n"),
+             StartsWith("scenario.toml:3: obstacles[0].radius_m = 0.004: a needle on the path "
+                        "touches this obstacle"));
   CHECK_THAT(load_error("[[obstacles]]\ncenter_m = [0.01, 0.01, 0.01]\n"),
              StartsWith("scenario.toml:1: missing key obstacles[0].radius_m"));
   CHECK_THAT(
@@ -306,4 +312,35 @@ TEST_CASE("A path whose spline leaves the gel is refused with its key", "[config
                         "[0.07, 0.03, 0.05]]\n"),
              Contains("trajectory.points_m") && Contains("the smooth path through these points "
                                                          "leaves the gel"));
+}
+
+TEST_CASE("Path report: the path's shape and the obstacles' clearances from the needle's wall",
+          "[config]") {
+  // A straight path 8 mm beside a 4 mm obstacle: 8 - 4 - 0.635 mm from an 18 G needle's wall, on
+  // the path and straight to its end alike.
+  const Scenario scenario = load_scenario(
+      std::nullopt, {"trajectory.points_m=[[0.04, 0.03, 0.1], [0.04, 0.03, 0.03]]",
+                     "obstacles=[{center_m = [0.048, 0.03, 0.05], radius_m = 0.004}]"});
+  const config::PathReport report = config::path_report(scenario);
+  CHECK_THAT(report.shape.max_curvature_per_m, WithinAbs(0.0, 1e-6));  // the spline's samples
+  CHECK_THAT(report.shape.turning_rad, WithinAbs(0.0, 1e-9));
+  CHECK_THAT(report.needle_yield_curvature_per_m,
+             WithinAbs(965e6 / (200e9 * 0.000635), 1e-9));  // 7.60 /m
+  REQUIRE(report.obstacles.size() == 1);
+  CHECK_THAT(report.obstacles[0].path_clearance_m, WithinAbs(0.008 - 0.004 - 0.000635, 1e-12));
+  CHECK_THAT(report.obstacles[0].straight_clearance_m, WithinAbs(0.008 - 0.004 - 0.000635, 1e-12));
+
+  // The shipped complex scenario: what its comment states.
+  const config::PathReport complex = config::path_report(load_scenario(
+      std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "config/scenarios/complex.toml"));
+  const double ratio = complex.shape.max_curvature_per_m / complex.needle_yield_curvature_per_m;
+  CHECK(ratio >= 1.0);
+  CHECK(ratio <= 1.5);
+  CHECK(complex.shape.turning_rad * 180.0 / M_PI >= 30.0);
+  REQUIRE(complex.obstacles.size() == 3);
+  CHECK(complex.obstacles[0].straight_clearance_m < 0.0);  // a straight needle hits it
+  for (const config::ObstacleReport& o : complex.obstacles) {
+    CHECK(o.path_clearance_m >= 0.0015);
+    CHECK(o.path_clearance_m <= 0.003);
+  }
 }

@@ -122,9 +122,10 @@ TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle 
   // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3). The mean's bound fails pursuit
   // rows that also set the depth along the needle (2.30 mm at 600 nodes: the tip lagged t).
   const auto complex_run = [](const TemporaryFolder& out, const std::string& settings) {
-    const auto result = run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
-                                    "/config/scenarios/complex.toml --set gel.target_nodes=600" +
-                                    settings + " --out " + out.path().string());
+    const auto result =
+        run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
+                    "/config/scenarios/s_curve_limit.toml --set gel.target_nodes=600" + settings +
+                    " --out " + out.path().string());
     INFO(result.err);
     REQUIRE(result.status == 0);
     std::ifstream in(out.path() / "summary.json");

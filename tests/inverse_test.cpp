@@ -14,6 +14,8 @@
 #include "config/start_pose.hpp"
 #include "fem/inverse/finite_difference.hpp"
 #include "fem/inverse/inverse_step.hpp"
+#include "fem/inverse/joint_scale.hpp"
+#include "fem/inverse/path_shape.hpp"
 #include "fem/mesh/box_mesh.hpp"
 #include "robot/inverse_kinematics.hpp"
 
@@ -234,7 +236,7 @@ namespace {
 
 RigidSetup complex_setup() {
   return RigidSetup(std::filesystem::path(NEEDLESTEER_SOURCE_DIR) /
-                    "config/scenarios/complex.toml");
+                    "config/scenarios/s_curve_limit.toml");
 }
 
 // The complex path's sharpest bend (31 /m, four times the needle's 7.6 /m) is 46 mm along it:
@@ -412,4 +414,112 @@ TEST_CASE("Joint step: the acceleration limits bound its change from the last pe
   dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
   CHECK_THAT(dq[0], WithinAbs(0.002 - 0.000625, 1e-15));
   CHECK((dq - step.last_step_rad).cwiseAbs().maxCoeff() <= 0.000625 + 1e-15);
+}
+
+TEST_CASE("Joint metric: the wrist's distance from its singularity and each joint's lever",
+          "[inverse]") {
+  const robot::SerialChain chain = robot::SerialChain::rv1a();
+  const Eigen::Isometry3d X_EB(Eigen::Translation3d(0.0, 0.0, 0.02));  // simple.toml's holder
+  const double length_m = 0.12;
+  const auto frames = [&](double q5_deg) {
+    robot::JointVector q;
+    q << 0.0, 47.5, 128.2, 0.0, q5_deg, 0.0;
+    return chain.forward_kinematics(q * M_PI / 180.0);
+  };
+  // The axes of joints 4 and 6 meet at the angle of joint 5 (a spherical wrist).
+  CHECK_THAT(fem::wrist_singularity_angle(frames(0.6)), WithinAbs(0.6 * M_PI / 180.0, 1e-12));
+  CHECK_THAT(fem::wrist_singularity_angle(frames(-30.0)), WithinAbs(M_PI / 6.0, 1e-12));
+
+  // At the singularity joints 4 and 6 only roll the needle: the smallest scale, a full roll row.
+  const robot::LinkFrames singular = frames(0.0);
+  fem::JointMetric metric = fem::joint_metric(singular, singular.back() * X_EB, length_m);
+  CHECK(metric.scale[3] == fem::kMinJointScale);
+  CHECK(metric.scale[5] == fem::kMinJointScale);
+  CHECK_THAT(std::abs(metric.roll_row_m[3]), WithinRel(length_m, 1e-12));
+  CHECK_THAT(std::abs(metric.roll_row_m[5]), WithinRel(length_m, 1e-12));
+  CHECK(metric.scale[1] == 1.0);  // the shoulder moves the needle by more than its length
+  CHECK(metric.scale[4] == 1.0);  // joint 5 tilts the needle about a point 92 mm above its base
+
+  // At q5 = 30 deg joint 4 tilts the needle by sin 30 deg per radian and moves its base, 92 mm
+  // from the wrist's centre along the needle, by 0.092 sin 30 deg across it.
+  const robot::LinkFrames bent = frames(30.0);
+  metric = fem::joint_metric(bent, bent.back() * X_EB, length_m);
+  CHECK_THAT(metric.scale[3], WithinRel((length_m * 0.5 + 0.092 * 0.5) / length_m, 1e-9));
+  CHECK_THAT(std::abs(metric.roll_row_m[3]), WithinRel(length_m * std::cos(M_PI / 6.0), 1e-9));
+}
+
+TEST_CASE("Joint step: a joint with a small scale turns further, in rolls that cancel",
+          "[inverse]") {
+  robot::JointLimits limits = unit_limits();
+  limits.acceleration_max_rad_s2.setConstant(1e6);  // not what this case is about
+  // T0 is moved by joint 0 (1 m/rad) and joint 3 (0.1 m/rad); rows 1-3 by joints 1, 2 and 4.
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;
+  J(0, 3) = 0.1;
+  J(1, 1) = 1.0;
+  J(2, 2) = 1.0;
+  J(3, 4) = 1.0;
+  const Eigen::Vector4d T(0.001, 0.0, 0.0, 0.0);
+  fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
+  // Unscaled, the minimum-norm step leaves the weak joint 3 nearly still.
+  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[3], WithinRel(0.1 * dq[0], 1e-12));
+  // Scaled by its lever (0.1), joint 3 is as cheap per unit of T as joint 0: they share T0.
+  step.scale[3] = 0.1;
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[0], WithinAbs(-0.0005, 1e-15));
+  CHECK_THAT(dq[3], WithinAbs(-0.005, 1e-15));
+  // Joints 3 and 5 both roll the needle (roll row 1 each) and joint 5 is as cheap: the roll row
+  // asks their rolls to cancel, and of the steps that do, the least in z is z0 = -2 T0 / 3,
+  // z3 = -z5 = -T0 / 3.
+  step.scale[5] = 0.1;
+  step.roll_row << 0.0, 0.0, 0.0, 1.0, 0.0, 1.0;
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(dq[0], WithinAbs(-2.0 / 3.0 * 0.001, 1e-15));
+  CHECK_THAT(dq[3], WithinAbs(-0.001 / 3.0 / 0.1, 1e-15));
+  CHECK_THAT(dq[3] + dq[5], WithinAbs(0.0, 1e-15));
+  // The per-step bound is on z: joint 3 may turn max_step_rad / 0.1.
+  step.max_step_rad = 0.002;
+  dq = fem::joint_step(J, 100.0 * T, robot::JointVector::Zero(), limits, step).value();
+  CHECK(std::abs(dq[3]) > 0.002);
+  CHECK(std::abs(dq[3]) <= 0.02 + 1e-15);
+}
+
+TEST_CASE("Path shape: the largest vertex curvature and the total turning, by hand", "[inverse]") {
+  // An L of two 1 mm legs: one vertex turning 90 deg over a mean segment of 1 mm.
+  const fem::PathShape l_shape =
+      fem::path_shape({{0.0, 0.0, 0.0}, {0.001, 0.0, 0.0}, {0.001, 0.001, 0.0}});
+  CHECK_THAT(l_shape.max_curvature_per_m, WithinRel(M_PI / 2.0 / 0.001, 1e-12));
+  CHECK_THAT(l_shape.turning_rad, WithinRel(M_PI / 2.0, 1e-12));
+  // An S: 45 deg one way, then 45 deg back; the turning adds both senses.
+  const fem::PathShape s_shape = fem::path_shape(
+      {{0.0, 0.0, 0.0}, {0.001, 0.0, 0.0}, {0.002, 0.001, 0.0}, {0.003, 0.001, 0.0}});
+  CHECK_THAT(s_shape.turning_rad, WithinRel(M_PI / 2.0, 1e-12));
+  CHECK_THAT(s_shape.max_curvature_per_m,
+             WithinRel(M_PI / 4.0 / (0.5 * (0.001 + std::sqrt(2.0) * 0.001)), 1e-12));
+  // A straight path neither bends nor turns.
+  const fem::PathShape straight = fem::path_shape({{0.0, 0.0, 0.0}, {0.0, 0.0, 0.01}});
+  CHECK(straight.max_curvature_per_m == 0.0);
+  CHECK(straight.turning_rad == 0.0);
+}
+
+TEST_CASE("Joint step: the smoothing costs the step's change from the last period's, by hand",
+          "[inverse]") {
+  robot::JointLimits limits = unit_limits();
+  limits.acceleration_max_rad_s2.setConstant(1e6);
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;  // T0 moves with joint 0 only; rows 1-3 with joints 2, 3 and 4
+  J(1, 2) = 1.0;
+  J(2, 3) = 1.0;
+  J(3, 4) = 1.0;
+  fem::JointStepLimits step{.damping = 1e-4, .max_step_rad = 1.0, .period_s = 0.025};
+  step.smoothing = 1e-3;
+  step.last_step_rad << 0.0005, 0.001, 0.0, 0.0, 0.0, 0.0;
+  const Eigen::Vector4d T(0.001, 0.0, 0.0, 0.0);
+  const robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  // Joint 0 minimises (dq0 + T0)^2 + d dq0^2 + mu (dq0 - last0)^2.
+  CHECK_THAT(dq[0], WithinAbs((-0.001 + 1e-3 * 0.0005) / (1.0 + 1e-4 + 1e-3), 1e-15));
+  // Joint 1 moves nothing: it keeps mu / (d + mu) of its last step, decaying.
+  CHECK_THAT(dq[1], WithinAbs(0.001 * 1e-3 / 1.1e-3, 1e-15));
 }

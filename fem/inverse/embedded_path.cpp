@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "fem/inverse/objective.hpp"
+#include "fem/inverse/path_shape.hpp"
 #include "fem/mesh/spatial_queries.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 
@@ -42,12 +42,7 @@ EmbeddedPath::EmbeddedPath(const TetMesh& mesh, const Eigen::Matrix3Xd& rest_W,
       arc_m_.push_back(arc_m_.back() + (points_W[i] - points_W[i - 1]).norm());
     }
   }
-  curvature_m_.assign(points_W.size(), 0.0);
-  for (std::size_t i = 1; i + 1 < points_W.size(); ++i) {
-    const Eigen::Vector3d before = points_W[i] - points_W[i - 1];
-    const Eigen::Vector3d after = points_W[i + 1] - points_W[i];
-    curvature_m_[i] = angle_between(before, after) / (0.5 * (before.norm() + after.norm()));
-  }
+  curvature_m_ = vertex_curvatures_per_m(points_W);
 }
 
 double EmbeddedPath::max_rest_curvature_per_m(double c0, double c1) const {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "fem/inverse/finite_difference.hpp"
+#include "fem/inverse/joint_scale.hpp"
 
 namespace needlesteer::fem {
 
@@ -63,6 +64,17 @@ class JacobianSolves {
   NlcpResult failed_;
   bool finite_ = true;
 };
+
+// The step's limits at q: the options' with each joint's lever on the needle (joint_scale.hpp).
+JointStepLimits limits_at(const InsertionModel& model, const robot::JointVector& q,
+                          const InverseOptions& options) {
+  JointStepLimits limits = options.limits;
+  const robot::LinkFrames X_RL = model.chain.forward_kinematics(q);
+  const JointMetric metric = joint_metric(X_RL, X_RL.back() * model.X_EB, model.needle.length_m);
+  limits.scale = metric.scale;
+  limits.roll_row = metric.roll_row_m;
+  return limits;
+}
 
 InverseReport& failed(InverseReport& report, const JacobianSolves& solves, bool J_finite) {
   report.step.ok = false;
@@ -172,8 +184,8 @@ std::optional<robot::JointVector> corrective_step(const InsertionModel& model, I
     return std::nullopt;
   }
   const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
-  std::optional<robot::JointVector> step =
-      joint_step(report.J, report.before.T, q, model.chain.limits(), options.limits, stress);
+  std::optional<robot::JointVector> step = joint_step(
+      report.J, report.before.T, q, model.chain.limits(), limits_at(model, q, options), stress);
   if (!step) {
     report.step.ok = false;
     report.step.fault = "the joint step of the inverse controller is not finite";
@@ -257,7 +269,7 @@ std::optional<robot::JointVector> rigid_inverse_step(const InsertionModel& model
   const ObjectiveJacobian J =
       finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad, options.differences);
   const std::optional<robot::JointVector> dq =
-      joint_step(J, at_q.T, q, model.chain.limits(), options.limits);
+      joint_step(J, at_q.T, q, model.chain.limits(), limits_at(model, q, options));
   if (!dq) {
     return std::nullopt;
   }

@@ -8,7 +8,9 @@
 // well-conditioned ones keep their progress, where scaling the whole step would slow them all.
 // What still does not fit is scaled as a whole. Then the acceleration limits: the step moves from
 // the last period's towards it only as far as they allow. Last, the position limits clamp each
-// joint.
+// joint. The least squares are in the joints scaled by their lever on the needle (joint_scale.hpp),
+// with a row that keeps the needle from rolling and a cost on the step's change from the last
+// (JointStepLimits::scale, roll_row, smoothing).
 #include <limits>
 #include <optional>
 
@@ -33,6 +35,19 @@ struct JointStepLimits {
   /// The step of the last period: the acceleration limits bound the change from it (the caller
   /// keeps it up to date; zero from rest).
   robot::JointVector last_step_rad = robot::JointVector::Zero();
+  /// S: each joint's lever on the needle (joint_scale() at q, in (0, 1]; the caller sets it every
+  /// step). The step is the damped least-squares step in z = S dq and max_step_rad bounds z: a
+  /// joint with scale s turns up to max_step_rad / s, within its speed limit.
+  robot::JointVector scale = robot::JointVector::Ones();
+  /// The needle's roll about its own axis per radian of each joint, times a length (m/rad): a row
+  /// below J whose target is 0 (joint_scale.hpp; zero: no row). The roll steers nothing, and joints
+  /// with a small scale may turn only in combinations that do not roll the needle.
+  Eigen::Matrix<double, 1, 6> roll_row = Eigen::Matrix<double, 1, 6>::Zero();
+  /// mu (m^2): a change of the step from last_step_rad costs mu |S (dq - last_step_rad)|^2 in the
+  /// least squares, as the step itself costs damping |S dq|^2. The shaft's stick and slip make the
+  /// response to a step differ from J's; with no cost on the change the step then alternates
+  /// between two motions every period (docs/controller.md). 0: no cost.
+  double smoothing = 0.0;
 };
 
 /// A bound on the needle's bending stress, linearised at q: stress_Pa + gradient dq <= limit_Pa.

@@ -10,9 +10,11 @@
 #include "config/fem_adapter.hpp"
 #include "config/knots.hpp"
 #include "config/layers.hpp"
+#include "config/path_report.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
+#include "fem/inverse/joint_scale.hpp"
 #include "runtime/insertion_session.hpp"
 #include "tools/cli/insertion_trace.hpp"
 #include "tools/cli/json_pose.hpp"
@@ -60,6 +62,8 @@ Tracking measure(const runtime::InsertionSession& session, const Scene& scene,
   k.obstacle_clearance_m = obstacles.clearance_m;
   k.obstacles_hit_mask = obstacles.hit_mask;
   k.constraint_solves = result.constraint_solves;
+  k.wrist_singularity_rad =
+      fem::wrist_singularity_angle(session.model().chain.forward_kinematics(result.q_rad));
   return k;
 }
 
@@ -191,6 +195,10 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
   s["nodes"] = run.session.mesh().node_count();
   s["tets"] = run.session.mesh().tet_count();
   s["puncture_force_N"] = request.scenario.interaction.puncture_force_N;
+  const config::PathReport path = config::path_report(request.scenario);
+  s["path_max_curvature_per_m"] = path.shape.max_curvature_per_m;
+  s["path_turning_deg"] = path.shape.turning_rad * 180.0 / M_PI;
+  s["needle_yield_curvature_per_m"] = path.needle_yield_curvature_per_m;
   s["fault"] = result.fault.empty() ? nlohmann::json() : nlohmann::json(result.fault);
   if (run.plant) {
     run.plant->summarize(s, run.session);

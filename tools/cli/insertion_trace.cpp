@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
@@ -33,7 +34,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
           "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,wp,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
           "cc_ms,sc_ms,step_ms,needle_max_stress_MPa,linearization_version,linearization_age_steps,"
-          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm,held,"
+          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm,held,wrist_"
+          "singularity_deg,"
           "plant_tip_x_m,plant_tip_y_m,plant_tip_z_m,plant_target_error_mm\n";
 }
 
@@ -58,8 +60,9 @@ void TraceWriter::write(const StepRecord& record) {
                       r.times.fm_ms, r.times.cd_ms, r.times.cc_ms, r.times.sc_ms,
                       r.times.total_ms(), r.needle_max_stress_Pa * 1e-6);
   const runtime::LinearizationStatus& l = record.linearization;
-  out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f},{:d}", l.version, l.age_steps, l.age_s * 1e3,
-                      l.compute_s * 1e3, r.compliance_proxy_m * 1e3, record.held);
+  out_ << fmt::format(",{},{},{:.3f},{:.3f},{:.4f},{:d},{:.3f}", l.version, l.age_steps,
+                      l.age_s * 1e3, l.compute_s * 1e3, r.compliance_proxy_m * 1e3, record.held,
+                      k.wrist_singularity_rad * 180.0 / std::numbers::pi);
   if (const std::optional<PlantTracking>& plant = record.plant) {
     out_ << fmt::format(",{:.9g},{:.9g},{:.9g},{:.6f}\n", plant->p_WTip.x(), plant->p_WTip.y(),
                         plant->p_WTip.z(), plant->target_error_m * 1e3);
@@ -113,6 +116,8 @@ void RunStatistics::add(const StepRecord& record) {
   obstacle_min_clearance_m_ =
       std::min(obstacle_min_clearance_m_, record.tracking.obstacle_clearance_m);
   obstacles_hit_mask_ |= record.tracking.obstacles_hit_mask;
+  wrist_singularity_min_rad_ =
+      std::min(wrist_singularity_min_rad_, record.tracking.wrist_singularity_rad);
   last_ = record;
   times_.push_back(report.times);
 }
@@ -175,6 +180,7 @@ nlohmann::json RunStatistics::to_json() const {
           {"final_c", last_.tracking.c},
           {"obstacle_min_clearance_mm", obstacle_min_clearance_m_ * 1e3},
           {"obstacle_hits", std::popcount(obstacles_hit_mask_)},
+          {"wrist_singularity_min_deg", wrist_singularity_min_rad_ * 180.0 / std::numbers::pi},
           {"gel_max_displacement_mm", gel_max_displacement_m_ * 1e3},
           {"needle_max_deflection_mm", needle_max_deflection_m_ * 1e3},
           {"needle_max_stress_MPa", needle_max_stress_Pa_ * 1e-6},

@@ -30,6 +30,8 @@ struct Tracking {
   unsigned obstacles_hit_mask = 0;    ///< bit i: the shaft penetrates obstacle i now
   double path_max_displacement_m = 0.0;
   int constraint_solves = 1;
+  /// The robot's wrist from its singularity: the angle between joints 4 and 6 (joint_scale.hpp).
+  double wrist_singularity_rad = 0.0;
 };
 
 /// The plant's true state after a step (needlesteer run --plant).
@@ -92,6 +94,7 @@ class RunStatistics {
   double path_max_displacement_m_ = 0.0;
   double nlcp_violation_max_m_ = 0.0;
   double obstacle_min_clearance_m_ = 1e9;
+  double wrist_singularity_min_rad_ = 1e9;
   std::optional<int> puncture_step_;
   int steps_ = 0;
   int held_steps_ = 0;  ///< closed loop: held on a stale measurement

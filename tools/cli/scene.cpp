@@ -22,11 +22,13 @@ ObstacleClearance measure_obstacles(const fem::InsertionModel& model,
   for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
     const Eigen::Vector3d center =
         fem::anchor_position(model.gel.mesh, data.x_gel, scene.obstacles[o].center);
+    // From the needle's wall: the centre line's distance less the tube's outer radius.
+    const double reach_m = scene.obstacles[o].radius_m + model.needle.section.outer_radius_m;
     double gap = 1e9;
     for (std::size_t i = 0; i + 1 < data.needle.nodes.size(); ++i) {
       gap = std::min(gap, config::distance_to_segment(center, data.needle.nodes[i].x,
                                                       data.needle.nodes[i + 1].x) -
-                              scene.obstacles[o].radius_m);
+                              reach_m);
     }
     result.clearance_m = std::min(result.clearance_m, gap);
     if (gap < 0.0) {

@@ -23,8 +23,9 @@ struct Scene {
 
 Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model);
 
-/// The needle's smallest clearance from the obstacles (m), and which it penetrates (bit i:
-/// obstacle i), measured from the shaft's centre line.
+/// The needle's smallest clearance from the obstacles (m), and which it touches (bit i: obstacle
+/// i, clearance below 0), measured from the needle's surface (its outer radius off the centre line)
+/// over the whole shaft.
 struct ObstacleClearance {
   double clearance_m = 1e9;
   unsigned hit_mask = 0;

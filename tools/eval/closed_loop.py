@@ -8,7 +8,7 @@ Each run is `needlesteer run SCENARIO --set feedback.mode=M --plant-set ...` (lo
 reproducible to the last digit). The table goes to OUT/closed_loop.md and OUT/closed_loop.json.
 
 Usage: closed_loop.py [--build build] [--out results/evaluation/closed_loop] [--jobs 2]
-                      [--nodes 1500] [--scenarios simple,complex] [--cases all|name;...]
+                      [--nodes 1500] [--scenarios simple,s_curve_limit] [--cases all|name;...]
                       [--modes none,tip,tip_and_markers,tip_and_markers_stiffness] [--resume]
 The last mode (the online stiffness estimate) runs for STIFFNESS_CASES only.
 --resume keeps the runs whose OUT/.../summary.json exists (a battery cut short goes on).
@@ -54,7 +54,7 @@ MODE_SETS = {"none": ["feedback.mode=none"], "tip": ["feedback.mode=tip"],
 # The online stiffness estimate runs where the gel's stiffness is what differs (and the matched
 # plant, where it must find 1).
 STIFFNESS_CASES = ["matched, 0.3 mm noise", "gel E x0.7", "gel E x1.3"]
-SCENARIOS = {"simple": None, "complex": "config/scenarios/complex.toml"}
+SCENARIOS = {"simple": None, "s_curve_limit": "config/scenarios/s_curve_limit.toml"}
 
 
 def slug(text):
@@ -118,7 +118,7 @@ def main():
     parser.add_argument("--out", default="results/evaluation/closed_loop")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--nodes", type=int, default=1500)
-    parser.add_argument("--scenarios", default="simple,complex")
+    parser.add_argument("--scenarios", default="simple,s_curve_limit")
     parser.add_argument("--cases", default="all")
     parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--resume", action="store_true")

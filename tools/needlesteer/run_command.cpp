@@ -70,8 +70,14 @@ void print_plant_tracking(const nlohmann::json& s) {
       s["measurements_refused"].get<int>());
 }
 
-// How well a controller followed the path (issue 5).
+// How well a controller followed the path (issue 5), after how hard the path is.
 void print_tracking(const nlohmann::json& s) {
+  const double curvature = s["path_max_curvature_per_m"].get<double>();
+  std::cout << fmt::format(
+      "path: largest rest curvature {:.2f} /m ({:.2f} times the needle's yield curvature {:.2f} "
+      "/m), turning {:.1f} deg\n",
+      curvature, curvature / s["needle_yield_curvature_per_m"].get<double>(),
+      s["needle_yield_curvature_per_m"].get<double>(), s["path_turning_deg"].get<double>());
   std::cout << fmt::format(
       "target error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm; path error mean {:.3f} mm, "
       "max {:.3f} mm; obstacle hits {}\n",

@@ -9,8 +9,10 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "app/scenario_options.hpp"
+#include "config/path_report.hpp"
 #include "config/scenario.hpp"
 #include "config/start_pose.hpp"
+#include "fem/inverse/joint_scale.hpp"
 #include "tools/cli/json_pose.hpp"
 #include "tools/needlesteer/commands.hpp"
 
@@ -22,6 +24,24 @@ struct StartPoseOptions {
   app::ScenarioOptions scenario;
   bool json = false;
 };
+
+// The start pose's wrist: the angle between the axes of joints 4 and 6 (fem/inverse/joint_scale).
+double wrist_singularity_deg(const config::Scenario& scenario, const config::StartPose& start) {
+  return fem::wrist_singularity_angle(scenario.robot.chain.forward_kinematics(start.ik.q_rad)) *
+         180.0 / std::numbers::pi;
+}
+
+nlohmann::json path_json(const config::PathReport& path) {
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const config::ObstacleReport& o : path.obstacles) {
+    obstacles.push_back({{"path_clearance_mm", o.path_clearance_m * 1e3},
+                         {"straight_clearance_mm", o.straight_clearance_m * 1e3}});
+  }
+  return {{"max_curvature_per_m", path.shape.max_curvature_per_m},
+          {"turning_deg", path.shape.turning_rad * 180.0 / std::numbers::pi},
+          {"needle_yield_curvature_per_m", path.needle_yield_curvature_per_m},
+          {"obstacles", obstacles}};
+}
 
 nlohmann::json start_pose_json(const config::Scenario& scenario, const config::StartPose& start) {
   return {
@@ -39,6 +59,8 @@ nlohmann::json start_pose_json(const config::Scenario& scenario, const config::S
        {{"position_error_m", start.ik.position_error_m},
         {"axis_error_rad", start.ik.rotation_error_rad},
         {"iterations", start.ik.iterations}}},
+      {"wrist_singularity_deg", wrist_singularity_deg(scenario, start)},
+      {"path", path_json(config::path_report(scenario))},
   };
 }
 
@@ -49,6 +71,8 @@ std::string vec(const Eigen::Vector3d& v, double scale) {
   return fmt::format("[{:9.3f} {:9.3f} {:9.3f}]", tidy(v.x() * scale), tidy(v.y() * scale),
                      tidy(v.z() * scale));
 }
+
+void print_path(const config::PathReport& path);
 
 void print_text(const config::Scenario& scenario, const config::StartPose& start) {
   const robot::JointVector q_deg = start.ik.q_rad * 180.0 / std::numbers::pi;
@@ -70,7 +94,29 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
             << fmt::format(
                    "inverse kinematics: tip error {:.2e} m, axis error {:.2e} rad, {} "
                    "iterations\n",
-                   start.ik.position_error_m, start.ik.rotation_error_rad, start.ik.iterations);
+                   start.ik.position_error_m, start.ik.rotation_error_rad, start.ik.iterations)
+            << fmt::format(
+                   "wrist         {:.1f} deg from its singularity (joints 4 and 6 aligned)\n",
+                   wrist_singularity_deg(scenario, start));
+  print_path(config::path_report(scenario));
+}
+
+// How hard the path is: its shape and the obstacles' clearances (config/path_report.hpp).
+void print_path(const config::PathReport& path) {
+  const double curvature = path.shape.max_curvature_per_m;
+  std::cout << fmt::format(
+      "path          largest rest curvature {:.2f} /m ({:.2f} times the needle's yield curvature "
+      "{:.2f} /m), turning {:.1f} deg\n",
+      curvature, curvature / path.needle_yield_curvature_per_m, path.needle_yield_curvature_per_m,
+      path.shape.turning_rad * 180.0 / std::numbers::pi);
+  for (std::size_t i = 0; i < path.obstacles.size(); ++i) {
+    const config::ObstacleReport& o = path.obstacles[i];
+    std::cout << fmt::format(
+        "obstacle {}    clearance from the needle's surface {:.2f} mm on the path at rest, {:.2f} "
+        "mm straight from the entry to the end{}\n",
+        i, o.path_clearance_m * 1e3, o.straight_clearance_m * 1e3,
+        o.straight_clearance_m < 0.0 ? " (a straight needle hits it)" : "");
+  }
 }
 
 void run(const StartPoseOptions& options) {
