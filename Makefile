@@ -38,7 +38,7 @@ demo: build
 closed-loop-demo: build
 	@PYTHON=$(PYTHON) bash scripts/closed-loop-demo $(BUILD_DIR)
 
-# The tables and figures of docs/EVALUATION.md (about 17 minutes on 2 cores).
+# The tables and figures of docs/EVALUATION.md (about two hours on 2 cores, the closed loop included).
 evaluation: build
 	@PYTHON=$(PYTHON) bash scripts/evaluate $(BUILD_DIR)
 

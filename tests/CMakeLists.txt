@@ -125,6 +125,14 @@ add_test(NAME "systemd: the installed units pass systemd-analyze verify"
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
 
+# Steering in every direction (issue 20): the default path turned about its insertion axis,
+# mirrored and with the gel yawed (600 nodes, the first half of the path), each within twice the
+# unturned path's mean and max error and clear of its obstacle (tools/eval/directions.py --check).
+add_test(NAME "steering: the path turned, mirrored and with the gel yawed is followed as the path"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/eval/directions.py
+                 --build ${PROJECT_BINARY_DIR} --nodes 600 --short --check --jobs 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/directions)
+
 # Fuzz targets: their seed corpora replayed here, and a bounded libFuzzer run of each in a clang
 # build of their own (tests/fuzz/CMakeLists.txt, docs/building.md "Fuzzing").
 add_subdirectory(fuzz)

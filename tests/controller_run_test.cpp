@@ -32,6 +32,26 @@ nlohmann::json run_controller(const TemporaryFolder& out, const std::string& con
   return nlohmann::json::parse(in);
 }
 
+// A run of config/scenarios/SCENARIO on a 600-node gel with settings (" --set ..."); its summary.
+nlohmann::json run_scenario(const TemporaryFolder& out, const std::string& scenario,
+                            const std::string& settings) {
+  const auto result = run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
+                                  "/config/scenarios/" + scenario + " --set gel.target_nodes=600" +
+                                  settings + " --out " + out.path().string());
+  INFO(result.err);
+  REQUIRE(result.status == 0);
+  std::ifstream in(out.path() / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+// The run completed, hit no obstacle, and tracked within mean_mm and max_mm.
+void check_completed_clear_within(const nlohmann::json& summary, double mean_mm, double max_mm) {
+  CHECK(summary["completed"] == true);
+  CHECK(summary["obstacle_hits"] == 0);
+  CHECK(summary["target_error_mean_mm"].get<double>() < mean_mm);
+  CHECK(summary["target_error_max_mm"].get<double>() < max_mm);
+}
+
 // The largest needle_max_stress_MPa of trace.csv from `skip` steps after the puncture on.
 double largest_stress_after_puncture_MPa(const TemporaryFolder& out, int skip) {
   const CsvTable trace = read_csv(out.path() / "trace.csv");
@@ -114,33 +134,42 @@ TEST_CASE("The inverse controller keeps the needle's bending stress under its bo
   CHECK(largest_stress_after_puncture_MPa(out, 3) < 1.06 * bound_MPa);
 }
 
-TEST_CASE("On the complex path the pursuit rows anticipate the bends the needle cannot follow",
+TEST_CASE("On the complex path the inverse controller passes the obstacles the rigid one hits",
           "[cli][controller]") {
-  // The complex path bends at up to 31 /m, four times the needle's yield curvature: chasing its
+  // complex.toml: an S bending at up to 1.4 times the needle's yield curvature, one obstacle on the
+  // straight line from the entry to the end. Measured at 600 nodes: inverse 0.566 / 2.52 mm mean /
+  // max, no hit (the issue's 1500-node targets 1.3 / 3.0 mm); rigid 4.63 mm mean and 1 obstacle
+  // hit (the paper's naive approach "leads straight inside an obstacle").
+  const TemporaryFolder inverse_out;
+  const nlohmann::json inverse = run_scenario(inverse_out, "complex.toml", " --controller inverse");
+  check_completed_clear_within(inverse, 0.85, 3.0);
+  // What `needlesteer run` records of the path (config/path_report.hpp).
+  CHECK(inverse["path_max_curvature_per_m"].get<double>() >
+        inverse["needle_yield_curvature_per_m"].get<double>());
+  CHECK(inverse["path_turning_deg"].get<double>() > 30.0);
+
+  const TemporaryFolder rigid_out;
+  const nlohmann::json rigid = run_scenario(rigid_out, "complex.toml", " --controller rigid");
+  CHECK(rigid["obstacle_hits"].get<int>() >= 1);
+  CHECK(rigid["target_error_mean_mm"].get<double>() >
+        5.0 * inverse["target_error_mean_mm"].get<double>());
+}
+
+TEST_CASE("On the S-curve limit the pursuit rows anticipate the bends the needle cannot follow",
+          "[cli][controller]") {
+  // The S-curve limit bends at up to 31 /m, four times the needle's yield curvature: chasing its
   // tangent, the tip falls 14 mm behind where the path turns back; aiming 25 mm ahead there, it
   // stays within 4.3 mm (measured at 600 nodes: 1.95 / 4.23 mm mean / max, pursuit off 3.23 /
   // 14.1 mm; the paper's 2.6 / 6.0 mm, validation.md section 3). The mean's bound fails pursuit
   // rows that also set the depth along the needle (2.30 mm at 600 nodes: the tip lagged t).
-  const auto complex_run = [](const TemporaryFolder& out, const std::string& settings) {
-    const auto result =
-        run_program(kTool + " run " + std::string(NEEDLESTEER_SOURCE_DIR) +
-                    "/config/scenarios/s_curve_limit.toml --set gel.target_nodes=600" + settings +
-                    " --out " + out.path().string());
-    INFO(result.err);
-    REQUIRE(result.status == 0);
-    std::ifstream in(out.path() / "summary.json");
-    return nlohmann::json::parse(in);
-  };
   const TemporaryFolder pursuit_out;
-  const nlohmann::json pursuit = complex_run(pursuit_out, "");
-  CHECK(pursuit["completed"] == true);
-  CHECK(pursuit["obstacle_hits"] == 0);
-  CHECK(pursuit["target_error_mean_mm"].get<double>() < 2.25);
-  CHECK(pursuit["target_error_max_mm"].get<double>() < 5.0);
+  const nlohmann::json pursuit = run_scenario(pursuit_out, "s_curve_limit.toml", "");
+  check_completed_clear_within(pursuit, 2.25, 5.0);
   CHECK(largest_pursuit_weight(pursuit_out) == 1.0);  // 31 /m: four times the yield curvature
 
   const TemporaryFolder chase_out;
-  const nlohmann::json chase = complex_run(chase_out, " --set controller.pursuit_m=0");
+  const nlohmann::json chase =
+      run_scenario(chase_out, "s_curve_limit.toml", " --set controller.pursuit_m=0");
   CHECK(chase["target_error_max_mm"].get<double>() >
         2.0 * pursuit["target_error_max_mm"].get<double>());
 }
