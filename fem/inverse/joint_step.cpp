@@ -54,8 +54,9 @@ double overshoot(const robot::JointVector& dq, const robot::JointLimits& limits,
 }
 
 // The step that, of those meeting the stress bound as an equality, is closest to dq in the metric
-// of the damped normal equations (J^T J + damping I): it moves first along the directions that
-// change T least (J's null space), and gives up on T only as far as the bound needs.
+// of the damped normal equations in z (J_r^T J_r + damping S^2, the step's change not counted):
+// it moves first along the directions that change T least (J's null space), and gives up on T
+// only as far as the bound needs.
 robot::JointVector bounded_step(const ObjectiveJacobian& J, const robot::JointVector& dq,
                                 double damping, const JointStepLimits& step,
                                 const StressBound& stress) {

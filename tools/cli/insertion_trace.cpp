@@ -34,9 +34,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file) : out_(file) {
           "target_error_mm,path_error_mm,theta1_rad,theta2_rad,w2,wp,obstacle_clearance_mm,"
           "constraint_rows,constraint_solves,nlcp_iterations,nlcp_violation_m,fm_ms,cd_ms,"
           "cc_ms,sc_ms,step_ms,needle_max_stress_MPa,linearization_version,linearization_age_steps,"
-          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm,held,wrist_"
-          "singularity_deg,"
-          "plant_tip_x_m,plant_tip_y_m,plant_tip_z_m,plant_target_error_mm\n";
+          "linearization_age_ms,linearization_compute_ms,compliance_proxy_mm,held,"
+          "wrist_singularity_deg,plant_tip_x_m,plant_tip_y_m,plant_tip_z_m,plant_target_error_mm\n";
 }
 
 void TraceWriter::write(const StepRecord& record) {

@@ -16,7 +16,7 @@ short battery with it).
 
 Usage: directions.py [--build build] [--out results/evaluation/directions] [--jobs 2]
                      [--nodes 1500] [--scenario FILE] [--short] [--check] [--set KEY=VALUE ...]
---short: the turns 0, 45, 90, 180 and 270 degrees, the mirror and a 90-degree yaw, over the first
+--short: the turns 0, 90, 135, 180 and 270 degrees, the mirror and a 90-degree yaw, over the first
 half of the path (c to 0.5), for `make test`.
 """
 import argparse
@@ -31,7 +31,7 @@ import tomllib
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEFAULT_SCENARIO = ROOT / "config" / "scenarios" / "simple.toml"
 TURNS_DEG = [0, 45, 90, 135, 180, 225, 270, 315]
-SHORT_TURNS_DEG = [0, 45, 90, 180, 270]
+SHORT_TURNS_DEG = [0, 90, 135, 180, 270]
 YAWS_DEG = [90, 180]
 SHORT_YAWS_DEG = [90]
 # The short battery's first half of the path: 10 s to c = 0.5, then 0.5 s more.
