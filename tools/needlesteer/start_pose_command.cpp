@@ -72,7 +72,23 @@ std::string vec(const Eigen::Vector3d& v, double scale) {
                      tidy(v.z() * scale));
 }
 
-void print_path(const config::PathReport& path);
+// How hard the path is: its shape and the obstacles' clearances (config/path_report.hpp).
+void print_path(const config::PathReport& path) {
+  const double curvature = path.shape.max_curvature_per_m;
+  std::cout << fmt::format(
+      "path          largest rest curvature {:.2f} /m ({:.2f} times the needle's yield curvature "
+      "{:.2f} /m), turning {:.1f} deg\n",
+      curvature, curvature / path.needle_yield_curvature_per_m, path.needle_yield_curvature_per_m,
+      path.shape.turning_rad * 180.0 / std::numbers::pi);
+  for (std::size_t i = 0; i < path.obstacles.size(); ++i) {
+    const config::ObstacleReport& o = path.obstacles[i];
+    std::cout << fmt::format(
+        "obstacle {}    clearance from the needle's surface {:.2f} mm on the path at rest, {:.2f} "
+        "mm straight from the entry to the end{}\n",
+        i, o.path_clearance_m * 1e3, o.straight_clearance_m * 1e3,
+        o.straight_clearance_m < 0.0 ? " (a straight needle hits it)" : "");
+  }
+}
 
 void print_text(const config::Scenario& scenario, const config::StartPose& start) {
   const robot::JointVector q_deg = start.ik.q_rad * 180.0 / std::numbers::pi;
@@ -99,24 +115,6 @@ void print_text(const config::Scenario& scenario, const config::StartPose& start
                    "wrist         {:.1f} deg from its singularity (joints 4 and 6 aligned)\n",
                    wrist_singularity_deg(scenario, start));
   print_path(config::path_report(scenario));
-}
-
-// How hard the path is: its shape and the obstacles' clearances (config/path_report.hpp).
-void print_path(const config::PathReport& path) {
-  const double curvature = path.shape.max_curvature_per_m;
-  std::cout << fmt::format(
-      "path          largest rest curvature {:.2f} /m ({:.2f} times the needle's yield curvature "
-      "{:.2f} /m), turning {:.1f} deg\n",
-      curvature, curvature / path.needle_yield_curvature_per_m, path.needle_yield_curvature_per_m,
-      path.shape.turning_rad * 180.0 / std::numbers::pi);
-  for (std::size_t i = 0; i < path.obstacles.size(); ++i) {
-    const config::ObstacleReport& o = path.obstacles[i];
-    std::cout << fmt::format(
-        "obstacle {}    clearance from the needle's surface {:.2f} mm on the path at rest, {:.2f} "
-        "mm straight from the entry to the end{}\n",
-        i, o.path_clearance_m * 1e3, o.straight_clearance_m * 1e3,
-        o.straight_clearance_m < 0.0 ? " (a straight needle hits it)" : "");
-  }
 }
 
 void run(const StartPoseOptions& options) {
