@@ -8,6 +8,7 @@
 #include "bench/timing.hpp"
 #include "fem/gel/gel_model.hpp"
 #include "fem/mesh/box_mesh.hpp"
+#include "fem/needle/beam_autodiff.hpp"
 #include "fem/needle/needle_statics.hpp"
 
 namespace {
@@ -81,7 +82,20 @@ void needle_row(int elements) {
                                      },
                                      11, 10) -
                           tangent_us;
-  std::printf("| %d | %.1f | %.1f | %.1f |\n", elements, force_us, tangent_us, solve_us);
+  // The same elements' tangents by automatic differentiation (the closed form's reference).
+  fem::BeamVector g_e;
+  fem::BeamMatrix K_e;
+  const double autodiff_us = 1e-3 * bench::median_ns_per_call(
+                                        [&] {
+                                          for (std::size_t e = 0; e < model.elements.size(); ++e) {
+                                            fem::beam_element_tangent_autodiff(
+                                                model.section, model.elements[e], state.nodes[e],
+                                                state.nodes[e + 1], g_e, K_e);
+                                          }
+                                        },
+                                        11, 10);
+  std::printf("| %d | %.1f | %.1f | %.1f | %.1f |\n", elements, force_us, tangent_us, autodiff_us,
+              solve_us);
 }
 
 }  // namespace
@@ -103,7 +117,8 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "\nNeedle, medians (us)\n\n| elements | internal forces | tangent + forces | "
-      "copy + block LU factorise + solve |\n|---|---|---|---|\n");
+      "element tangents by autodiff | copy + block LU factorise + solve "
+      "|\n|---|---|---|---|---|\n");
   for (const int elements : {24, 48}) {
     needle_row(elements);
   }

@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include "allocation_counter.hpp"
+#include "fem/needle/beam_autodiff.hpp"
 #include "fem/needle/corotational_beam.hpp"
+#include "fem/needle/rotation_jacobian.hpp"
 
 using namespace needlesteer::fem;
 
@@ -65,19 +67,104 @@ TEST_CASE("Rigid motions of a beam element give zero force", "[needle]") {
   }
 }
 
+namespace {
+
+// A deformed element in a random orientation: its chord off the rest axis by about 0.06 rad, its
+// nodes' rotations up to local_angle (rad) from the frame.
+Pair deformed_pair(std::mt19937& rng, double local_angle) {
+  std::normal_distribution<double> normal;
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  Pair p;
+  p.n1.x = Eigen::Vector3d(0.01, 0.02, 0.03);
+  const Eigen::Vector3d chord(0.0003 * normal(rng), 0.0003 * normal(rng),
+                              0.005 * (1 + 0.01 * normal(rng)));
+  p.n2.x = p.n1.x + Q * chord;
+  p.n1.R = Q * random_rotation(rng, local_angle);
+  p.n2.R = Q * random_rotation(rng, local_angle);
+  return p;
+}
+
+// Entries span EA/L (1e7 N/m) down to EI/L (1 N m): compare 3x3 blocks, each with its own scale.
+void check_blocks_match(const BeamMatrix& K, const BeamMatrix& K_ref, double tolerance) {
+  for (int bi = 0; bi < 4; ++bi) {
+    for (int bj = 0; bj < 4; ++bj) {
+      const Eigen::Matrix3d block = K.block<3, 3>(3 * bi, 3 * bj);
+      const Eigen::Matrix3d block_ref = K_ref.block<3, 3>(3 * bi, 3 * bj);
+      const double scale = std::max(block_ref.cwiseAbs().maxCoeff(), 1e-3);
+      CHECK((block - block_ref).cwiseAbs().maxCoeff() <= tolerance * scale);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("The inverse left Jacobian of SO(3) and its derivative match finite differences",
+          "[needle]") {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  // Both sides of the series' switch at 0.5 rad, small angles and a large one.
+  for (const double angle : {0.0, 1e-4, 0.1, 0.49, 0.51, 1.5, 2.8}) {
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d theta = angle * axis;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    const Eigen::Matrix3d J_inv = inverse_left_jacobian(theta);
+    const Eigen::Vector3d m(0.3, -1.1, 0.7);
+    const Eigen::Matrix3d D = inverse_left_jacobian_transpose_derivative(theta, m);
+    Eigen::Matrix3d J_inv_fd;
+    Eigen::Matrix3d D_fd;
+    const double h = 1e-6;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d phi = h * Eigen::Vector3d::Unit(j);
+      J_inv_fd.col(j) = (log_rotation<double>(rotate_by_spin(phi, R)) -
+                         log_rotation<double>(rotate_by_spin(-phi, R))) /
+                        (2 * h);
+      D_fd.col(j) = (inverse_left_jacobian(theta + phi).transpose() * m -
+                     inverse_left_jacobian(theta - phi).transpose() * m) /
+                    (2 * h);
+    }
+    INFO("angle " << angle << "\nJ_inv\n"
+                  << J_inv << "\nfd\n"
+                  << J_inv_fd << "\nD\n"
+                  << D << "\nfd\n"
+                  << D_fd);
+    CHECK((J_inv - J_inv_fd).cwiseAbs().maxCoeff() < 1e-8);
+    CHECK((D - D_fd).cwiseAbs().maxCoeff() < 1e-8);
+  }
+}
+
+TEST_CASE("Closed-form beam tangent matches automatic differentiation of the energy", "[needle]") {
+  const BeamElementRest rest = rest_along_z(0.005);
+  std::mt19937 rng(3);
+  // Needle elements bend by a few hundredths of a radian; 0.8 rad takes the local rotations past
+  // the series' switch of rotation_jacobian.cpp.
+  for (const double local_angle : {0.02, 0.2, 0.8}) {
+    for (int sample = 0; sample < 30; ++sample) {
+      const Pair p = deformed_pair(rng, local_angle);
+      BeamVector g;
+      BeamMatrix K;
+      beam_element_tangent(kSection, rest, p.n1, p.n2, g, K);
+      BeamVector g_ad;
+      BeamMatrix K_ad;
+      beam_element_tangent_autodiff(kSection, rest, p.n1, p.n2, g_ad, K_ad);
+      INFO("local angle " << local_angle << " sample " << sample << "\nK\n"
+                          << K << "\nK_ad\n"
+                          << K_ad);
+      CHECK((g - g_ad).norm() <= 1e-10 * g_ad.norm());
+      CHECK((beam_element_force(kSection, rest, p.n1, p.n2) - g_ad).norm() <= 1e-10 * g_ad.norm());
+      CHECK((beam_element_force_autodiff(kSection, rest, p.n1, p.n2) - g_ad).norm() <=
+            1e-12 * g_ad.norm());
+      // The two agree to rounding: both are exact.
+      check_blocks_match(K, K_ad, 1e-9);
+    }
+  }
+}
+
 TEST_CASE("Beam tangent matches finite differences of the force", "[needle]") {
   const BeamElementRest rest = rest_along_z(0.005);
   std::mt19937 rng(2);
-  std::normal_distribution<double> normal;
   for (int sample = 0; sample < 50; ++sample) {
-    const Eigen::Matrix3d Q = random_rotation(rng);
-    Pair p;
-    p.n1.x = Eigen::Vector3d(0.01, 0.02, 0.03);
-    const Eigen::Vector3d chord(0.0003 * normal(rng), 0.0003 * normal(rng),
-                                0.005 * (1 + 0.01 * normal(rng)));
-    p.n2.x = p.n1.x + Q * chord;
-    p.n1.R = Q * random_rotation(rng, 0.2);
-    p.n2.R = Q * random_rotation(rng, 0.2);
+    const Pair p = deformed_pair(rng, 0.2);
     BeamVector g;
     BeamMatrix K;
     beam_element_tangent(kSection, rest, p.n1, p.n2, g, K);
@@ -94,15 +181,7 @@ TEST_CASE("Beam tangent matches finite differences of the force", "[needle]") {
                     (2 * h);
     }
     INFO("sample " << sample << "\nK\n" << K << "\nK_fd\n" << K_fd);
-    // Entries span EA/L (1e7 N/m) down to EI/L (1 N m); compare per block with its own scale.
-    for (int bi = 0; bi < 4; ++bi) {
-      for (int bj = 0; bj < 4; ++bj) {
-        const Eigen::Matrix3d block = K.block<3, 3>(3 * bi, 3 * bj);
-        const Eigen::Matrix3d block_fd = K_fd.block<3, 3>(3 * bi, 3 * bj);
-        const double scale = std::max(block.cwiseAbs().maxCoeff(), 1e-3);
-        CHECK((block - block_fd).cwiseAbs().maxCoeff() <= 1e-5 * scale);
-      }
-    }
+    check_blocks_match(K, K_fd, 1e-5);
   }
 }
 

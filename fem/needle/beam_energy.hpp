@@ -1,8 +1,8 @@
 #pragma once
 // Strain energy of a corotational 3D Euler-Bernoulli beam element (after Battini & Pacoste,
 // "Co-rotational beam elements with warping effects in instability problems", CMAME 2002),
-// written once for any scalar type so that automatic differentiation gives its exact gradient
-// (forces and moments) and Hessian (tangent stiffness).
+// written once for any scalar type: corotational_beam.cpp differentiates it in closed form, and
+// beam_autodiff.cpp by automatic differentiation, the reference the closed form is tested against.
 //
 // Each node i has a position x_i and a rotation R_i (current triad = R_i R0, R0 the element's
 // rest frame, first axis along the beam). The corotated frame Rr has e1 along x2 - x1 and e2, e3
@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross
 
 #include "fem/needle/beam_section.hpp"
 
@@ -93,6 +94,7 @@ struct BeamLocalDeformation {
   T stretch;
   Vec3<T> theta1;  ///< (twist, bending about e2, bending about e3) at node 1
   Vec3<T> theta2;  ///< the same at node 2
+  Mat3<T> frame;   ///< Rr = (e1, e2, e3) in the world frame
 };
 
 template <class T>
@@ -112,7 +114,7 @@ BeamLocalDeformation<T> beam_local_deformation(const BeamElementRest& rest, cons
   Mat3<T> Rr;
   Rr << e1, e2, e3;
   return {length - rest.length_m, log_rotation<T>(Rr.transpose() * triad1),
-          log_rotation<T>(Rr.transpose() * triad2)};
+          log_rotation<T>(Rr.transpose() * triad2), Rr};
 }
 
 /// Energy for node positions x1, x2 and rotations R1, R2 (J).

@@ -1,7 +1,8 @@
 #pragma once
-// Forces and tangent stiffness of one corotational beam element (beam_energy.hpp), from forward
-// automatic differentiation of its energy (Eigen's AutoDiffScalar: exact, no hand-derived
-// geometric stiffness to get wrong). Generalised coordinates per node: a displacement and a spin
+// Forces and tangent stiffness of one corotational beam element (beam_energy.hpp), in closed form:
+// the consistent tangent with its geometric stiffness (corotational_beam.cpp), tested against
+// automatic differentiation of the energy (beam_autodiff.hpp) and finite differences, at about a
+// thirtieth of its cost. Generalised coordinates per node: a displacement and a spin
 // (a small rotation in the world frame, R <- exp([spin]x) R), so the 12 entries are
 // (f1, m1, f2, m2) for nodes 1 and 2.
 #include <Eigen/Core>
