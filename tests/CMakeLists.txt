@@ -92,8 +92,8 @@ needlesteer_test(daemon_tests
   LIBS needlesteer_daemon_state needlesteer_runtime)
 
 needlesteer_test(control_step_tests
-  SOURCES control_step_realtime_test.cpp allocation_counter.cpp
-  LIBS needlesteer_daemon needlesteer_plant)
+  SOURCES control_step_realtime_test.cpp allocation_counter.cpp thread_pool_counter.cpp
+  LIBS needlesteer_daemon needlesteer_plant ${CMAKE_DL_LIBS})
 
 # The fault boundaries and the reset, on whole control cycles (SERIAL: the reset's cycles are
 # timed against the period).

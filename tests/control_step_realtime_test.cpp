@@ -3,7 +3,7 @@
 // mode, the samples for the publisher, the status) through the approach, the puncture and new
 // anchors, counted by the malloc hook on the calling thread only: the compliance worker allocates
 // freely, in its own thread. Closed loop too: a plant's tip and marker readings registered each
-// cycle.
+// cycle. Nor does it enter a thread pool (OpenMP, BLAS): those are the worker's alone.
 #include <chrono>
 #include <string>
 #include <thread>
@@ -16,6 +16,7 @@
 #include "daemon/control_loop.hpp"
 #include "ipc/stamp.hpp"
 #include "plant/plant.hpp"
+#include "thread_pool_counter.hpp"
 
 using namespace needlesteer;
 
@@ -30,13 +31,17 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   daemon::ControlLoop loop(session, {.rate_Hz = 40.0, .setpoint_max_age_s = 5.0}, inputs, outputs);
   inputs.actions.push(ipc::Action::start);
   std::size_t after_first = 0;
+  std::size_t pool_entries = 0;
+  const std::size_t all_pool_entries_before = testing::thread_pool_entries();
   std::uint32_t most_rows = 0;
   for (std::uint32_t k = 1; k <= 240; ++k) {
     // 6 mm/s along the path: the tip enters the gel, then an anchor every 10 mm.
     inputs.setpoint.publish({0.0025 * k, k, daemon::monotonic_ns()});
     const testing::ThreadAllocationScope scope;
+    const std::size_t pool_before = testing::thread_pool_entries_of_this_thread();
     loop.cycle(daemon::monotonic_ns());
     after_first += k > 1 ? scope.allocations() : 0;
+    pool_entries += testing::thread_pool_entries_of_this_thread() - pool_before;
     daemon::CycleSamples samples;
     while (outputs.cycles.pop(samples)) {
     }
@@ -49,6 +54,10 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(most_rows >= 6 + 3 * 4);  // chi and at least 4 anchors: new constraints were made
   CHECK(after_first == 0);
+  // The worker's factorisations are counted (a thread pool entered here would be too); on the
+  // lock-step refresh (compliance.refresh_every_steps = 8) this thread enters them 70,000 times.
+  CHECK(pool_entries == 0);
+  CHECK(testing::thread_pool_entries() - all_pool_entries_before > 100);
 }
 
 TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates nothing",
