@@ -1,6 +1,7 @@
 #include "fem/constraint/nlcp_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -51,27 +52,46 @@ Eigen::Vector2d minimize_on_disc(const Eigen::Matrix2d& A, const Eigen::Vector2d
 
 namespace {
 
+// What every Gauss-Seidel sweep needs of a block's diagonal part of W (which the solve does not
+// change): a bilateral block's inverse (by LDLT, once per solve instead of once per sweep:
+// the solve's cost halved), 1 / W_rr for a bounded row or a contact's normal.
+struct BlockFactor {
+  Eigen::Matrix<double, 6, 6> inverse;
+  double inverse_diagonal = 0.0;
+};
+
+void factor_block(const ConstraintMatrix& W, const ConstraintBlock& block, double regularization,
+                  BlockFactor& factor) {
+  const int r = block.first_row;
+  if (block.kind == BlockKind::bilateral) {
+    SmallMatrix A = W.block(r, r, block.rows, block.rows);
+    A.diagonal().array() += regularization;
+    factor.inverse.topLeftCorner(block.rows, block.rows) =
+        A.ldlt().solve(SmallMatrix::Identity(block.rows, block.rows));
+  }
+  factor.inverse_diagonal = 1.0 / (W(r, r) + regularization);
+}
+
 // One Gauss-Seidel step: the block's law solved exactly with all other multipliers fixed.
 void solve_block(const ConstraintMatrix& W, const ConstraintBlock& block, double regularization,
-                 ConstraintVector& lambda, ConstraintVector& delta) {
+                 const BlockFactor& factor, ConstraintVector& lambda, ConstraintVector& delta) {
   const int r = block.first_row;
   switch (block.kind) {
     case BlockKind::bilateral: {
-      SmallMatrix A = W.block(r, r, block.rows, block.rows);
-      A.diagonal().array() += regularization;
-      const SmallVector change = -A.ldlt().solve(delta.segment(r, block.rows));
+      const SmallVector change =
+          -factor.inverse.topLeftCorner(block.rows, block.rows) * delta.segment(r, block.rows);
       apply(W, block, change, lambda, delta);
       break;
     }
     case BlockKind::bounded: {
-      const double target = lambda[r] - delta[r] / (W(r, r) + regularization);
+      const double target = lambda[r] - delta[r] * factor.inverse_diagonal;
       const double change = std::clamp(target, block.lower, block.upper) - lambda[r];
       apply(W, block, Eigen::Matrix<double, 1, 1>(change), lambda, delta);
       break;
     }
     case BlockKind::contact: {
       // Normal: Signorini with the tangential forces fixed.
-      const double normal = std::max(0.0, lambda[r] - delta[r] / (W(r, r) + regularization));
+      const double normal = std::max(0.0, lambda[r] - delta[r] * factor.inverse_diagonal);
       apply(W, block, Eigen::Vector3d(normal - lambda[r], 0.0, 0.0), lambda, delta);
       // Tangent: minimise the local energy over the Coulomb disc of radius mu lambda_n.
       Eigen::Matrix2d A = W.block<2, 2>(r + 1, r + 1);
@@ -104,9 +124,18 @@ NlcpResult solve_nlcp(const ConstraintMatrix& W, const ConstraintVector& delta_f
     return worst;
   };
   result.violation_m = violation();
+  if (result.violation_m <= options.tolerance_m) {
+    result.converged = true;
+    return result;
+  }
+  // At most one block per row (on the stack: the control thread calls this).
+  std::array<BlockFactor, kMaxConstraintRows> factors;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    factor_block(W, blocks[b], regularization, factors[b]);
+  }
   while (result.violation_m > options.tolerance_m && result.iterations < options.max_iterations) {
-    for (const ConstraintBlock& block : blocks) {
-      solve_block(W, block, regularization, lambda, delta);
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      solve_block(W, blocks[b], regularization, factors[b], lambda, delta);
     }
     ++result.iterations;
     result.violation_m = violation();
