@@ -95,7 +95,15 @@ enum class ComplianceMode { sync, async };
 struct ComplianceConfig {
   ComplianceMode mode = ComplianceMode::sync;
   int refresh_every_steps = 0;  ///< async: 0 runs the worker freely, N > 0 lock-steps every N
-  double max_age_s = 0.0;       ///< async: an older linearisation is a fault
+  /// Free-running worker: the insertion's progress slows once the tip has moved half this far
+  /// (m) from where it was in the linearised state, and HOLDs (the robot stands) at this distance,
+  /// until a fresher linearisation arrives: a slow worker slows the insertion to its pace.
+  double hold_distance_m = 0.0;
+  /// Free-running worker: FAULT past this age (s), or past kFaultRefreshes of the worker's own
+  /// refresh time when that is longer: the worker stopped, not merely slow.
+  double max_age_s = 0.0;
+  /// Tests only: the worker sleeps this long (s) before each linearisation (a slow worker).
+  double test_worker_delay_s = 0.0;
 };
 
 /// A knot of a piecewise-linear function of time.

@@ -256,7 +256,9 @@ ComplianceConfig read_compliance(TableReader table) {
   compliance.mode = table.choice<ComplianceMode>(
       "mode", {{"sync", ComplianceMode::sync}, {"async", ComplianceMode::async}});
   compliance.refresh_every_steps = table.integer("refresh_every_steps", Range::closed(0, 10000));
+  compliance.hold_distance_m = table.number("hold_distance_m", Range::left_open(0.0, 0.1));
   compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
+  compliance.test_worker_delay_s = table.number("test_worker_delay_s", Range::closed(0.0, 60.0));
   table.finish();
   return compliance;
 }

@@ -77,6 +77,7 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   check_overruns();
   check_joint_state(now_ns);
   check_measurements();
+  check_worker();
   check_thread_faults();
   const std::int64_t start_ns = monotonic_ns();
   CycleResult result = guarded_advance(limited_progress(now_ns));
@@ -269,6 +270,13 @@ void ControlLoop::check_measurements() {
   }
 }
 
+// A HOLD for the compliance worker ends once a fresher linearisation arrived.
+void ControlLoop::check_worker() {
+  if (machine_.worker_behind() && session_->worker_hold_reason() == nullptr) {
+    machine_.handle(Event::worker_caught_up);
+  }
+}
+
 bool ControlLoop::registering() const {
   return at_start_ && (machine_.stepping() || machine_.state() == State::hold);
 }
@@ -301,7 +309,9 @@ void ControlLoop::check_other_controllers() {
 }
 
 // The setpoint's c, its changes limited to max_progress_rate_per_s over the time since the last
-// step (a jump ramps, and is counted); it advances only while the controller steps from the start.
+// step (a jump ramps, and is counted) and scaled by the session's progress factor (the compliance
+// worker behind: the insertion slows to its pace); it advances only while the controller steps
+// from the start.
 double ControlLoop::limited_progress(std::int64_t now_ns) {
   if (!machine_.stepping() || !at_start_) {
     progress_ns_ = 0;
@@ -312,11 +322,12 @@ double ControlLoop::limited_progress(std::int64_t now_ns) {
   progress_ns_ = now_ns;
   const double largest = settings_.max_progress_rate_per_s * elapsed_s;
   const double change = setpoint_.progress - progress_;
+  const double factor = session_->progress_factor();
   if (std::abs(change) > largest) {
     ++progress_limited_cycles_;
-    progress_ += std::copysign(largest, change);
+    progress_ += factor * std::copysign(largest, change);
   } else {
-    progress_ = setpoint_.progress;
+    progress_ = factor == 1.0 ? setpoint_.progress : progress_ + factor * change;
   }
   return progress_;
 }
@@ -376,9 +387,14 @@ CycleResult ControlLoop::advance(double c) {
                          static_cast<std::int64_t>(settings_.test_step_delay_s * 1e9));
   }
   CycleResult result = session_->cycle(c);
-  if (result.hold_reason != nullptr) {  // closed loop: no fresh measurement, the session held
-    measurement_hold_reason_ = result.hold_reason;
-    machine_.handle(Event::measurement_stale);
+  if (result.hold_reason != nullptr) {  // the session held: no fresh measurement, or worker behind
+    if (result.waiting_for_worker) {
+      worker_hold_reason_ = result.hold_reason;
+      machine_.handle(Event::worker_behind);
+    } else {
+      measurement_hold_reason_ = result.hold_reason;
+      machine_.handle(Event::measurement_stale);
+    }
     result.q_rad = guard_.last_q_rad();  // as every HOLD: the last command, standing
     result.qdot_rad_s.setZero();
     return result;
@@ -517,17 +533,18 @@ void ControlLoop::update_status(const CycleResult& result) {
 }
 
 // Every reason the state holds for, in the order they are cleared by (resume, a setpoint, a
-// measurement), cut at the field's end.
+// measurement, a linearisation), cut at the field's end.
 void ControlLoop::describe_hold(ipc::Status& status) const {
   if (machine_.state() != State::hold) {
     return;
   }
-  const std::array<const char*, 3> reasons{
+  const std::array<const char*, 4> reasons{
       machine_.paused() ? "paused by the operator" : nullptr,
       machine_.setpoint_stale()
           ? "the setpoint is older than daemon.setpoint_max_age_s (no client drives it)"
           : nullptr,
-      machine_.measurement_stale() ? measurement_hold_reason_ : nullptr};
+      machine_.measurement_stale() ? measurement_hold_reason_ : nullptr,
+      machine_.worker_behind() ? worker_hold_reason_ : nullptr};
   std::size_t used = 0;
   for (const char* reason : reasons) {
     if (reason != nullptr && used < sizeof status.hold_reason) {

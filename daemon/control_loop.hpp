@@ -129,6 +129,7 @@ class ControlLoop {
   void check_overruns();
   void check_joint_state(std::int64_t now_ns);
   void check_measurements();
+  void check_worker();
   [[nodiscard]] bool registering() const;
   void follow_measured_robot();
   void check_other_controllers();
@@ -159,6 +160,7 @@ class ControlLoop {
   SessionExchange* exchange_;
   /// Closed loop: why the last step held for its measurement (static text, the session's).
   const char* measurement_hold_reason_ = "";
+  const char* worker_hold_reason_ = "";
   ControlInputs& inputs_;
   ControlOutputs& outputs_;
   fem::FaultText fault_;  ///< the published reason of the FAULT (or abort)

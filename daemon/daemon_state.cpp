@@ -5,7 +5,7 @@
 namespace needlesteer::daemon {
 
 std::string_view to_string(Event event) {
-  static constexpr std::array<std::string_view, 13> kNames = {"trajectory",
+  static constexpr std::array<std::string_view, 15> kNames = {"trajectory",
                                                               "start",
                                                               "pause",
                                                               "resume",
@@ -15,6 +15,8 @@ std::string_view to_string(Event event) {
                                                               "setpoint_fresh",
                                                               "measurement_stale",
                                                               "measurement_fresh",
+                                                              "worker_behind",
+                                                              "worker_caught_up",
                                                               "entered_gel",
                                                               "reached_end",
                                                               "fault"};
@@ -38,7 +40,7 @@ bool StateMachine::handle(Event event) {
       }
       if (event == Event::start && state_ == State::ready) {
         state_ = State::approach;
-        in_gel_ = paused_ = stale_ = measurement_stale_ = false;
+        in_gel_ = paused_ = stale_ = measurement_stale_ = worker_behind_ = false;
         return true;
       }
       return false;
@@ -57,7 +59,7 @@ bool StateMachine::handle(Event event) {
   return false;
 }
 
-// The running states: puncture, the end, and the three reasons to hold.
+// The running states: puncture, the end, and the four reasons to hold.
 bool StateMachine::handle_hold_reason(Event event) {
   switch (event) {
     case Event::entered_gel:
@@ -105,6 +107,18 @@ bool StateMachine::handle_hold_reason(Event event) {
       }
       measurement_stale_ = false;
       break;
+    case Event::worker_behind:
+      if (worker_behind_) {
+        return false;
+      }
+      worker_behind_ = true;
+      break;
+    case Event::worker_caught_up:
+      if (!worker_behind_) {
+        return false;
+      }
+      worker_behind_ = false;
+      break;
     default:
       return false;
   }
@@ -113,7 +127,7 @@ bool StateMachine::handle_hold_reason(Event event) {
 }
 
 void StateMachine::leave_hold_if_clear() {
-  if (paused_ || stale_ || measurement_stale_) {
+  if (paused_ || stale_ || measurement_stale_ || worker_behind_) {
     state_ = State::hold;
   } else {
     state_ = in_gel_ ? State::inserting : State::approach;

@@ -2,10 +2,12 @@
 // The daemon's state machine (ARCHITECTURE.md section 3):
 //   IDLE (no trajectory) -> READY (trajectory loaded) -> APPROACH (start: the tip outside the
 //   gel) -> INSERTING (the tip in the gel) -> DONE (the end of the path reached);
-//   HOLD: paused by the operator, the setpoint older than its allowed age, or (closed loop) the
-//   tip measurement older than its allowed age; the robot holds its last command, and the state
-//   returns to APPROACH or INSERTING on resume, a fresh setpoint, a fresh measurement (all needed
-//   when several caused it);
+//   HOLD: paused by the operator, the setpoint older than its allowed age, (closed loop) the tip
+//   measurement older than its allowed age, or the compliance worker behind (the tip
+//   compliance.hold_distance_m from the linearised state); the robot holds its last command, and
+//   the state returns to
+//   APPROACH or INSERTING on resume, a fresh setpoint, a fresh measurement, a fresh linearisation
+//   (all needed when several caused it);
 //   FAULT: a numerical failure, a limit, a stale linearisation, or abort: the robot holds its
 //   last safe command and the reason is published; only reset leaves it.
 // Reset returns to READY (IDLE without a trajectory): the controller restarts from the start pose.
@@ -31,6 +33,8 @@ enum class Event : std::uint8_t {
   setpoint_fresh,     ///< a setpoint within its allowed age again
   measurement_stale,  ///< closed loop: the step held, its tip measurement too old (or none yet)
   measurement_fresh,  ///< closed loop: a tip measurement within its allowed age again
+  worker_behind,      ///< the step held: the tip compliance.hold_distance_m from the linearised
+  worker_caught_up,   ///< a fresher linearisation arrived
   entered_gel,        ///< the controller's step punctured the surface
   reached_end,        ///< c = 1 and the step's target reached
   fault               ///< the controller's step failed (the reason travels separately)
@@ -54,6 +58,7 @@ class StateMachine {
   [[nodiscard]] bool paused() const { return paused_; }
   [[nodiscard]] bool setpoint_stale() const { return stale_; }
   [[nodiscard]] bool measurement_stale() const { return measurement_stale_; }
+  [[nodiscard]] bool worker_behind() const { return worker_behind_; }
 
  private:
   bool handle_hold_reason(Event event);
@@ -64,6 +69,7 @@ class StateMachine {
   bool paused_ = false;
   bool stale_ = false;
   bool measurement_stale_ = false;
+  bool worker_behind_ = false;
 };
 
 }  // namespace needlesteer::daemon

@@ -72,7 +72,15 @@ void ComplianceSource::run_worker() {
       if (inject_worker_fault_.load()) {
         throw std::runtime_error("injected fault (daemon.test_fault = worker_throws)");
       }
-      linearizer_.compute(model_, requests_->current(), results_->write_slot());
+      const double taken_s = compliance_clock_s();
+      // Tests only: a slow worker (in slices, so that stopping it does not wait out the delay).
+      while (compliance_clock_s() - taken_s < config_.test_worker_delay_s &&
+             !stop_.load(std::memory_order_relaxed)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+      fem::GelLinearization& result = results_->write_slot();
+      linearizer_.compute(model_, requests_->current(), result);
+      result.compute_s = compliance_clock_s() - taken_s;  // the refresh, a throttle's sleep too
       results_->publish_written();
     }
   } catch (const std::exception& error) {  // the worker thread's fault boundary
@@ -83,6 +91,28 @@ void ComplianceSource::run_worker() {
 
 const fem::GelLinearization& ComplianceSource::newest() const {
   return lockstep(config_) ? lockstep_ : results_->current();
+}
+
+double ComplianceSource::progress_factor(const fem::InsertionData& data) {
+  if (!free_running(config_) || worker_failed_.load(std::memory_order_acquire)) {
+    return 1.0;  // a failed worker is prepare()'s fault, not a wait
+  }
+  results_->take_new();
+  const double moved_m = (data.needle.tip() - newest().p_WTip).norm();
+  const double half_m = 0.5 * config_.hold_distance_m;
+  return std::clamp((config_.hold_distance_m - moved_m) / half_m, 0.0, 1.0);
+}
+
+const char* ComplianceSource::hold_reason(const fem::InsertionData& data) {
+  return progress_factor(data) > 0.0
+             ? nullptr
+             : "waiting for the compliance worker: the tip is compliance.hold_distance_m from "
+               "where the gel's newest linearisation has it";
+}
+
+double ComplianceSource::fault_age_s() const {
+  return free_running(config_) ? std::max(config_.max_age_s, kFaultRefreshes * newest().compute_s)
+                               : config_.max_age_s;
 }
 
 bool ComplianceSource::prepare(fem::InsertionData& data, double now_s) {
@@ -97,9 +127,11 @@ bool ComplianceSource::prepare(fem::InsertionData& data, double now_s) {
     }
     results_->take_new();
     const double age_s = status(data, now_s).age_s;
-    if (age_s > config_.max_age_s) {
-      fault_.format("stale linearisation: %.3f s old, compliance.max_age_s = %.3f s", age_s,
-                    config_.max_age_s);
+    if (age_s > fault_age_s()) {
+      fault_.format(
+          "stale linearisation: %.3f s old, beyond compliance.max_age_s = %.3f s and %.0f times "
+          "the worker's last refresh (%.3f s): the compliance worker stopped",
+          age_s, config_.max_age_s, kFaultRefreshes, newest().compute_s);
       return false;
     }
   }

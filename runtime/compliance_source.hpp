@@ -6,7 +6,13 @@
 //    and N = 1 is the sync step exactly (the linearisation of the state the step starts from).
 //  - async, refresh_every_steps = 0: the compliance worker thread linearises the newest committed
 //    state as fast as it can; each step takes the newest linearisation (a triple buffer, no locks,
-//    no copies on the step's side). A linearisation older than max_age_s is a fault.
+//    no copies on the step's side). A slow worker slows the insertion: progress_factor() falls
+//    from 1 to 0 as the tip moves from half hold_distance_m to hold_distance_m away from where it
+//    was in the linearised state, the callers scale the insertion's progress by it, and at 0
+//    hold_reason() says so and the session holds (the state stands still) until a fresher one
+//    arrives. A linearisation older than max_age_s,
+//    or than kFaultRefreshes of the worker's own last refresh time when that is longer (a large
+//    mesh), is a fault: the worker stopped.
 // The step's side (prepare, committed) allocates nothing and never blocks. The worker is the
 // compliance worker thread of ARCHITECTURE.md section 3: runtime/ owns the thread, fem/ computes.
 // The worker's body is a fault boundary: what it throws ends its work, and the next prepare()
@@ -46,9 +52,21 @@ class ComplianceSource {
   /// Start-up (allocates, may wait for the worker; a reset is a new session): the first
   /// linearisation, of data's state, computed here; then the worker runs (free-running mode).
   void start(const fem::InsertionData& data, double now_s);
+  /// How fast the insertion may progress, from 1 (the linearisation is of a state near this one)
+  /// to 0 (the tip has moved hold_distance_m since): 1 but with a free-running worker. Takes the
+  /// newest linearisation first.
+  double progress_factor(const fem::InsertionData& data);
+  /// Why a step should wait for the worker (static text), or nullptr: progress_factor() is 0.
+  const char* hold_reason(const fem::InsertionData& data);
   /// Before a step: data.gel_linearization at the newest linearisation (null in sync). False, with
-  /// the reason in fault() (valid until the next call), when it is older than max_age_s.
+  /// the reason in fault() (valid until the next call), when it is older than the hard bound.
   bool prepare(fem::InsertionData& data, double now_s);
+  /// The age (s) past which prepare() is a fault: max_age_s, or kFaultRefreshes of the newest
+  /// linearisation's compute time when that is longer.
+  [[nodiscard]] double fault_age_s() const;
+  /// How many of the worker's refresh times a linearisation may be old before it is a fault: the
+  /// one in flight when the session held, the held state's, and a margin for a loaded machine.
+  static constexpr double kFaultRefreshes = 4.0;
   /// After a committed step: the state for the next linearisation.
   void committed(const fem::InsertionData& data, double now_s);
 

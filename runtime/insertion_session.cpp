@@ -122,6 +122,12 @@ CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay
     held.hold_reason = reason;
     return held;
   }
+  if (const char* reason = compliance_.hold_reason(data_)) {
+    CycleResult held = hold(c);
+    held.hold_reason = reason;
+    held.waiting_for_worker = true;
+    return held;
+  }
   CycleResult result;
   if (prepare(result) && step(c, q_replay_rad, result)) {
     commit(c, result);

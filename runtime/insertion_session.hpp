@@ -52,9 +52,10 @@ struct CycleResult {
   double inserted_length_m = 0.0;
   int constraint_solves = 0;
   LinearizationStatus linearization;  ///< async: the one the step used
-  /// Closed loop: why the cycle held instead of stepping (a stale measurement); nullptr: it did
-  /// not.
+  /// Why the cycle held instead of stepping (a stale measurement, or the compliance worker
+  /// behind); nullptr: it did not.
   const char* hold_reason = nullptr;
+  bool waiting_for_worker = false;  ///< held for the compliance worker (hold_reason says so)
   [[nodiscard]] bool ok() const { return step.ok; }
 };
 
@@ -83,7 +84,9 @@ class InsertionSession {
   void commit(double c, CycleResult& result);
 
   /// prepare, step and commit; on a failure the command holds (result.step.ok = false). In closed
-  /// loop (feedback.mode) with a stale measurement it holds instead (result.hold_reason).
+  /// loop (feedback.mode) with a stale measurement it holds instead (result.hold_reason), and so
+  /// it does while the compliance worker is behind (compliance.hold_distance_m): the state stands
+  /// still until a fresher linearisation arrives.
   CycleResult cycle(double c, const robot::JointVector& q_replay_rad = robot::JointVector::Zero());
   /// The command as it is (a held robot: zero joint speed), with the current errors; the next
   /// step accelerates from rest.
@@ -114,6 +117,12 @@ class InsertionSession {
   /// Why cycle() would hold now (static text: no fresh tip measurement); nullptr when it would
   /// step. The daemon's HOLD for a stale measurement ends when this is null.
   [[nodiscard]] const char* feedback_hold_reason() const { return feedback_.stale_reason(now_s_); }
+  /// Why cycle() would wait for the compliance worker now (static text); nullptr when it would
+  /// step. Takes the newest linearisation.
+  const char* worker_hold_reason() { return compliance_.hold_reason(data_); }
+  /// The share of its nominal rate the insertion's progress may advance at (1 but when the
+  /// compliance worker is behind): the callers scale their progress by it.
+  double progress_factor() { return compliance_.progress_factor(data_); }
 
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
   /// Where the robot starts (and a reset returns to).

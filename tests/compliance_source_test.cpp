@@ -57,9 +57,19 @@ struct Push {
   runtime::ComplianceSource source;
 };
 
-constexpr config::ComplianceConfig kSync{config::ComplianceMode::sync, 0, 0.2};
+constexpr config::ComplianceConfig kSync{.mode = config::ComplianceMode::sync, .max_age_s = 0.2};
 
-config::ComplianceConfig lockstep(int every) { return {config::ComplianceMode::async, every, 0.2}; }
+config::ComplianceConfig lockstep(int every) {
+  return {.mode = config::ComplianceMode::async, .refresh_every_steps = every, .max_age_s = 0.2};
+}
+
+config::ComplianceConfig free_running(double max_age_s, double hold_distance_m = 0.002,
+                                      double worker_delay_s = 0.0) {
+  return {.mode = config::ComplianceMode::async,
+          .hold_distance_m = hold_distance_m,
+          .max_age_s = max_age_s,
+          .test_worker_delay_s = worker_delay_s};
+}
 
 }  // namespace
 
@@ -123,7 +133,7 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
           "[async]") {
   const config::Scenario scenario = push_scenario();
   Push sync(scenario, kSync);
-  Push async(scenario, {config::ComplianceMode::async, 0, 5.0});
+  Push async(scenario, free_running(5.0));
   int max_age_steps = 0;
   for (int k = 1; k <= 80; ++k) {
     sync.step(k);
@@ -140,19 +150,64 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
 
 TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a silent step",
           "[async]") {
-  Push run(push_scenario(), {config::ComplianceMode::async, 0, 1e-9});
+  // The worker held up for 5 s: past its next refresh, nothing new arrives.
+  Push run(push_scenario(), free_running(1e-9, 0.002, 5.0));
   REQUIRE(run.source.prepare(run.data, now_s()));  // the start-up linearisation is current
   run.step(1);
-  // The worker needs milliseconds for the next one; the first step on the old one is too old.
+  // The bound is 4 of the worker's refresh times when that is longer than max_age_s.
+  const double refresh_s = run.source.status(run.data, now_s()).compute_s;
+  CHECK(run.source.fault_age_s() == runtime::ComplianceSource::kFaultRefreshes * refresh_s);
+  std::this_thread::sleep_for(std::chrono::duration<double>(run.source.fault_age_s() + 0.01));
   CHECK_FALSE(run.source.prepare(run.data, now_s()));
   CHECK(run.data.gel_linearization == nullptr);
   CHECK_THAT(run.source.fault(), Catch::Matchers::StartsWith("stale linearisation: "));
 }
 
+TEST_CASE(
+    "A slow worker slows the steps' progress, holds them at compliance.hold_distance_m, "
+    "and they resume by themselves once a fresher linearisation arrives",
+    "[async]") {
+  // Each refresh takes 0.5 s (20 periods); the push moves the tip a few tenths of a millimetre a
+  // period, so the tip reaches 1 mm from the linearised state well before the refresh.
+  Push run(push_scenario(), free_running(2.0, 0.001, 0.5));
+  int k = 0;
+  double least_factor = 1.0;
+  for (int cycle = 0; cycle < 40 && run.source.hold_reason(run.data) == nullptr; ++cycle) {
+    least_factor = std::min(least_factor, run.source.progress_factor(run.data));
+    REQUIRE(run.source.prepare(run.data, now_s()));
+    run.step(++k);
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  INFO("held after " << k << " steps");
+  CHECK(k < 20);              // before the refresh
+  CHECK(least_factor < 1.0);  // the progress slowed first
+  CHECK(least_factor > 0.0);
+  CHECK(run.source.progress_factor(run.data) == 0.0);
+  CHECK_THAT(run.source.hold_reason(run.data),
+             Catch::Matchers::StartsWith("waiting for the compliance worker"));
+  // Held, the state stands still; the worker's next linearisation or the one after (the held
+  // state's) brings the tip back within the bound.
+  int held_cycles = 0;
+  while (run.source.hold_reason(run.data) != nullptr && held_cycles < 80) {
+    REQUIRE(run.source.prepare(run.data, now_s()));  // a wait, not a fault
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    ++held_cycles;
+  }
+  const runtime::LinearizationStatus status = run.source.status(run.data, now_s());
+  INFO("held " << held_cycles << " cycles; refresh " << status.compute_s << " s");
+  CHECK(run.source.hold_reason(run.data) == nullptr);  // resumed
+  CHECK(held_cycles >= 2);
+  CHECK(held_cycles <= 45);        // at most two refreshes: the one in flight, the held state's
+  CHECK(status.compute_s >= 0.5);  // the throttle counts in the refresh time
+  CHECK(run.source.fault_age_s() >= 2.0);  // 4 refreshes, or max_age_s
+  REQUIRE(run.source.prepare(run.data, now_s()));
+  run.step(++k);  // and steps again
+}
+
 TEST_CASE("After a reset the compliance worker linearises the new state, not the old one",
           "[async]") {
   const config::Scenario scenario = push_scenario();
-  Push async(scenario, {config::ComplianceMode::async, 0, 5.0});
+  Push async(scenario, free_running(5.0));
   for (int k = 1; k <= 80; ++k) {
     async.step(k);  // no pause: the last requests are still waiting for the worker
   }

@@ -84,6 +84,34 @@ TEST_CASE("State machine: a stale measurement holds with the others, until a fre
   CHECK(to_string(Event::fault) == "fault");
 }
 
+TEST_CASE("State machine: a compliance worker behind holds, with the others, until it caught up",
+          "[daemon]") {
+  StateMachine machine;
+  machine.handle(Event::trajectory);
+  machine.handle(Event::start);
+  CHECK(machine.handle(Event::worker_behind));  // in APPROACH too
+  CHECK(machine.state() == State::hold);
+  CHECK(machine.worker_behind());
+  CHECK_FALSE(machine.handle(Event::worker_behind));  // already
+  CHECK(machine.handle(Event::pause));
+  CHECK(machine.handle(Event::worker_caught_up));
+  CHECK(machine.state() == State::hold);  // still paused
+  CHECK(machine.handle(Event::resume));
+  CHECK(machine.state() == State::approach);
+  machine.handle(Event::entered_gel);
+  machine.handle(Event::worker_behind);
+  CHECK(machine.handle(Event::worker_caught_up));
+  CHECK(machine.state() == State::inserting);
+  CHECK_FALSE(machine.handle(Event::worker_caught_up));  // not held for it
+  machine.handle(Event::worker_behind);
+  machine.handle(Event::abort);
+  machine.handle(Event::reset);
+  machine.handle(Event::start);
+  CHECK_FALSE(machine.worker_behind());  // a new start clears it
+  CHECK(to_string(Event::worker_caught_up) == "worker_caught_up");
+  CHECK(to_string(Event::fault) == "fault");
+}
+
 TEST_CASE("State machine: FAULT and abort hold until reset", "[daemon]") {
   StateMachine machine;
   CHECK_FALSE(machine.handle(Event::abort));  // nothing to abort in IDLE

@@ -109,6 +109,7 @@ void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequ
   out.version = ++version_;
   out.source_step = request.step;
   out.source_time_s = request.time_s;
+  out.p_WTip = request.p_WTip;
   out.ok = true;
   if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_,
                           out.fault)) {

@@ -48,7 +48,8 @@ struct GelLinearization {
   std::uint64_t version = 0;  ///< 0: none yet
   int source_step = 0;        ///< the request's step and time
   double source_time_s = 0.0;
-  double compute_s = 0.0;  ///< how long the worker took
+  double compute_s = 0.0;                            ///< how long the worker took
+  Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();  ///< the needle's tip in the linearised state
   bool ok = false;
   FaultText fault;         ///< why not ok
   Eigen::VectorXd x_free;  ///< over the free dofs

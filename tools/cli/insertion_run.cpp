@@ -1,8 +1,10 @@
 #include "tools/cli/insertion_run.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
@@ -121,6 +123,26 @@ void print_progress(int k, int steps, const StepRecord& record) {
             << (k == steps ? "\n" : "") << std::flush;
 }
 
+// Paced runs (rate > 0) cycle at the control rate, as the daemon does: a free-running compliance
+// worker then ages as it does there.
+class Pacer {
+ public:
+  explicit Pacer(double rate_Hz) : rate_Hz_(rate_Hz), start_(std::chrono::steady_clock::now()) {}
+  void wait(int cycle) const {
+    if (rate_Hz_ > 0.0) {
+      std::this_thread::sleep_until(start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                 std::chrono::duration<double>(cycle / rate_Hz_)));
+    }
+  }
+
+ private:
+  double rate_Hz_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// A run held this many cycles per step of its length is a fault (a worker that never catches up).
+constexpr int kMaxCyclesPerStep = 100;
+
 int step_count(const RunRequest& request, const robot::JointTrajectory* joints) {
   const double duration_s =
       request.controller == runtime::Controller::replay
@@ -154,17 +176,24 @@ struct Run {
     }
   }
 
+  // The cycles' worth of progress made: one a cycle, less while the compliance worker is behind
+  // (the session's progress factor); the setpoint and a replay's joints follow this clock.
+  double progressed = 0.0;
+
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
     record.t_s = k / request.scenario.run.rate_Hz;
-    const double c = config::setpoint_at(request.scenario.run, record.t_s);
+    progressed += session.progress_factor();
+    const double progress_t_s = progressed / request.scenario.run.rate_Hz;
+    const double c = config::setpoint_at(request.scenario.run, progress_t_s);
     if (plant) {
       plant->feed(record.t_s, session);
     }
     const runtime::CycleResult result =
-        session.cycle(c, joints != nullptr ? joints->at(record.t_s) : robot::JointVector::Zero());
+        session.cycle(c, joints != nullptr ? joints->at(progress_t_s) : robot::JointVector::Zero());
     record.held = result.hold_reason != nullptr;
+    record.waiting_for_worker = result.waiting_for_worker;
     record.linearization = result.linearization;
     record.report = result.step;
     if (!result.ok()) {
@@ -221,7 +250,12 @@ RunResult run_insertion(const RunRequest& request) {
                runtime::controller_name(request.controller), run.session.mesh().node_count(),
                run.session.mesh().tet_count(), steps);
   RunResult result;
-  for (int k = 1; k <= steps; ++k) {
+  Pacer pacer(request.paced ? request.scenario.run.rate_Hz : 0.0);
+  for (int k = 1; run.progressed < steps - 1e-9; ++k) {
+    if (k > kMaxCyclesPerStep * steps) {
+      result.fault = fmt::format("the compliance worker held the run for {} cycles", k - steps);
+      break;
+    }
     StepRecord record;
     if (!run.advance(k, record, result.fault)) {
       break;
@@ -234,8 +268,9 @@ RunResult run_insertion(const RunRequest& request) {
                   run.needle_rest);
     }
     if (request.progress) {
-      print_progress(k, steps, record);
+      print_progress(std::min(static_cast<int>(run.progressed), steps), steps, record);
     }
+    pacer.wait(k);
   }
   result.summary = statistics.to_json();
   complete_summary(request, run, result);

@@ -30,6 +30,9 @@ struct RunRequest {
   bool vtk = false;
   int vtk_every = 10;
   bool progress = false;  ///< a progress line on stderr
+  /// Cycle at the scenario's run.rate_Hz on the wall clock (as needlesteerd does), not as fast as
+  /// the steps allow: a free-running compliance worker's linearisations then age as they do there.
+  bool paced = false;
 };
 
 struct RunResult {

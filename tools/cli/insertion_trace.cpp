@@ -95,6 +95,12 @@ void RunStatistics::add(const StepRecord& record) {
   const fem::StepReport& report = record.report;
   steps_ = record.step;
   held_steps_ += record.held ? 1 : 0;
+  worker_held_steps_ += record.waiting_for_worker ? 1 : 0;
+  const runtime::LinearizationStatus& linearization = record.linearization;
+  if (linearization.version != 0 && linearization.version != last_version_) {
+    last_version_ = linearization.version;
+    worker_refresh_ms_.push_back(linearization.compute_s * 1e3);
+  }
   if (report.punctured_now && !puncture_step_) {
     puncture_step_ = record.step;
     puncture_tip_depth_m_ = report.tip_depth_m;
@@ -118,7 +124,10 @@ void RunStatistics::add(const StepRecord& record) {
   wrist_singularity_min_rad_ =
       std::min(wrist_singularity_min_rad_, record.tracking.wrist_singularity_rad);
   last_ = record;
-  times_.push_back(report.times);
+  if (!record.held) {  // a held cycle took no step: no time, and its age is no step's
+    times_.push_back(report.times);
+    age_steps_.push_back(linearization.age_steps);
+  }
 }
 
 namespace {
@@ -186,6 +195,10 @@ nlohmann::json RunStatistics::to_json() const {
           {"path_max_displacement_mm", path_max_displacement_m_ * 1e3},
           {"steps", steps_},
           {"held_steps", held_steps_},
+          {"worker_held_steps", worker_held_steps_},
+          {"worker_refresh_ms_median", quantile(worker_refresh_ms_, 0.5)},
+          {"linearisation_age_steps_median", quantile(age_steps_, 0.5)},
+          {"linearisation_age_steps_max", largest(age_steps_)},
           {"nlcp_iterations_max", nlcp_iterations_max_},
           {"nlcp_violation_max_m", nlcp_violation_max_m_},
           {"nlcp_unconverged_steps", nlcp_unconverged_},

@@ -1,6 +1,7 @@
 #pragma once
 // The result files of `needlesteer run`: DIR/trace.csv, one row per step, and the run's summary
 // statistics for DIR/summary.json.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -48,7 +49,8 @@ struct StepRecord {
   Tracking tracking;
   runtime::LinearizationStatus linearization;  ///< async: the gel linearisation the step used
   bool counted = false;                        ///< its errors count (runtime/error_statistics.hpp)
-  bool held = false;  ///< closed loop: the step held on a stale measurement
+  bool held = false;                ///< the step held: a stale measurement, or the worker behind
+  bool waiting_for_worker = false;  ///< held for the compliance worker (the progress waited)
   std::optional<PlantTracking> plant;
 };
 
@@ -85,7 +87,10 @@ class RunStatistics {
  private:
   StepRecord last_;
   std::vector<fem::PhaseTimes> times_;
-  std::vector<double> path_errors_m_;  ///< of the counted steps
+  std::vector<double> path_errors_m_;      ///< of the counted steps
+  std::vector<double> worker_refresh_ms_;  ///< async: each linearisation's compute time, once
+  std::vector<double> age_steps_;          ///< async: the age of the one each step used
+  std::uint64_t last_version_ = 0;
   double puncture_tip_depth_m_ = 0.0;
   double max_contact_force_N_ = 0.0;
   double gel_max_displacement_m_ = 0.0;
@@ -97,7 +102,8 @@ class RunStatistics {
   double wrist_singularity_min_rad_ = 1e9;
   std::optional<int> puncture_step_;
   int steps_ = 0;
-  int held_steps_ = 0;  ///< closed loop: held on a stale measurement
+  int held_steps_ = 0;         ///< held: a stale measurement, or the worker behind
+  int worker_held_steps_ = 0;  ///< held for the compliance worker
   int anchors_max_ = 0;
   int nlcp_iterations_max_ = 0;
   int nlcp_unconverged_ = 0;

@@ -27,6 +27,7 @@ struct RunOptions {
   std::vector<std::string> plant_overrides;
   std::string out_dir;
   bool vtk = false;
+  bool paced = false;
   int vtk_every = 10;
 };
 
@@ -99,6 +100,7 @@ void run(const RunOptions& options) {
   request.vtk = options.vtk || request.scenario.run.write_vtk;
   request.vtk_every = options.vtk_every;
   request.progress = ::isatty(STDERR_FILENO) == 1;
+  request.paced = options.paced;
   const cli::RunResult result = cli::run_insertion(request);
   print_insertion(result.summary);
   if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
@@ -138,6 +140,9 @@ app::Command add_run_command(CLI::App& app) {
                    "without --plant the plant is the scenario with these changes")
       ->take_all();
   command->add_option("--out", options->out_dir, "Output folder (default: run.output_dir)");
+  command->add_flag("--paced", options->paced,
+                    "Cycle at run.rate_Hz on the wall clock, as needlesteerd does (with "
+                    "compliance.mode=async: the free-running worker ages as it does there)");
   command->add_flag("--vtk", options->vtk, "Also write VTK frames to DIR/vtk (ParaView)");
   command->add_option("--vtk-every", options->vtk_every, "Steps between VTK frames")
       ->check(CLI::PositiveNumber)
