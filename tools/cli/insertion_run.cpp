@@ -245,7 +245,8 @@ RunResult run_insertion(const RunRequest& request) {
   TraceWriter trace(request.out_dir / "trace.csv");
   ConstraintTraceWriter constraints(request.out_dir / "constraints.csv");
   RunStatistics statistics;
-  const int steps = step_count(request, run.joints);
+  const int whole = step_count(request, run.joints);
+  const int steps = request.max_steps > 0 ? std::min(whole, request.max_steps) : whole;
   spdlog::info("{} controller, {} nodes, {} tets; {} steps",
                runtime::controller_name(request.controller), run.session.mesh().node_count(),
                run.session.mesh().tet_count(), steps);

@@ -33,6 +33,7 @@ struct RunRequest {
   /// Cycle at the scenario's run.rate_Hz on the wall clock (as needlesteerd does), not as fast as
   /// the steps allow: a free-running compliance worker's linearisations then age as they do there.
   bool paced = false;
+  int max_steps = 0;  ///< stop after this many cycles (0: the whole insertion)
 };
 
 struct RunResult {

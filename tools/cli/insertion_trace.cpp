@@ -144,20 +144,30 @@ double quantile(std::vector<double> values, double q) {
   return values[rank];
 }
 
-double phase_median(const std::vector<fem::PhaseTimes>& times,
-                    const std::function<double(const fem::PhaseTimes&)>& pick) {
+std::vector<double> phase_values(const std::vector<fem::PhaseTimes>& times,
+                                 const std::function<double(const fem::PhaseTimes&)>& pick) {
   std::vector<double> values;
   values.reserve(times.size());
   for (const fem::PhaseTimes& t : times) {
     values.push_back(pick(t));
   }
-  return quantile(std::move(values), 0.5);
+  return values;
+}
+
+double phase_median(const std::vector<fem::PhaseTimes>& times,
+                    const std::function<double(const fem::PhaseTimes&)>& pick) {
+  return quantile(phase_values(times, pick), 0.5);
 }
 
 double mean(const std::vector<double>& values) {
   return values.empty() ? 0.0
                         : std::accumulate(values.begin(), values.end(), 0.0) /
                               static_cast<double>(values.size());
+}
+
+double phase_mean(const std::vector<fem::PhaseTimes>& times,
+                  const std::function<double(const fem::PhaseTimes&)>& pick) {
+  return mean(phase_values(times, pick));
 }
 
 double largest(const std::vector<double>& values) {
@@ -203,6 +213,12 @@ nlohmann::json RunStatistics::to_json() const {
           {"nlcp_violation_max_m", nlcp_violation_max_m_},
           {"nlcp_unconverged_steps", nlcp_unconverged_},
           {"step_time_ms_median", quantile(totals, 0.5)},
+          {"step_time_ms_mean", mean(totals)},
+          {"phase_time_ms_mean",
+           {{"FM", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.fm_ms; })},
+            {"CD", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.cd_ms; })},
+            {"CC", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.cc_ms; })},
+            {"SC", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.sc_ms; })}}},
           {"step_time_ms_p99", quantile(totals, 0.99)},
           {"phase_time_ms_median",
            {{"FM", phase_median(times_, [](const fem::PhaseTimes& t) { return t.fm_ms; })},

@@ -23,6 +23,10 @@ app::Command add_run_command(CLI::App& app);
 /// [--out DIR]`
 app::Command add_sweep_command(CLI::App& app);
 
+/// `needlesteer bench [SCENARIO] [--set k=v]... [--nodes LIST] [--mode async,sync] [--steps N]
+/// [--out DIR]`
+app::Command add_bench_command(CLI::App& app);
+
 /// `needlesteer plant [SCENARIO] [--set k=v]... [--summary FILE.json]`
 app::Command add_plant_command(CLI::App& app);
 

@@ -28,6 +28,7 @@ struct RunOptions {
   std::string out_dir;
   bool vtk = false;
   bool paced = false;
+  int max_steps = 0;
   int vtk_every = 10;
 };
 
@@ -101,6 +102,7 @@ void run(const RunOptions& options) {
   request.vtk_every = options.vtk_every;
   request.progress = ::isatty(STDERR_FILENO) == 1;
   request.paced = options.paced;
+  request.max_steps = options.max_steps;
   const cli::RunResult result = cli::run_insertion(request);
   print_insertion(result.summary);
   if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
@@ -143,6 +145,10 @@ app::Command add_run_command(CLI::App& app) {
   command->add_flag("--paced", options->paced,
                     "Cycle at run.rate_Hz on the wall clock, as needlesteerd does (with "
                     "compliance.mode=async: the free-running worker ages as it does there)");
+  command
+      ->add_option("--max-steps", options->max_steps,
+                   "Stop after this many steps' worth of progress (0: the whole insertion)")
+      ->check(CLI::NonNegativeNumber);
   command->add_flag("--vtk", options->vtk, "Also write VTK frames to DIR/vtk (ParaView)");
   command->add_option("--vtk-every", options->vtk_every, "Steps between VTK frames")
       ->check(CLI::PositiveNumber)
