@@ -66,12 +66,6 @@ void gel_compliance(const ConstraintJacobianView& H, const std::vector<int>& fre
   form_W(H, workspace, &free_index, W);
 }
 
-void gel_compliance_from_solution(const ConstraintJacobianView& H,
-                                  const std::vector<int>& free_index,
-                                  const ComplianceWorkspace& workspace, ConstraintMatrix& W) {
-  form_W(H, workspace, &free_index, W);
-}
-
 void needle_compliance(const ConstraintJacobianView& H, const BlockTridiagonal& K,
                        ComplianceWorkspace& workspace, ConstraintMatrix& W) {
   const Eigen::Index dofs = 6 * K.block_count();

@@ -41,12 +41,6 @@ struct ComplianceWorkspace {
 void gel_compliance(const ConstraintJacobianView& H, const std::vector<int>& free_index,
                     SparseCholesky& K, ComplianceWorkspace& workspace, ConstraintMatrix& W);
 
-/// W = H X for the gel from X = K^-1 H^T given over the free dofs (the async mode composes X from
-/// a linearisation's point columns instead of solving).
-void gel_compliance_from_solution(const ConstraintJacobianView& H,
-                                  const std::vector<int>& free_index,
-                                  const ComplianceWorkspace& workspace, ConstraintMatrix& W);
-
 /// W = H K^-1 H^T for the needle: H over the free nodes' dofs (6 per node), K factorised.
 void needle_compliance(const ConstraintJacobianView& H, const BlockTridiagonal& K,
                        ComplianceWorkspace& workspace, ConstraintMatrix& W);

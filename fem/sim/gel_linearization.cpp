@@ -97,6 +97,7 @@ void fill_request(const InsertionModel& model, const InsertionData& data, double
     }
   }
   request.p_WTip = data.needle.tip();
+  request.phase = data.phase;
   request.u_WTip = data.needle.nodes.back().R * model.needle.elements.back().R0.col(0);
 }
 
@@ -110,6 +111,7 @@ void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequ
   out.source_step = request.step;
   out.source_time_s = request.time_s;
   out.p_WTip = request.p_WTip;
+  out.phase = request.phase;
   out.ok = true;
   if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_,
                           out.fault)) {
@@ -159,24 +161,46 @@ void gel_free_motion_from(const InsertionModel& model, const GelLinearization& l
 }
 
 double gel_compliance_from(const InsertionModel& model, const GelLinearization& linearization,
-                           const ConstraintRows& rows, ComplianceWorkspace& workspace,
+                           const ConstraintRows& rows, GelRowColumns& columns,
                            ConstraintMatrix& W_gel) {
-  workspace.use(model.gel.free_count, rows.rows(), workspace.solution);
-  Eigen::MatrixXd& solution = workspace.solution;
-  solution.leftCols(rows.rows()).setZero();
+  const Eigen::Index m = rows.rows();
+  columns.rows = static_cast<int>(m);
   double proxy_m = 0.0;
   const std::vector<RowGelPoint>& gel_points = rows.gel_points();
-  for (std::size_t r = 0; r < gel_points.size(); ++r) {
-    const RowGelPoint& row = gel_points[r];
-    if (row.point.count == 0) {
-      continue;
+  for (Eigen::Index r = 0; r < m; ++r) {
+    const auto j = static_cast<std::size_t>(r);
+    columns.point[j] = -1;
+    if (j < gel_points.size() && gel_points[j].point.count > 0) {
+      const auto [point, distance_m] =
+          nearest_point(linearization, rest_position(model, gel_points[j].point));
+      proxy_m = std::max(proxy_m, distance_m);
+      columns.point[j] = static_cast<int>(point);
+      columns.direction[j] = gel_points[j].direction;
     }
-    const auto [point, distance_m] = nearest_point(linearization, rest_position(model, row.point));
-    proxy_m = std::max(proxy_m, distance_m);
-    solution.col(static_cast<Eigen::Index>(r)).noalias() =
-        -linearization.columns.middleCols<3>(3 * static_cast<Eigen::Index>(point)) * row.direction;
   }
-  gel_compliance_from_solution(rows.H_gel(), model.gel.free_index, workspace, W_gel);
+  // W(i, j) = sum over the nonzeros (i, k) of H of H(i, k) X(k, j); then exactly symmetric.
+  const ConstraintJacobianView H = rows.H_gel();
+  W_gel.setZero(m, m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (ConstraintJacobianView::InnerIterator it(H, i); it; ++it) {
+      const int f = model.gel.free_index[static_cast<std::size_t>(it.col())];
+      if (f < 0) {
+        continue;
+      }
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const int p = columns.point[static_cast<std::size_t>(j)];
+        if (p >= 0) {
+          W_gel(i, j) -= it.value() * linearization.columns.row(f).segment<3>(3 * p).dot(
+                                          columns.direction[static_cast<std::size_t>(j)]);
+        }
+      }
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = j + 1; i < m; ++i) {
+      W_gel(i, j) = W_gel(j, i) = 0.5 * (W_gel(i, j) + W_gel(j, i));
+    }
+  }
   return proxy_m;
 }
 

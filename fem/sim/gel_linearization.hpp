@@ -33,6 +33,7 @@ struct LinearizationRequest {
   std::size_t max_points = 0;  ///< points' reserved capacity (more are left out)
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_WTip = Eigen::Vector3d::UnitZ();  ///< the tip's axis, pointing forward
+  ContactPhase phase = ContactPhase::approach;
 
   /// Sized for the model, so that filling it allocates nothing (a copy loses the reserve: make
   /// each one with this constructor).
@@ -50,6 +51,7 @@ struct GelLinearization {
   double source_time_s = 0.0;
   double compute_s = 0.0;                            ///< how long the worker took
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();  ///< the needle's tip in the linearised state
+  ContactPhase phase = ContactPhase::approach;       ///< and its contact phase
   bool ok = false;
   FaultText fault;         ///< why not ok
   Eigen::VectorXd x_free;  ///< over the free dofs
@@ -78,10 +80,11 @@ class GelLinearizer {
 void gel_free_motion_from(const InsertionModel& model, const GelLinearization& linearization,
                           const Eigen::Matrix3Xd& x_gel, Eigen::VectorXd& dx_gel_free);
 
-/// CC for the gel from a linearisation: X = K_v^-1 H_gel^T from the points' columns, W_gel = H X.
-/// Returns the largest rest distance from a row's gel point to the point it borrowed (m).
+/// CC for the gel from a linearisation: the rows' columns of X = K_v^-1 H_gel^T from the points'
+/// columns, and W_gel = H X over H's nonzeros (O(rows^2), whatever the mesh). Returns the largest
+/// rest distance from a row's gel point to the point it borrowed (m).
 double gel_compliance_from(const InsertionModel& model, const GelLinearization& linearization,
-                           const ConstraintRows& rows, ComplianceWorkspace& workspace,
+                           const ConstraintRows& rows, GelRowColumns& columns,
                            ConstraintMatrix& W_gel);
 
 }  // namespace needlesteer::fem

@@ -15,6 +15,7 @@
 #include "fem/gel/gel_model.hpp"
 #include "fem/needle/block_tridiagonal.hpp"
 #include "fem/needle/needle_model.hpp"
+#include "fem/sim/gel_row_columns.hpp"
 #include "fem/sim/gel_tangent.hpp"
 #include "fem/sim/insertion_parameters.hpp"
 #include "robot/serial_chain.hpp"
@@ -124,7 +125,8 @@ struct InsertionData {
   /// loop). Their rows come last, after the first `held_blocks_from` blocks.
   RegistrationTargets registration;
   ComplianceWorkspace needle_workspace;
-  ComplianceWorkspace gel_workspace;
+  ComplianceWorkspace gel_workspace;  ///< sync: X over every free dof
+  GelRowColumns gel_row_columns;      ///< async: X by the rows' points (gel_linearization.hpp)
   ConstraintMatrix W;
   ConstraintMatrix W_gel;
   ConstraintVector delta_free;

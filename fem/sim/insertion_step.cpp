@@ -148,7 +148,7 @@ void compute_compliance(const InsertionModel& model, InsertionData& data, StepRe
   needle_compliance(data.rows.H_needle(), data.K_needle, data.needle_workspace, data.W);
   if (data.gel_linearization != nullptr) {
     report.compliance_proxy_m = gel_compliance_from(model, *data.gel_linearization, data.rows,
-                                                    data.gel_workspace, data.W_gel);
+                                                    data.gel_row_columns, data.W_gel);
   } else {
     gel_compliance(data.rows.H_gel(), model.gel.free_index, data.gel_tangent.factor,
                    data.gel_workspace, data.W_gel);
@@ -178,7 +178,12 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& 
   data.dx_needle = data.dx_needle_free;
   data.dx_needle.noalias() += data.needle_workspace.X() * data.lambda;
   data.dx_gel = data.dx_gel_free;
-  data.dx_gel.noalias() += data.gel_compliance_scale * (data.gel_workspace.X() * data.lambda);
+  if (data.gel_linearization != nullptr) {
+    data.gel_row_columns.add_motion(*data.gel_linearization, data.gel_compliance_scale, data.lambda,
+                                    data.dx_gel);
+  } else {
+    data.dx_gel.noalias() += data.gel_compliance_scale * (data.gel_workspace.X() * data.lambda);
+  }
   if (!data.dx_needle.allFinite() || !data.dx_gel.allFinite() || !data.lambda.allFinite()) {
     report.fault = "the constraint solve produced a non-finite motion";
     return false;
@@ -319,8 +324,11 @@ Eigen::Vector3d corrected_point(const InsertionModel& model, const InsertionData
       const int f =
           model.gel.free_index[3 * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
       if (f >= 0) {
-        x[c] += data.dx_gel_free[f] +
-                data.gel_compliance_scale * data.gel_workspace.X().row(f).dot(lambda);
+        const double corrective =
+            data.gel_linearization != nullptr
+                ? data.gel_row_columns.row_times(*data.gel_linearization, f, lambda)
+                : data.gel_workspace.X().row(f).dot(lambda);
+        x[c] += data.dx_gel_free[f] + data.gel_compliance_scale * corrective;
       }
     }
     p += point.barycentric[k] * x;

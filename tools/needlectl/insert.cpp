@@ -64,12 +64,17 @@ void ramp(Client& client, double rate_per_s, bool progress_bar, LiveTip& errors,
   };
   const auto start = Clock::now();
   auto end_of_ramp = Clock::time_point::max();
+  double last_progress = 0.0;
   for (;;) {
     const double c =
         std::min(1.0, rate_per_s * std::chrono::duration<double>(Clock::now() - start).count());
     client.send_setpoint(c);  // every period: a setpoint older than its allowed age holds
-    if (c >= 1.0 && end_of_ramp == Clock::time_point::max()) {
+    // The daemon's own progress may lag the ramp (a compliance worker behind slows it): the
+    // wait for DONE runs from the ramp's end or from the daemon's last progress, the later.
+    if ((c >= 1.0 && end_of_ramp == Clock::time_point::max()) ||
+        (c >= 1.0 && summary.status.progress > last_progress)) {
       end_of_ramp = Clock::now();
+      last_progress = summary.status.progress;
     }
     client.poll_tips(collect);
     summary.status = client.alive_status();
@@ -83,7 +88,7 @@ void ramp(Client& client, double rate_per_s, bool progress_bar, LiveTip& errors,
       break;
     }
     if (Clock::now() - end_of_ramp > kSettleTimeout) {
-      summary.reason = "the daemon did not reach DONE within 60 s of c = 1";
+      summary.reason = "the daemon did not reach DONE within 60 s of c = 1 and of its last progress";
       break;
     }
     // Faster than the daemon's cycle, so that every cycle sees c advance evenly.
