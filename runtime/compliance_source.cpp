@@ -98,10 +98,6 @@ double ComplianceSource::progress_factor(const fem::InsertionData& data) {
     return 1.0;  // a failed worker is prepare()'s fault, not a wait
   }
   results_->take_new();
-  // A puncture since the linearised state changed the gel's constraints: wait for its own.
-  if (data.phase == fem::ContactPhase::punctured && newest().phase != data.phase) {
-    return 0.0;
-  }
   const double moved_m = (data.needle.tip() - newest().p_WTip).norm();
   const double half_m = 0.5 * config_.hold_distance_m;
   return std::clamp((config_.hold_distance_m - moved_m) / half_m, 0.0, 1.0);
@@ -111,7 +107,7 @@ const char* ComplianceSource::hold_reason(const fem::InsertionData& data) {
   return progress_factor(data) > 0.0
              ? nullptr
              : "waiting for the compliance worker: the tip is compliance.hold_distance_m from "
-               "where the gel's newest linearisation has it, or punctured since";
+               "where the gel's newest linearisation has it";
 }
 
 double ComplianceSource::fault_age_s() const {

@@ -53,8 +53,8 @@ class ComplianceSource {
   /// linearisation, of data's state, computed here; then the worker runs (free-running mode).
   void start(const fem::InsertionData& data, double now_s);
   /// How fast the insertion may progress, from 1 (the linearisation is of a state near this one)
-  /// to 0 (the tip has moved hold_distance_m since, or the needle punctured the gel since): 1 but
-  /// with a free-running worker. Takes the newest linearisation first.
+  /// to 0 (the tip has moved hold_distance_m since): 1 but with a free-running worker. Takes the
+  /// newest linearisation first.
   double progress_factor(const fem::InsertionData& data);
   /// Why a step should wait for the worker (static text), or nullptr: progress_factor() is 0.
   const char* hold_reason(const fem::InsertionData& data);

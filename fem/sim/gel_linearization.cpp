@@ -97,7 +97,6 @@ void fill_request(const InsertionModel& model, const InsertionData& data, double
     }
   }
   request.p_WTip = data.needle.tip();
-  request.phase = data.phase;
   request.u_WTip = data.needle.nodes.back().R * model.needle.elements.back().R0.col(0);
 }
 
@@ -111,7 +110,6 @@ void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequ
   out.source_step = request.step;
   out.source_time_s = request.time_s;
   out.p_WTip = request.p_WTip;
-  out.phase = request.phase;
   out.ok = true;
   if (!tangent_.linearize(model.gel, request.x_gel, model.options.gel_tangent, dx_free_,
                           out.fault)) {

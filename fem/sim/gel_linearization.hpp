@@ -33,7 +33,6 @@ struct LinearizationRequest {
   std::size_t max_points = 0;  ///< points' reserved capacity (more are left out)
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_WTip = Eigen::Vector3d::UnitZ();  ///< the tip's axis, pointing forward
-  ContactPhase phase = ContactPhase::approach;
 
   /// Sized for the model, so that filling it allocates nothing (a copy loses the reserve: make
   /// each one with this constructor).
@@ -51,7 +50,6 @@ struct GelLinearization {
   double source_time_s = 0.0;
   double compute_s = 0.0;                            ///< how long the worker took
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();  ///< the needle's tip in the linearised state
-  ContactPhase phase = ContactPhase::approach;       ///< and its contact phase
   bool ok = false;
   FaultText fault;         ///< why not ok
   Eigen::VectorXd x_free;  ///< over the free dofs
