@@ -5,9 +5,8 @@
 //   HOLD: paused by the operator, the setpoint older than its allowed age, (closed loop) the tip
 //   measurement older than its allowed age, or the compliance worker behind (the tip
 //   compliance.hold_distance_m from the linearised state); the robot holds its last command, and
-//   the state returns to
-//   APPROACH or INSERTING on resume, a fresh setpoint, a fresh measurement, a fresh linearisation
-//   (all needed when several caused it);
+//   the state returns to APPROACH or INSERTING on resume, a fresh setpoint, a fresh measurement,
+//   a fresh linearisation (all needed when several caused it);
 //   FAULT: a numerical failure, a limit, a stale linearisation, or abort: the robot holds its
 //   last safe command and the reason is published; only reset leaves it.
 // Reset returns to READY (IDLE without a trajectory): the controller restarts from the start pose.
@@ -33,7 +32,7 @@ enum class Event : std::uint8_t {
   setpoint_fresh,     ///< a setpoint within its allowed age again
   measurement_stale,  ///< closed loop: the step held, its tip measurement too old (or none yet)
   measurement_fresh,  ///< closed loop: a tip measurement within its allowed age again
-  worker_behind,      ///< the step held: the tip compliance.hold_distance_m from the linearised
+  worker_behind,      ///< the step held: the tip too far from the linearised state's
   worker_caught_up,   ///< a fresher linearisation arrived
   entered_gel,        ///< the controller's step punctured the surface
   reached_end,        ///< c = 1 and the step's target reached

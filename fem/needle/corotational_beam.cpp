@@ -23,11 +23,10 @@ namespace needlesteer::fem {
 
 namespace {
 
-constexpr int kReduced = 9;
-using Row = Eigen::Matrix<double, 1, kReduced>;
-using Rows3 = Eigen::Matrix<double, 3, kReduced>;
-using ReducedVector = Eigen::Matrix<double, kReduced, 1>;
-using ReducedMatrix = Eigen::Matrix<double, kReduced, kReduced>;
+using Row = Eigen::Matrix<double, 1, kBeamReduced>;
+using Rows3 = Eigen::Matrix<double, 3, kBeamReduced>;
+using ReducedVector = Eigen::Matrix<double, kBeamReduced, 1>;
+using ReducedMatrix = Eigen::Matrix<double, kBeamReduced, kBeamReduced>;
 using LocalVector = Eigen::Matrix<double, 7, 1>;  // (stretch, theta1, theta2)
 using LocalMatrix = Eigen::Matrix<double, 7, 7>;
 using Eigen::Matrix3d;
@@ -87,8 +86,8 @@ Kinematics kinematics(const BeamElementRest& rest, const BeamNodeState& n1,
   return k;
 }
 
-Eigen::Matrix<double, 7, kReduced> deformation_jacobian(const Kinematics& k) {
-  Eigen::Matrix<double, 7, kReduced> B;
+Eigen::Matrix<double, 7, kBeamReduced> deformation_jacobian(const Kinematics& k) {
+  Eigen::Matrix<double, 7, kBeamReduced> B;
   B << k.d_stretch, k.d_theta[0], k.d_theta[1];
   return B;
 }
@@ -115,16 +114,6 @@ LocalVector local_deformation(const Kinematics& k) {
   d << k.local.stretch, k.local.theta1, k.local.theta2;
   return d;
 }
-
-// g = P^T g_r, K = P^T K_r P, with the chord change u2 - u1.
-const Eigen::Matrix<double, kReduced, 12> kP = [] {
-  Eigen::Matrix<double, kReduced, 12> P = Eigen::Matrix<double, kReduced, 12>::Zero();
-  P.block<3, 3>(0, 0) = -Matrix3d::Identity();
-  P.block<3, 3>(0, 6) = Matrix3d::Identity();
-  P.block<3, 3>(3, 3) = Matrix3d::Identity();
-  P.block<3, 3>(6, 9) = Matrix3d::Identity();
-  return P;
-}();
 
 // d(B^T f)/dr at fixed f = (N, m1, m2). B^T f = N d_stretch^T + sum_i E_i^T Rr mu_i - w^T M, with
 // mu_i = J^-T(theta_i) m_i and M = mu_1 + mu_2; each factor's derivative in turn.
@@ -164,7 +153,7 @@ ReducedMatrix geometric_stiffness(const Kinematics& k, const LocalVector& f) {
   }
   K -= k.frame_spin.transpose() * dM;
   // The rows of w (as columns w_0, w_1, w_2 of w^T), differentiated, weighted by M.
-  Eigen::Matrix<double, kReduced, kReduced> dw0 = ReducedMatrix::Zero();
+  Eigen::Matrix<double, kBeamReduced, kBeamReduced> dw0 = ReducedMatrix::Zero();
   dw0.topRows<3>() = -(e3 * deta + eta * de3) / l + eta / (l * l) * e3 * dl;
   for (int node = 0; node < 2; ++node) {
     const auto i = static_cast<std::size_t>(node);
@@ -179,6 +168,18 @@ ReducedMatrix geometric_stiffness(const Kinematics& k, const LocalVector& f) {
 }
 
 }  // namespace
+
+const BeamReduction& beam_reduction() {
+  static const BeamReduction P = [] {
+    BeamReduction reduction = BeamReduction::Zero();
+    reduction.block<3, 3>(0, 0) = -Matrix3d::Identity();
+    reduction.block<3, 3>(0, 6) = Matrix3d::Identity();
+    reduction.block<3, 3>(3, 3) = Matrix3d::Identity();
+    reduction.block<3, 3>(6, 9) = Matrix3d::Identity();
+    return reduction;
+  }();
+  return P;
+}
 
 double beam_element_energy(const BeamSection& section, const BeamElementRest& rest,
                            const BeamNodeState& n1, const BeamNodeState& n2) {
@@ -197,7 +198,7 @@ BeamVector beam_element_force(const BeamSection& section, const BeamElementRest&
                               const BeamNodeState& n1, const BeamNodeState& n2) {
   const Kinematics k = kinematics(rest, n1, n2);
   const LocalVector f = local_stiffness(section, rest) * local_deformation(k);
-  return kP.transpose() * (deformation_jacobian(k).transpose() * f);
+  return beam_reduction().transpose() * (deformation_jacobian(k).transpose() * f);
 }
 
 void beam_element_tangent(const BeamSection& section, const BeamElementRest& rest,
@@ -206,10 +207,10 @@ void beam_element_tangent(const BeamSection& section, const BeamElementRest& res
   const Kinematics k = kinematics(rest, n1, n2);
   const LocalMatrix K_l = local_stiffness(section, rest);
   const LocalVector f = K_l * local_deformation(k);
-  const Eigen::Matrix<double, 7, kReduced> B = deformation_jacobian(k);
+  const Eigen::Matrix<double, 7, kBeamReduced> B = deformation_jacobian(k);
   const ReducedMatrix K_r = B.transpose() * K_l * B + geometric_stiffness(k, f);
-  g = kP.transpose() * (B.transpose() * f);
-  K = kP.transpose() * K_r * kP;
+  g = beam_reduction().transpose() * (B.transpose() * f);
+  K = beam_reduction().transpose() * K_r * beam_reduction();
 }
 
 Eigen::Matrix3d rotate_by_spin(const Eigen::Vector3d& spin, const Eigen::Matrix3d& R) {

@@ -14,6 +14,13 @@ namespace needlesteer::fem {
 using BeamVector = Eigen::Matrix<double, 12, 1>;
 using BeamMatrix = Eigen::Matrix<double, 12, 12>;
 
+/// The element's energy depends on the positions only through the chord x2 - x1, so its
+/// derivatives are taken in 9 reduced coordinates r = (chord change, spin 1, spin 2).
+inline constexpr int kBeamReduced = 9;
+using BeamReduction = Eigen::Matrix<double, kBeamReduced, 12>;
+/// r = P (u1, spin1, u2, spin2), the chord change being u2 - u1: g = P^T g_r, K = P^T K_r P.
+const BeamReduction& beam_reduction();
+
 struct BeamNodeState {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
