@@ -88,7 +88,8 @@ void ramp(Client& client, double rate_per_s, bool progress_bar, LiveTip& errors,
       break;
     }
     if (Clock::now() - end_of_ramp > kSettleTimeout) {
-      summary.reason = "the daemon did not reach DONE within 60 s of c = 1 and of its last progress";
+      summary.reason =
+          "the daemon did not reach DONE within 60 s of c = 1 and of its last progress";
       break;
     }
     // Faster than the daemon's cycle, so that every cycle sees c advance evenly.
