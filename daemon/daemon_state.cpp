@@ -59,6 +59,19 @@ bool StateMachine::handle(Event event) {
   return false;
 }
 
+namespace {
+
+// Sets a hold reason's flag; false when it had that value already (the event changes nothing).
+bool set_flag(bool& flag, bool value) {
+  if (flag == value) {
+    return false;
+  }
+  flag = value;
+  return true;
+}
+
+}  // namespace
+
 // The running states: puncture, the end, and the four reasons to hold.
 bool StateMachine::handle_hold_reason(Event event) {
   switch (event) {
@@ -72,52 +85,44 @@ bool StateMachine::handle_hold_reason(Event event) {
       state_ = State::done;
       return true;
     case Event::pause:
-      if (paused_) {
+      if (!set_flag(paused_, true)) {
         return false;
       }
-      paused_ = true;
       break;
     case Event::resume:
-      if (!paused_) {
+      if (!set_flag(paused_, false)) {
         return false;
       }
-      paused_ = false;
       break;
     case Event::setpoint_stale:
-      if (stale_) {
+      if (!set_flag(stale_, true)) {
         return false;
       }
-      stale_ = true;
       break;
     case Event::setpoint_fresh:
-      if (!stale_) {
+      if (!set_flag(stale_, false)) {
         return false;
       }
-      stale_ = false;
       break;
     case Event::measurement_stale:
-      if (measurement_stale_) {
+      if (!set_flag(measurement_stale_, true)) {
         return false;
       }
-      measurement_stale_ = true;
       break;
     case Event::measurement_fresh:
-      if (!measurement_stale_) {
+      if (!set_flag(measurement_stale_, false)) {
         return false;
       }
-      measurement_stale_ = false;
       break;
     case Event::worker_behind:
-      if (worker_behind_) {
+      if (!set_flag(worker_behind_, true)) {
         return false;
       }
-      worker_behind_ = true;
       break;
     case Event::worker_caught_up:
-      if (!worker_behind_) {
+      if (!set_flag(worker_behind_, false)) {
         return false;
       }
-      worker_behind_ = false;
       break;
     default:
       return false;
