@@ -1,9 +1,9 @@
 # Benchmarks: built with the project, run by hand (not part of ctest). See docs/benchmarks.md.
-needlesteer_program(kinematics_bench SOURCES kinematics_bench.cpp LIBS needlesteer_robot)
+needlesteer_program(kinematics_bench SOURCES kinematics_bench.cpp LIBS needlesteer_robot needlesteer_app)
 
-needlesteer_program(mechanics_bench SOURCES mechanics_bench.cpp LIBS needlesteer_gel needlesteer_needle)
+needlesteer_program(mechanics_bench SOURCES mechanics_bench.cpp LIBS needlesteer_gel needlesteer_needle needlesteer_app)
 
-needlesteer_program(insertion_bench SOURCES insertion_bench.cpp LIBS needlesteer_sim needlesteer_config)
+needlesteer_program(insertion_bench SOURCES insertion_bench.cpp LIBS needlesteer_sim needlesteer_config needlesteer_app)
 
 needlesteer_program(daemon_latency_bench SOURCES daemon_latency_bench.cpp LIBS needlesteer_ipc CLI11::CLI11 spdlog::spdlog)
 

@@ -2,10 +2,10 @@
 // Benchmark helpers: medians of repeated timed batches, and a note of the machine they ran on.
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "app/machine_description.hpp"
 
 namespace needlesteer::bench {
 
@@ -26,18 +26,6 @@ double median_ns_per_call(F&& fn, int repeats = 21, int batch = 1000) {
   return samples[static_cast<std::size_t>(repeats / 2)];
 }
 
-/// "CPU model, N hardware threads" from /proc/cpuinfo.
-inline std::string machine_description() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  std::string model = "unknown CPU";
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  }
-  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
-}
+using app::machine_description;
 
 }  // namespace needlesteer::bench

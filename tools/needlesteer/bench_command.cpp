@@ -18,6 +18,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "app/machine_description.hpp"
 #include "app/scenario_options.hpp"
 #include "tools/needlesteer/bench_plot.hpp"
 #include "tools/needlesteer/commands.hpp"
@@ -153,24 +154,11 @@ void write_table(const std::filesystem::path& file, const nlohmann::json& record
   }
 }
 
-std::string machine_description() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  std::string model = "unknown CPU";
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  }
-  return fmt::format("{}, {} hardware threads", model, ::sysconf(_SC_NPROCESSORS_ONLN));
-}
-
 void run(const BenchOptions& options) {
   const std::filesystem::path dir(options.out_dir);
   std::filesystem::create_directories(dir);
   (void)options.scenario.load();  // refuse a bad scenario before minutes of runs
-  const std::string machine = machine_description();
+  const std::string machine = app::machine_description();
   nlohmann::json records = nlohmann::json::array();
   const std::size_t total = options.nodes.size() * options.modes.size();
   for (const int nodes : options.nodes) {
