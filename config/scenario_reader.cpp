@@ -258,6 +258,7 @@ ComplianceConfig read_compliance(TableReader table) {
   compliance.refresh_every_steps = table.integer("refresh_every_steps", Range::closed(0, 10000));
   compliance.hold_distance_m = table.number("hold_distance_m", Range::left_open(0.0, 0.1));
   compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
+  compliance.worker_threads = table.integer("worker_threads", Range::closed(0, 256));
   compliance.test_worker_delay_s = table.number("test_worker_delay_s", Range::closed(0.0, 60.0));
   table.finish();
   return compliance;

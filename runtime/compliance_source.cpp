@@ -4,6 +4,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "runtime/thread_pools.hpp"
+
 namespace needlesteer::runtime {
 
 namespace {
@@ -63,6 +65,7 @@ void ComplianceSource::stop_worker() {
 }
 
 void ComplianceSource::run_worker() {
+  limit_thread_pools(worker_pool_threads(config_.worker_threads));
   try {
     while (!stop_.load(std::memory_order_relaxed)) {
       if (!requests_->take_new()) {

@@ -73,7 +73,7 @@ needlesteer_test(registration_tests
   LIBS needlesteer_inverse needlesteer_config)
 
 needlesteer_test(runtime_tests
-  SOURCES compliance_source_test.cpp lockfree_test.cpp
+  SOURCES compliance_source_test.cpp lockfree_test.cpp thread_pools_test.cpp
   LIBS needlesteer_runtime)
 target_compile_definitions(runtime_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

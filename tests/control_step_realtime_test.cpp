@@ -4,6 +4,7 @@
 // anchors, counted by the malloc hook on the calling thread only: the compliance worker allocates
 // freely, in its own thread. Closed loop too: a plant's tip and marker readings registered each
 // cycle. Nor does it enter a thread pool (OpenMP, BLAS): those are the worker's alone.
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <thread>
@@ -20,6 +21,32 @@
 
 using namespace needlesteer;
 
+namespace {
+
+// Under load (ctest runs tests side by side) the compliance worker may fall behind; the loop
+// then holds until it has caught up (docs/SAFETY.md), as it should. The cycles go on past the
+// planned ones until the progress the loop follows has reached the setpoint's last (at most 30 s
+// more), so the insertion still reaches its anchors and ends stepping.
+class WorkerCatchUp {
+ public:
+  static constexpr std::uint32_t kPlannedCycles = 240;
+  /// Whether to run cycle k, given the loop and its status after cycle k - 1.
+  bool more(std::uint32_t k, const daemon::ControlLoop& loop, const ipc::Status& status) {
+    held_cycles_ += loop.machine().worker_behind() ? 1 : 0;
+    const bool behind = status.progress < progress(kPlannedCycles) - 1e-9;
+    return k <= kPlannedCycles || (behind && k <= kMostCycles);
+  }
+  /// The setpoint's progress at cycle k: 0.0025 a cycle (6 mm/s along the path), then held.
+  static double progress(std::uint32_t k) { return 0.0025 * std::min(k, kPlannedCycles); }
+  [[nodiscard]] std::uint32_t held_cycles() const { return held_cycles_; }
+
+ private:
+  static constexpr std::uint32_t kMostCycles = kPlannedCycles + 1200;
+  std::uint32_t held_cycles_ = 0;
+};
+
+}  // namespace
+
 TEST_CASE("A control cycle allocates nothing after the first, through puncture and new anchors",
           "[realtime]") {
   const config::Scenario scenario = config::load_scenario(
@@ -34,9 +61,11 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   std::size_t pool_entries = 0;
   const std::size_t all_pool_entries_before = testing::thread_pool_entries();
   std::uint32_t most_rows = 0;
-  for (std::uint32_t k = 1; k <= 240; ++k) {
-    // 6 mm/s along the path: the tip enters the gel, then an anchor every 10 mm.
-    inputs.setpoint.publish({0.0025 * k, k, daemon::monotonic_ns()});
+  ipc::Status status{};
+  WorkerCatchUp catch_up;
+  for (std::uint32_t k = 1; catch_up.more(k, loop, status); ++k) {
+    // The tip enters the gel, then an anchor every 10 mm.
+    inputs.setpoint.publish({WorkerCatchUp::progress(k), k, daemon::monotonic_ns()});
     const testing::ThreadAllocationScope scope;
     const std::size_t pool_before = testing::thread_pool_entries_of_this_thread();
     loop.cycle(daemon::monotonic_ns());
@@ -45,12 +74,12 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
     daemon::CycleSamples samples;
     while (outputs.cycles.pop(samples)) {
     }
-    ipc::Status status{};
     if (outputs.status.read_new(status)) {
       most_rows = std::max(most_rows, status.constraint_count);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker's time
   }
+  CAPTURE(catch_up.held_cycles());
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(most_rows >= 6 + 3 * 4);  // chi and at least 4 anchors: new constraints were made
   CHECK(after_first == 0);
@@ -88,8 +117,9 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
   plant::PlantReadings readings = plant.sense(ipc::wall_clock_s());
   std::size_t after_first = 0;
   ipc::Status status{};
-  for (std::uint32_t k = 1; k <= 240; ++k) {
-    inputs.setpoint.publish({0.0025 * k, k, daemon::monotonic_ns()});
+  WorkerCatchUp catch_up;
+  for (std::uint32_t k = 1; catch_up.more(k, loop, status); ++k) {
+    inputs.setpoint.publish({WorkerCatchUp::progress(k), k, daemon::monotonic_ns()});
     if (readings.tip) {
       inputs.tip_measurement.publish(*readings.tip);
     }
@@ -106,12 +136,12 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
       q_command_rad = Eigen::Map<const robot::JointVector>(samples.command.position_rad);
     }
     outputs.status.read_new(status);
-    plant.follow(cycle_s + kPeriod_s, q_command_rad, 0.0025 * k);
+    plant.follow(cycle_s + kPeriod_s, q_command_rad, WorkerCatchUp::progress(k));
     std::this_thread::sleep_for(
         std::chrono::duration<double>(cycle_s + kPeriod_s - ipc::wall_clock_s()));
     readings = plant.sense(cycle_s + kPeriod_s);
   }
-  CAPTURE(status.fault_reason, status.measurement_refusal_reason);
+  CAPTURE(status.fault_reason, status.measurement_refusal_reason, catch_up.held_cycles());
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(status.measurements_accepted >= 230);      // the tip's, one a cycle
   CHECK(status.measurements_refused == 0);         // the markers' among them
