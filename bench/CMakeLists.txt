@@ -13,3 +13,6 @@ needlesteer_program(soak_bench SOURCES soak_bench.cpp
 target_compile_definitions(soak_bench PRIVATE NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
                                               NEEDLECTL="$<TARGET_FILE:needlectl>")
 add_dependencies(soak_bench needlesteerd needlectl)
+
+# The worker's refresh: refactorising against the conjugate gradient on an older factor.
+needlesteer_program(refresh_bench SOURCES refresh_bench.cpp LIBS needlesteer_sim needlesteer_config needlesteer_app)

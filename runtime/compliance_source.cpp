@@ -18,6 +18,11 @@ bool free_running(const config::ComplianceConfig& config) {
   return config.mode == config::ComplianceMode::async && config.refresh_every_steps == 0;
 }
 
+// The steps over which the tip's speed and the commits' period are taken.
+constexpr int kSpeedWindowSteps = 8;
+// The lead covers this many times the tip's expected travel until a newer linearisation is used.
+constexpr double kLeadMargin = 2.0;
+
 }  // namespace
 
 double compliance_clock_s() {
@@ -42,6 +47,7 @@ void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
   }
   stop_worker();
   fem::fill_request(model_, data, now_s, request_);
+  remember_commit(data, now_s);
   steps_since_refresh_ = 0;
   if (lockstep(config_)) {
     linearizer_.compute(model_, request_, lockstep_);
@@ -146,17 +152,52 @@ void ComplianceSource::committed(const fem::InsertionData& data, double now_s) {
   if (sync()) {
     return;
   }
-  commit_times_s_[static_cast<std::size_t>(data.steps) % commit_times_s_.size()] = now_s;
+  remember_commit(data, now_s);
   if (lockstep(config_)) {
     if (++steps_since_refresh_ >= config_.refresh_every_steps) {
       steps_since_refresh_ = 0;
       fem::fill_request(model_, data, now_s, request_);
+      request_.lead_m = lead_m(data);
       linearizer_.compute(model_, request_, lockstep_);
     }
     return;
   }
-  fem::fill_request(model_, data, now_s, requests_->write_slot());
+  fem::LinearizationRequest& request = requests_->write_slot();
+  fem::fill_request(model_, data, now_s, request);
+  request.lead_m = lead_m(data);
   requests_->publish_written();
+}
+
+void ComplianceSource::remember_commit(const fem::InsertionData& data, double now_s) {
+  const auto slot = static_cast<std::size_t>(data.steps) % commit_times_s_.size();
+  commit_times_s_[slot] = now_s;
+  commit_tips_m_[slot] = data.needle.tip();
+}
+
+// How far the tip may go before a newer linearisation than the one requested now is in use: its
+// travel per step over the last steps, times the steps until then (lock-step: the refresh
+// interval; free-running: the worker's refresh time over the commits' period, and one more), with
+// a margin; at most one anchor spacing, and with a free-running worker at most hold_distance_m
+// (the session holds there).
+double ComplianceSource::lead_m(const fem::InsertionData& data) const {
+  const int steps = std::min(data.steps, kSpeedWindowSteps);
+  const double spacing_m = model_.interaction.anchor_spacing_m;
+  if (steps < 1) {
+    return free_running(config_) ? std::min(spacing_m, config_.hold_distance_m) : spacing_m;
+  }
+  const int size = static_cast<int>(commit_times_s_.size());
+  const auto slot = [size](int step) { return static_cast<std::size_t>(step % size); };
+  const double travel_m =
+      (commit_tips_m_[slot(data.steps)] - commit_tips_m_[slot(data.steps - steps)]).norm() / steps;
+  double steps_ahead = config_.refresh_every_steps;
+  if (free_running(config_)) {
+    const double period_s =
+        (commit_times_s_[slot(data.steps)] - commit_times_s_[slot(data.steps - steps)]) / steps;
+    steps_ahead = newest().compute_s / std::max(period_s, 1e-6) + 1.0;
+  }
+  const double most_m =
+      free_running(config_) ? std::min(spacing_m, config_.hold_distance_m) : spacing_m;
+  return std::min(kLeadMargin * travel_m * steps_ahead, most_m);
 }
 
 LinearizationStatus ComplianceSource::status(const fem::InsertionData& data, double now_s) const {

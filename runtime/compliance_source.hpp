@@ -79,6 +79,8 @@ class ComplianceSource {
  private:
   void stop_worker();
   void run_worker();
+  void remember_commit(const fem::InsertionData& data, double now_s);
+  [[nodiscard]] double lead_m(const fem::InsertionData& data) const;
   [[nodiscard]] const fem::GelLinearization& newest() const;
 
   const fem::InsertionModel& model_;
@@ -87,8 +89,9 @@ class ComplianceSource {
   fem::GelLinearization lockstep_;     ///< lock-step: the linearisation in use
   fem::GelLinearizer linearizer_;      ///< lock-step's, and the worker's
   int steps_since_refresh_ = 0;
-  /// When the last steps were committed, by step number modulo the size.
+  /// When the last steps were committed, and the tip then, by step number modulo the size.
   std::array<double, 64> commit_times_s_{};
+  std::array<Eigen::Vector3d, 64> commit_tips_m_{};
   // Free-running: requests to the worker, linearisations back, each the newest only.
   std::unique_ptr<runtime::LatestValue<fem::LinearizationRequest>> requests_;
   std::unique_ptr<runtime::LatestValue<fem::GelLinearization>> results_;

@@ -101,6 +101,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
 
 void InsertionSession::commit(double c, CycleResult& result) {
   compliance_.committed(data_, compliance_clock_s());
+  last_step_ = result.step;
   result.qdot_rad_s = (result.q_rad - q_rad_) * scenario_.run.rate_Hz;
   options_.limits.last_step_rad = result.q_rad - q_rad_;  // the next step's acceleration bound
   q_rad_ = result.q_rad;
@@ -146,6 +147,10 @@ CycleResult InsertionSession::hold(double c) {
   options_.limits.last_step_rad.setZero();  // a held robot stands: the next step starts from rest
   feedback_.record(model_, data_, now_s_ + 1.0 / scenario_.run.rate_Hz);
   CycleResult result;
+  // The state stands as the last step left it: that step's report, without its events and times.
+  result.step = last_step_;
+  result.step.punctured_now = false;
+  result.step.times = {};
   result.q_rad = q_rad_;
   measure(c, result);
   result.linearization = compliance_.status(data_, compliance_clock_s());

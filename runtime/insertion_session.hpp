@@ -147,6 +147,7 @@ class InsertionSession {
   const config::StartPose start_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
+  fem::StepReport last_step_;  ///< the last committed step's report: what a held cycle reports
   ComplianceSource compliance_;
   fem::EmbeddedPath path_;
   fem::InverseOptions options_;  ///< not const: a test fault may change it

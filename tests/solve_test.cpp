@@ -136,3 +136,35 @@ TEST_CASE("Preconditioned CG converges, and an older factorisation preconditions
   INFO("Jacobi " << with_jacobi.iterations << " iterations, old factor " << with_old.iterations);
   CHECK(with_old.iterations * 3 < with_jacobi.iterations);
 }
+
+TEST_CASE(
+    "Preconditioned CG on many columns: each as alone, a zero column exact, and an indefinite "
+    "matrix reported",
+    "[solve]") {
+  const SymmetricLower A = laplacian(10, 0.05);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(A.rows(), 3);
+  B.col(0).setOnes();
+  B(3, 2) = 1.0;  // one node's load; column 1 stays zero
+  JacobiPreconditioner jacobi(A);
+  CgWorkspace workspace;
+  Eigen::MatrixXd X = Eigen::MatrixXd::Ones(A.rows(), 3);  // not the solution anywhere
+  const CgResult together = conjugate_gradient(A, B, X, jacobi, 1e-10, 1000, workspace);
+  REQUIRE(together.converged);
+  CHECK(together.relative_residual <= 1e-10);
+  CHECK(X.col(1).isZero(0.0));
+  for (const Eigen::Index j : {0, 2}) {
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows());
+    const CgResult alone = conjugate_gradient(A, Eigen::VectorXd(B.col(j)), x, jacobi, 1e-10, 1000);
+    CHECK(alone.iterations <= together.iterations);  // the slowest column's count
+    CHECK((X.col(j) - x).norm() <= 1e-12 * x.norm());
+  }
+  // Half the diagonal taken off: eigenvalues on both sides of zero, the diagonal (Jacobi) still
+  // positive; the iteration meets negative curvature and says so.
+  SymmetricLower shift(A.rows(), A.cols());
+  shift.setIdentity();
+  const SymmetricLower indefinite = A - 0.5 * A.coeff(0, 0) * shift;
+  X.setZero();
+  const CgResult result = conjugate_gradient(indefinite, B, X, jacobi, 1e-10, 1000, workspace);
+  CHECK(result.indefinite);
+  CHECK_FALSE(result.converged);
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -11,10 +12,12 @@ namespace needlesteer::fem {
 
 namespace {
 
-// Points ahead of the tip (besides the tip's own) the worker computes columns for, spread over
-// one anchor spacing: a new anchor borrows from one at most spacing / (2 kPointsAhead) away
-// while the linearisation is younger than the tip's travel over one spacing.
-constexpr int kPointsAhead = 4;
+// The points ahead of the tip the worker computes columns for (besides the tip's own) are at most
+// this far apart over the request's lead: a new anchor or the tip's contact borrows from one at
+// most half this far away while the tip stays within the lead.
+constexpr double kAheadSpacing_m = 0.5e-3;
+// The most points ahead (a longer lead spaces them further apart).
+constexpr int kMostPointsAhead = 8;
 
 // The largest number of anchors the shaft can hold (one per anchor spacing along the needle),
 // with room for the constraints of a step that adds one.
@@ -72,7 +75,9 @@ std::optional<Anchor> entry_point(const InsertionModel& model) {
 }  // namespace
 
 LinearizationRequest::LinearizationRequest(const InsertionModel& model)
-    : x_gel(model.gel_rest_W), max_points(point_capacity(model)) {
+    : x_gel(model.gel_rest_W),
+      max_points(point_capacity(model)),
+      lead_m(model.interaction.anchor_spacing_m) {
   points.reserve(max_points);
 }
 
@@ -127,10 +132,14 @@ void GelLinearizer::compute(const InsertionModel& model, const LinearizationRequ
   if (entry_) {
     out.points.push_back(*entry_);
   }
-  // Where the next anchors will be made: the material points at the tip and ahead of it.
+  // Where the next anchors and the tip's contact will be before a newer linearisation is in use:
+  // the material points at the tip and ahead of it over the lead.
   const TetLocator locator(model.gel.mesh, request.x_gel);
-  for (int k = 0; k <= kPointsAhead; ++k) {
-    const double ahead_m = model.interaction.anchor_spacing_m * k / kPointsAhead;
+  const double lead_m = std::max(request.lead_m, kAheadSpacing_m);
+  const int ahead =
+      std::min(static_cast<int>(std::ceil(lead_m / kAheadSpacing_m)), kMostPointsAhead);
+  for (int k = 0; k <= ahead; ++k) {
+    const double ahead_m = lead_m * k / ahead;
     if (const auto at = locator.locate(request.p_WTip + ahead_m * request.u_WTip)) {
       out.points.push_back({-1, at->tet, at->barycentric});
     }

@@ -5,8 +5,8 @@
 //  - the compliance columns G_p = K_v(x_L)^-1 B_p^T of the gel material points the constraints act
 //    on (B_p interpolates the point from its tetrahedron's nodes): the anchors, the tip contact,
 //    the registered markers (closed loop), the entry point, and the material points at the tip and
-//    ahead of it along its axis up to one anchor spacing, where the next anchors will be made (the
-//    worker works ahead).
+//    ahead of it along its axis over the request's lead, where the next anchors and the tip's
+//    contact will be before a newer linearisation is in use (the worker works ahead).
 // A constraint row r on point p with world direction d has H_r = -d^T B_p (constraint_rows.hpp),
 // so its column K_v^-1 H_r^T = -G_p d and W_gel = H_gel X (eq. 10) need no solve with K_v, and
 // the corrective motion x_free + X lambda is the quasi-static gel linearised about x_L under the
@@ -33,6 +33,9 @@ struct LinearizationRequest {
   std::size_t max_points = 0;  ///< points' reserved capacity (more are left out)
   Eigen::Vector3d p_WTip = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_WTip = Eigen::Vector3d::UnitZ();  ///< the tip's axis, pointing forward
+  /// How far ahead of the tip to compute columns (m): one anchor spacing unless the caller knows
+  /// better (runtime/compliance_source sizes it by the insertion's speed). fill_request keeps it.
+  double lead_m = 0.0;
 
   /// Sized for the model, so that filling it allocates nothing (a copy loses the reserve: make
   /// each one with this constructor).

@@ -112,9 +112,6 @@ void RunStatistics::add(const StepRecord& record) {
   needle_max_stress_Pa_ = std::max(needle_max_stress_Pa_, report.needle_max_stress_Pa);
   path_max_displacement_m_ =
       std::max(path_max_displacement_m_, record.tracking.path_max_displacement_m);
-  nlcp_iterations_max_ = std::max(nlcp_iterations_max_, report.nlcp.iterations);
-  nlcp_violation_max_m_ = std::max(nlcp_violation_max_m_, report.nlcp.violation_m);
-  nlcp_unconverged_ += report.nlcp.converged ? 0 : 1;
   if (record.counted) {
     path_errors_m_.push_back(record.tracking.path_error_m);
   }
@@ -124,7 +121,10 @@ void RunStatistics::add(const StepRecord& record) {
   wrist_singularity_min_rad_ =
       std::min(wrist_singularity_min_rad_, record.tracking.wrist_singularity_rad);
   last_ = record;
-  if (!record.held) {  // a held cycle took no step: no time, and its age is no step's
+  if (!record.held) {  // a held cycle took no step: no time, no solve, and its age is no step's
+    nlcp_iterations_max_ = std::max(nlcp_iterations_max_, report.nlcp.iterations);
+    nlcp_violation_max_m_ = std::max(nlcp_violation_max_m_, report.nlcp.violation_m);
+    nlcp_unconverged_ += report.nlcp.converged ? 0 : 1;
     times_.push_back(report.times);
     age_steps_.push_back(linearization.age_steps);
   }
