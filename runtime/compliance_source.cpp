@@ -180,10 +180,12 @@ void ComplianceSource::remember_commit(const fem::InsertionData& data, double no
 // a margin; at most one anchor spacing, and with a free-running worker at most hold_distance_m
 // (the session holds there).
 double ComplianceSource::lead_m(const fem::InsertionData& data) const {
-  const int steps = std::min(data.steps, kSpeedWindowSteps);
   const double spacing_m = model_.interaction.anchor_spacing_m;
+  const double most_m =
+      free_running(config_) ? std::min(spacing_m, config_.hold_distance_m) : spacing_m;
+  const int steps = std::min(data.steps, kSpeedWindowSteps);
   if (steps < 1) {
-    return free_running(config_) ? std::min(spacing_m, config_.hold_distance_m) : spacing_m;
+    return most_m;  // no speed to go by yet
   }
   const int size = static_cast<int>(commit_times_s_.size());
   const auto slot = [size](int step) { return static_cast<std::size_t>(step % size); };
@@ -195,8 +197,6 @@ double ComplianceSource::lead_m(const fem::InsertionData& data) const {
         (commit_times_s_[slot(data.steps)] - commit_times_s_[slot(data.steps - steps)]) / steps;
     steps_ahead = newest().compute_s / std::max(period_s, 1e-6) + 1.0;
   }
-  const double most_m =
-      free_running(config_) ? std::min(spacing_m, config_.hold_distance_m) : spacing_m;
   return std::min(kLeadMargin * travel_m * steps_ahead, most_m);
 }
 

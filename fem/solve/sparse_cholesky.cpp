@@ -23,7 +23,7 @@ struct SparseCholesky::Impl {
     // tries METIS only when AMD's fill looks poor, and so keeps AMD on these tetrahedral gels up
     // to a few thousand nodes, where nested dissection needs 1.9 times fewer flops (at 1,800
     // nodes: 3.4e8 against 6.4e8, a factorisation of 44 ms against 51 to 60; docs/PERFORMANCE.md).
-    // The analysis, once per mesh, costs the second ordering (12 ms there).
+    // The analysis, once per mesh, costs the second ordering (about 10 ms there).
     common.nmethods = 3;  // method[0] is the given ordering, which is skipped: there is none
     common.print = 0;
     common.error_handler = nullptr;

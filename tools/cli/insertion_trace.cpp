@@ -193,6 +193,7 @@ nlohmann::json RunStatistics::to_json() const {
           {"insertion_depth_mm", last_.report.inserted_length_m * 1e3},
           {"tip_depth_mm", last_.report.tip_depth_m * 1e3},
           {"path_error_mean_mm", mean(path_errors_m_) * 1e3},
+          {"counted_steps", path_errors_m_.size()},
           {"path_error_max_mm", largest(path_errors_m_) * 1e3},
           {"final_target_error_mm", last_.tracking.target_error_m * 1e3},
           {"final_c", last_.tracking.c},

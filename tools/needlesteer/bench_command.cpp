@@ -103,10 +103,16 @@ nlohmann::json record_of(const nlohmann::json& s, const std::string& mode, const
     return total_ms > 0.0 ? 100.0 * s["phase_time_ms_mean"][phase].get<double>() / total_ms : 0.0;
   };
   const bool async = mode == "async";
+  // A run stopped by --sync-steps before the puncture has no tracked step: no error to show.
+  const bool tracked = s["counted_steps"].get<std::size_t>() > 0;
+  const char* ended = s["completed"] != true                     ? "FAULT"
+                      : s["final_c"].get<double>() >= 1.0 - 1e-9 ? "path's end"
+                                                                 : "step cap";
   return {{"nodes", s["nodes"]},
           {"tets", s["tets"]},
           {"mode", mode},
           {"completed", s["completed"]},
+          {"ended", ended},
           {"steps", s["steps"]},
           {"step_ms_median", s["step_time_ms_median"]},
           {"step_ms_p99", s["step_time_ms_p99"]},
@@ -118,8 +124,8 @@ nlohmann::json record_of(const nlohmann::json& s, const std::string& mode, const
           {"linearisation_age_steps_median",
            async ? s["linearisation_age_steps_median"] : nlohmann::json()},
           {"worker_held_steps", s["worker_held_steps"]},
-          {"path_error_mean_mm", s["path_error_mean_mm"]},
-          {"target_error_mean_mm", s["target_error_mean_mm"]},
+          {"path_error_mean_mm", tracked ? s["path_error_mean_mm"] : nlohmann::json()},
+          {"target_error_mean_mm", tracked ? s["target_error_mean_mm"] : nlohmann::json()},
           {"peak_rss_MiB", child.peak_rss_MiB},
           {"wall_s", child.wall_s}};
 }
@@ -139,7 +145,7 @@ void write_table(const std::filesystem::path& file, const nlohmann::json& record
      << ". Step times in ms (median, p99), phase shares of the mean step in %, the worker's\n"
         "refresh in ms, the linearisation's age in steps (median), errors in mm, memory in MiB.\n\n"
         "| nodes | tets | mode | step p50 | step p99 | FM % | CD % | CC % | SC % | refresh p50 | "
-        "age p50 | held | path error mean | peak RSS | completed |\n"
+        "age p50 | held | path error mean | peak RSS | ended |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const nlohmann::json& r : records) {
     md << fmt::format(
@@ -150,7 +156,7 @@ void write_table(const std::filesystem::path& file, const nlohmann::json& record
         cell(r["worker_refresh_ms_median"], "{:.0f}"),
         cell(r["linearisation_age_steps_median"], "{:.0f}"), cell(r["worker_held_steps"]),
         cell(r["path_error_mean_mm"], "{:.3f}"), cell(r["peak_rss_MiB"], "{:.0f}"),
-        cell(r["completed"]));
+        r["ended"].get<std::string>());
   }
 }
 
