@@ -91,7 +91,7 @@ struct BeamElementRest {
 /// The element's deformation in its corotated frame Rr: stretch and the nodes' local rotations.
 template <class T>
 struct BeamLocalDeformation {
-  T stretch;
+  T stretch{};
   Vec3<T> theta1;  ///< (twist, bending about e2, bending about e3) at node 1
   Vec3<T> theta2;  ///< the same at node 2
   Mat3<T> frame;   ///< Rr = (e1, e2, e3) in the world frame
