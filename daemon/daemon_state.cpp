@@ -72,60 +72,40 @@ bool set_flag(bool& flag, bool value) {
 
 }  // namespace
 
-// The running states: puncture, the end, and the four reasons to hold.
-bool StateMachine::handle_hold_reason(Event event) {
+std::pair<bool*, bool> StateMachine::flag_of(Event event) {
   switch (event) {
     case Event::entered_gel:
-      if (in_gel_) {
-        return false;
-      }
-      in_gel_ = true;
-      break;
-    case Event::reached_end:
-      state_ = State::done;
-      return true;
+      return {&in_gel_, true};
     case Event::pause:
-      if (!set_flag(paused_, true)) {
-        return false;
-      }
-      break;
+      return {&paused_, true};
     case Event::resume:
-      if (!set_flag(paused_, false)) {
-        return false;
-      }
-      break;
+      return {&paused_, false};
     case Event::setpoint_stale:
-      if (!set_flag(stale_, true)) {
-        return false;
-      }
-      break;
+      return {&stale_, true};
     case Event::setpoint_fresh:
-      if (!set_flag(stale_, false)) {
-        return false;
-      }
-      break;
+      return {&stale_, false};
     case Event::measurement_stale:
-      if (!set_flag(measurement_stale_, true)) {
-        return false;
-      }
-      break;
+      return {&measurement_stale_, true};
     case Event::measurement_fresh:
-      if (!set_flag(measurement_stale_, false)) {
-        return false;
-      }
-      break;
+      return {&measurement_stale_, false};
     case Event::worker_behind:
-      if (!set_flag(worker_behind_, true)) {
-        return false;
-      }
-      break;
+      return {&worker_behind_, true};
     case Event::worker_caught_up:
-      if (!set_flag(worker_behind_, false)) {
-        return false;
-      }
-      break;
+      return {&worker_behind_, false};
     default:
-      return false;
+      return {nullptr, false};
+  }
+}
+
+// The running states: puncture, the end, and the four reasons to hold.
+bool StateMachine::handle_hold_reason(Event event) {
+  if (event == Event::reached_end) {
+    state_ = State::done;
+    return true;
+  }
+  const auto [flag, value] = flag_of(event);
+  if (flag == nullptr || !set_flag(*flag, value)) {
+    return false;
   }
   leave_hold_if_clear();
   return true;

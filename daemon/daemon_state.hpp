@@ -13,6 +13,7 @@
 // Pure: the daemon feeds it events and acts on the state; real-time safe.
 #include <cstdint>
 #include <string_view>
+#include <utility>
 
 #include "ipc/state.hpp"
 
@@ -61,6 +62,9 @@ class StateMachine {
 
  private:
   bool handle_hold_reason(Event event);
+  /// The flag an event sets (true) or clears (false): puncture's, or a reason to hold; nullptr for
+  /// another event.
+  std::pair<bool*, bool> flag_of(Event event);
   void leave_hold_if_clear();
 
   State state_ = State::idle;
