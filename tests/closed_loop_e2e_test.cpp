@@ -35,6 +35,7 @@ using needlesteer::testing::kTool;
 using needlesteer::testing::run_program;
 using needlesteer::testing::RunningDaemon;
 using needlesteer::testing::TemporaryFolder;
+using needlesteer::testing::wait_status;
 
 namespace {
 
@@ -80,20 +81,6 @@ struct RunningPlant {
   std::filesystem::path summary;
   ChildProcess process;
 };
-
-// The first status that satisfies `holds` within `timeout` (the last one seen otherwise).
-ipc::Status wait_status(ipc::Reader<ipc::Status>& statuses,
-                        const std::function<bool(const ipc::Status&)>& holds,
-                        std::chrono::milliseconds timeout) {
-  ipc::Status status{};
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (statuses.wait_newest(status, 50ms) > 0 && holds(status)) {
-      return status;
-    }
-  }
-  return status;
-}
 
 bool in_state(const ipc::Status& status, ipc::State state) {
   return status.state == static_cast<std::uint8_t>(state);
@@ -240,9 +227,11 @@ struct Attacker {
     tracker.tracking = false;
     std::this_thread::sleep_for(30ms);
     writer.write(sample);
-    std::this_thread::sleep_for(50ms);  // two control cycles: the refused one was read
+    // Quiet until the refusal shows: on a loaded machine the reader can be late, and a sensor
+    // topic keeps the newest sample only.
+    const ipc::Status shown = wait_status(statuses, shows, 2s);
     tracker.tracking = true;
-    return wait_status(statuses, shows, 2s);
+    return shown;
   }
 
   ipc::TipMeasurement tip_now(const Eigen::Vector3d& p_WTip) {

@@ -32,6 +32,7 @@ using needlesteer::testing::kTool;
 using needlesteer::testing::run_program;
 using needlesteer::testing::RunningDaemon;
 using needlesteer::testing::TemporaryFolder;
+using needlesteer::testing::wait_status;
 using needlesteer::testing::write_file;
 
 namespace {
@@ -338,28 +339,39 @@ struct CommandMonitor {
   }
 };
 
-// A hostile client's samples, each refused at the daemon's reader.
-void send_hostile_samples(const ipc::Participant& attacker) {
+// A hostile client's samples, each refused at the daemon's reader; false when one was not.
+bool send_hostile_samples(const ipc::Participant& attacker) {
   ipc::Writer<ipc::Setpoint> setpoints(attacker);
   ipc::Writer<ipc::JointState> joint_states(attacker);
   ipc::Writer<ipc::Command> commands(attacker);
+  ipc::Reader<ipc::Status> statuses(attacker);
   std::this_thread::sleep_for(500ms);  // matched
   std::uint32_t n = 1000;
+  std::uint32_t refused = 0;
+  bool each_refused = true;
+  // A setpoint's and a joint state's history keeps the newest sample only: the next is sent once
+  // this one was judged, or a loaded machine's late reader would see only the later.
+  const auto judged = [&] {
+    const std::uint32_t count = ++refused;
+    const auto counts = [count](const ipc::Status& s) { return s.rejected_sample_count >= count; };
+    each_refused = counts(wait_status(statuses, counts, 5s)) && each_refused;
+  };
   for (const double c : {std::numeric_limits<double>::infinity(), 2.0, 1e308,
                          std::numeric_limits<double>::quiet_NaN(), -0.5}) {
     ipc::Setpoint setpoint{};
     setpoint.sequence_number = ++n;
     setpoint.progress = c;
     setpoints.write(setpoint);
-    std::this_thread::sleep_for(30ms);
+    judged();
   }
   ipc::JointState state{};
   state.position_rad[3] = std::numeric_limits<double>::quiet_NaN();
   joint_states.write(state);
+  judged();
   ipc::Command command{};
   command.action = 9;
   commands.write(command);
-  std::this_thread::sleep_for(30ms);
+  judged();
   for (int k = 0; k < 200; ++k) {  // valid, but jumps to 1: limited to the progress rate
     ipc::Setpoint jump{};
     jump.sequence_number = ++n;
@@ -367,6 +379,7 @@ void send_hostile_samples(const ipc::Participant& attacker) {
     setpoints.write(jump);
     std::this_thread::sleep_for(1ms);
   }
+  return each_refused;
 }
 
 }  // namespace
@@ -391,9 +404,9 @@ TEST_CASE(
           .status == 0);
   auto insertion = std::async(std::launch::async,
                               [&] { return run_program(daemon.ctl("insert --speed 7.68")); });
-  const auto attack = std::async(std::launch::async, [&] {
+  auto attack = std::async(std::launch::async, [&] {
     std::this_thread::sleep_for(2s);
-    send_hostile_samples(ipc::Participant(client_settings(daemon.domain)));
+    return send_hostile_samples(ipc::Participant(client_settings(daemon.domain)));
   });
   while (insertion.wait_for(10ms) != std::future_status::ready) {
     drain();
@@ -410,6 +423,7 @@ TEST_CASE(
   CHECK(monitor.acceleration_ratio <= 1.0);
   ipc::Status status{};
   REQUIRE(statuses.wait_newest(status, 2s) > 0);
+  CHECK(attack.get());                       // each judged before the next was sent
   CHECK(status.rejected_sample_count == 7);  // 5 setpoints, the joint state, the command
   CHECK(status.progress_limited_cycles >= 1);
   CHECK(status.state == 5);  // DONE

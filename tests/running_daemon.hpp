@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "daemon_process.hpp"
 #include "dds_test_domain.hpp"
+#include "ipc/endpoint.hpp"
 #include "scenario_file.hpp"
 
 namespace needlesteer::testing {
@@ -77,6 +79,20 @@ inline ipc::DdsSettings client_settings(std::uint32_t domain,
   ipc::DdsSettings settings = testing::test_dds_settings(config);
   settings.domain_id = domain;
   return settings;
+}
+
+// The first status that satisfies `holds` within `timeout` (the last one seen otherwise).
+inline ipc::Status wait_status(ipc::Reader<ipc::Status>& statuses,
+                               const std::function<bool(const ipc::Status&)>& holds,
+                               std::chrono::milliseconds timeout) {
+  ipc::Status status{};
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (statuses.wait_newest(status, std::chrono::milliseconds(50)) > 0 && holds(status)) {
+      return status;
+    }
+  }
+  return status;
 }
 
 }  // namespace needlesteer::testing
