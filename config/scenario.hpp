@@ -256,9 +256,16 @@ struct DaemonConfig {
   int realtime_priority = 0;  ///< SCHED_FIFO priority of the control thread; 0: ordinary
   int cpu = -1;               ///< CPU the control thread is pinned to; -1: any
   bool lock_memory = false;   ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
+  /// The DDS domain: dds_domain, or the value of the environment variable dds_domain_variable
+  /// names when it is set (ROS 2's ROS_DOMAIN_ID), read when the scenario is.
   int dds_domain = 0;
+  std::string dds_domain_variable;  ///< "": none
   /// Cyclone DDS configuration file; empty: the built-in loopback one (config/dds/loopback.xml).
   std::filesystem::path dds_config_file;
+  /// The network interface DDS traffic takes: datagrams that came in on another (loopback aside)
+  /// are dropped (ipc/interface_filter.hpp), and a configuration file names it as
+  /// ${NEEDLESTEER_DDS_INTERFACE}; "": every interface, as Cyclone binds.
+  std::string dds_interface = "lo";
   // The guards of docs/SAFETY.md.
   std::string robot_namespace;           ///< in every topic's name (ipc/participant.hpp); "": none
   double approach_speed_fraction = 0.0;  ///< of the joint speed and acceleration limits

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <regex>
 
 #include "config/ros_name.hpp"
 #include "config/scenario_geometry.hpp"
@@ -404,6 +406,42 @@ DdsSecurityConfig read_security(TableReader table, const std::filesystem::path& 
   return security;
 }
 
+// The domain from the environment when dds_domain_variable names a variable that is set (a ROS 2
+// network's ROS_DOMAIN_ID), so that the daemon and every node of the network meet.
+void read_dds_domain_variable(TableReader& table, DaemonConfig& daemon) {
+  daemon.dds_domain_variable = table.text("dds_domain_variable");
+  if (daemon.dds_domain_variable.empty()) {
+    return;
+  }
+  static const std::regex kName("[A-Za-z_][A-Za-z0-9_]*");
+  if (!std::regex_match(daemon.dds_domain_variable, kName)) {
+    table.fail("dds_domain_variable",
+               "\"" + daemon.dds_domain_variable + "\": not an environment variable's name");
+  }
+  const char* const value = std::getenv(daemon.dds_domain_variable.c_str());
+  if (value == nullptr) {
+    return;
+  }
+  static const std::regex kDomain("0|[1-9][0-9]{0,2}");
+  if (!std::regex_match(value, kDomain) || std::stoi(value) > 232) {
+    table.fail("dds_domain_variable", daemon.dds_domain_variable + " = \"" + value +
+                                          "\" in the environment, allowed a domain id in [0, "
+                                          "232] (or the variable unset: dds_domain)");
+  }
+  daemon.dds_domain = std::stoi(value);
+}
+
+// A network interface's name as Linux allows it: 1 to 15 characters, no '/', ':' or white space.
+std::string interface_name_error(const std::string& name) {
+  if (name.size() > 15) {
+    return "longer than 15 characters";
+  }
+  if (name.find_first_of("/: \t\n") != std::string::npos) {
+    return "a network interface's name has no '/', ':' or white space";
+  }
+  return "";
+}
+
 DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
@@ -423,6 +461,11 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
   daemon.lock_memory = table.boolean("lock_memory");
   daemon.dds_domain = table.integer("dds_domain", Range::closed(0, 232));
+  read_dds_domain_variable(table, daemon);
+  daemon.dds_interface = table.text("dds_interface");
+  if (const std::string error = interface_name_error(daemon.dds_interface); !error.empty()) {
+    table.fail("dds_interface", "\"" + daemon.dds_interface + "\": " + error);
+  }
   const std::string dds_config = table.text("dds_config");
   if (!dds_config.empty()) {
     daemon.dds_config_file = base_dir / dds_config;

@@ -97,6 +97,18 @@ void Daemon::supervise() {
   }
 }
 
+namespace {
+
+// Whose datagrams the participant takes (daemon.dds_interface, ipc/interface_filter.hpp).
+std::string interfaces_taken(const std::string& dds_interface) {
+  if (dds_interface.empty()) {
+    return "every interface";
+  }
+  return dds_interface == "lo" ? "lo only" : dds_interface + " and lo only";
+}
+
+}  // namespace
+
 int Daemon::run() {
   if (scenario_.daemon.lock_memory) {
     if (const std::string refused = lock_memory(); !refused.empty()) {
@@ -114,10 +126,11 @@ int Daemon::run() {
   std::thread inputs([&] { dds_inputs_.run(stop_); });
   std::thread loader([&] { loader_.run(stop_); });
   std::thread publisher([&] { publisher_.run(stop_); });
-  spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {}{}",
+  spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {} from {}{}",
                scenario_.run.rate_Hz, sessions_.first().model().gel.mesh.node_count(),
                scenario_.daemon.dds_domain,
                publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)",
+               interfaces_taken(scenario_.daemon.dds_interface),
                scenario_.daemon.security.enabled() ? ", DDS Security on" : "");
   notify_ready("READY, waiting for a start command");
   supervise();

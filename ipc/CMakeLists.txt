@@ -9,6 +9,7 @@ configure_file(loopback_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/loopback_confi
 needlesteer_library(needlesteer_ipc
   SOURCES dds_error.cpp dds_security.cpp participant.cpp topics.cpp state.cpp sample_checks.cpp
           stamp.cpp measurement_samples.cpp dds_settings.cpp publication_monitor.cpp
+          interface_filter.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
   PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim needlesteer_inverse needlesteer_config
   PRIVATE needlesteer_idl OpenSSL::Crypto)

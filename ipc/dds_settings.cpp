@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <array>
 #include <string>
 
@@ -14,6 +16,15 @@ DdsSettings dds_settings(const config::DaemonConfig& daemon, std::string_view pr
                         ? loopback_config()
                         : config_file_uri(daemon.dds_config_file.string());
   settings.robot_namespace = daemon.robot_namespace;
+  if (!daemon.dds_interface.empty()) {
+    // The configuration file's ${NEEDLESTEER_DDS_INTERFACE} (Cyclone expands it): at start-up,
+    // before the participant and its threads exist.
+    setenv("NEEDLESTEER_DDS_INTERFACE", daemon.dds_interface.c_str(), 1);
+    settings.interfaces = {"lo"};
+    if (daemon.dds_interface != "lo") {
+      settings.interfaces.push_back(daemon.dds_interface);
+    }
+  }
   std::array<char, 256> host{};
   gethostname(host.data(), host.size() - 1);
   settings.identity =

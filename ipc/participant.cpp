@@ -5,6 +5,7 @@
 
 #include "config/ros_name.hpp"
 #include "ipc/dds_error.hpp"
+#include "ipc/interface_filter.hpp"
 
 namespace needlesteer::ipc {
 
@@ -49,10 +50,17 @@ Entity create_participant(const DdsSettings& settings) {
 }  // namespace
 
 Participant::Participant(const DdsSettings& settings)
+    : Participant(settings, settings.interfaces.empty() ? std::vector<int>{} : udp_sockets()) {}
+
+Participant::Participant(const DdsSettings& settings, const std::vector<int>& udp_sockets_before)
     : domain_(create_domain(settings)),
       participant_(create_participant(settings)),
       prefix_(settings.robot_namespace.empty() ? "rt/" : "rt/" + settings.robot_namespace + "/"),
-      identity_(settings.identity) {}
+      identity_(settings.identity) {
+  if (!settings.interfaces.empty()) {
+    accept_only_from(settings.interfaces, udp_sockets_before);
+  }
+}
 
 std::string Participant::topic_name(const char* topic) const { return prefix_ + topic; }
 

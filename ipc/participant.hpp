@@ -3,6 +3,7 @@
 // main thread before any real-time thread starts, so that Cyclone's own threads are ordinary ones.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ipc/entity.hpp"
 
@@ -20,6 +21,9 @@ struct DdsSettings {
   /// Who this participant is, for the others on the domain (its user data: "needlesteerd pid
   /// 1234 on host ..."); empty: none.
   std::string identity;
+  /// The network interfaces whose datagrams the participant's sockets take, the others' dropped
+  /// (ipc/interface_filter.hpp; "lo" for same-machine peers); empty: every interface's.
+  std::vector<std::string> interfaces;
 };
 
 /// The built-in configuration: config/dds/loopback.xml, compiled in (the programs' default).
@@ -38,6 +42,9 @@ class Participant {
   [[nodiscard]] const std::string& identity() const { return identity_; }
 
  private:
+  // `udp_sockets_before`: this process's UDP sockets before Cyclone made the participant's.
+  Participant(const DdsSettings& settings, const std::vector<int>& udp_sockets_before);
+
   Entity domain_;  ///< the domain created with the configuration (none: Cyclone's default)
   Entity participant_;
   std::string prefix_;  ///< "rt/" and the namespace

@@ -1,6 +1,6 @@
 #pragma once
 // The topics of needlesteer (ARCHITECTURE.md section 4): names and types in ROS 2's conventions
-// (topic "rt/[<robot namespace>/]<name>", type "needlesteer::msg::dds_::<Type>_"), and each
+// (topic "rt/[<robot namespace>/]<name>", type "needlesteer_msgs::msg::dds_::<Type>_"), and each
 // topic's QoS. The robot's namespace (the participant's, daemon.robot_namespace) makes the topics
 // of one robot its own: one controller per robot on a domain.
 #include <dds/dds.h>
@@ -11,15 +11,15 @@
 namespace needlesteer::ipc {
 
 using Time = builtin_interfaces_msg_dds__Time_;
-using Trajectory = needlesteer_msg_dds__Trajectory_;
-using Setpoint = needlesteer_msg_dds__Setpoint_;
-using Command = needlesteer_msg_dds__Command_;
-using JointState = needlesteer_msg_dds__JointState_;
-using TipMeasurement = needlesteer_msg_dds__TipMeasurement_;
-using MarkerMeasurement = needlesteer_msg_dds__MarkerMeasurement_;
-using JointCommand = needlesteer_msg_dds__JointCommand_;
-using TipError = needlesteer_msg_dds__TipError_;
-using Status = needlesteer_msg_dds__Status_;
+using Trajectory = needlesteer_msgs_msg_dds__Trajectory_;
+using Setpoint = needlesteer_msgs_msg_dds__Setpoint_;
+using Command = needlesteer_msgs_msg_dds__Command_;
+using JointState = needlesteer_msgs_msg_dds__JointState_;
+using TipMeasurement = needlesteer_msgs_msg_dds__TipMeasurement_;
+using MarkerMeasurement = needlesteer_msgs_msg_dds__MarkerMeasurement_;
+using JointCommand = needlesteer_msgs_msg_dds__JointCommand_;
+using TipError = needlesteer_msgs_msg_dds__TipError_;
+using Status = needlesteer_msgs_msg_dds__Status_;
 
 /// The most waypoints a Trajectory sample carries.
 inline constexpr int kMaxTrajectoryPoints = 64;
@@ -47,21 +47,23 @@ template <>
 struct Topic<Trajectory> {
   static constexpr const char* name = "needlesteer/trajectory";
   static constexpr const dds_topic_descriptor_t* descriptor =
-      &needlesteer_msg_dds__Trajectory__desc;
+      &needlesteer_msgs_msg_dds__Trajectory__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
 };
 
 template <>
 struct Topic<Setpoint> {
   static constexpr const char* name = "needlesteer/setpoint";
-  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Setpoint__desc;
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msgs_msg_dds__Setpoint__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
 };
 
 template <>
 struct Topic<Command> {  // every command counts: a deeper history
   static constexpr const char* name = "needlesteer/command";
-  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Command__desc;
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msgs_msg_dds__Command__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 16};
 };
 
@@ -69,7 +71,7 @@ template <>
 struct Topic<JointState> {  // a sensor stream: the newest sample is what matters
   static constexpr const char* name = "needlesteer/joint_state";
   static constexpr const dds_topic_descriptor_t* descriptor =
-      &needlesteer_msg_dds__JointState__desc;
+      &needlesteer_msgs_msg_dds__JointState__desc;
   static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
 };
 
@@ -77,7 +79,7 @@ template <>
 struct Topic<TipMeasurement> {  // a sensor stream, as joint_state
   static constexpr const char* name = "needlesteer/tip_measurement";
   static constexpr const dds_topic_descriptor_t* descriptor =
-      &needlesteer_msg_dds__TipMeasurement__desc;
+      &needlesteer_msgs_msg_dds__TipMeasurement__desc;
   static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
 };
 
@@ -85,7 +87,7 @@ template <>
 struct Topic<MarkerMeasurement> {  // a sensor stream, as joint_state
   static constexpr const char* name = "needlesteer/marker_measurement";
   static constexpr const dds_topic_descriptor_t* descriptor =
-      &needlesteer_msg_dds__MarkerMeasurement__desc;
+      &needlesteer_msgs_msg_dds__MarkerMeasurement__desc;
   static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
 };
 
@@ -93,21 +95,23 @@ template <>
 struct Topic<JointCommand> {
   static constexpr const char* name = "needlesteer/joint_command";
   static constexpr const dds_topic_descriptor_t* descriptor =
-      &needlesteer_msg_dds__JointCommand__desc;
+      &needlesteer_msgs_msg_dds__JointCommand__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
 };
 
 template <>
 struct Topic<TipError> {
   static constexpr const char* name = "needlesteer/tip_error";
-  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__TipError__desc;
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msgs_msg_dds__TipError__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = false, .depth = 8};
 };
 
 template <>
 struct Topic<Status> {  // a late client sees the daemon's state at once
   static constexpr const char* name = "needlesteer/status";
-  static constexpr const dds_topic_descriptor_t* descriptor = &needlesteer_msg_dds__Status__desc;
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &needlesteer_msgs_msg_dds__Status__desc;
   static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
 };
 

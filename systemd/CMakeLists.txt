@@ -15,5 +15,6 @@ install(CODE "
 ")
 install(FILES ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml
               ${PROJECT_SOURCE_DIR}/config/dds/shared_memory.xml
+              ${PROJECT_SOURCE_DIR}/config/dds/ros2.xml
               ${PROJECT_SOURCE_DIR}/config/dds/roudi.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/needlesteer/dds)

@@ -87,6 +87,16 @@ needlesteer_test(ipc_tests
   LIBS needlesteer_ipc)
 target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The interface filter (ipc/interface_filter) in a network namespace of its own, linked to a peer
+# namespace (tests/in_netns.sh; root only, skipped otherwise).
+add_executable(netns_tests test_main.cpp interface_filter_test.cpp)
+target_link_libraries(netns_tests PRIVATE Catch2::Catch2 needlesteer_ipc)
+needlesteer_target_defaults(netns_tests)
+set_property(TARGET netns_tests PROPERTY CROSSCOMPILING_EMULATOR
+             ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh)
+catch_discover_tests(netns_tests TEST_PREFIX "netns_tests: " EXTRA_ARGS -w NoTests
+                     PROPERTIES SKIP_RETURN_CODE 77)
+
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp
   LIBS needlesteer_daemon_state needlesteer_runtime)
@@ -124,6 +134,20 @@ add_test(NAME "systemd: the installed units pass systemd-analyze verify"
 # checker refuses a tree with deliberate violations (scripts/check_layers.py).
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+
+# The ROS 2 interface package is the IDL's, and a package that differs is refused
+# (scripts/idl_to_ros2_msgs.py --check).
+add_test(NAME "ros2: needlesteer_msgs is the interface of idl/; a package that differs is refused"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2_msgs_test.py ${PROJECT_SOURCE_DIR})
+
+# The ROS 2 DDS profile (config/dds/ros2.xml): found by multicast from the other end of a link,
+# on ROS_DOMAIN_ID, in network namespaces of the test's own (root only, skipped otherwise).
+add_test(NAME "ros2: needlesteerd on the ROS 2 profile is found by multicast across a link, on ROS_DOMAIN_ID"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh bash
+                 ${CMAKE_CURRENT_SOURCE_DIR}/ros2_profile_test.sh $<TARGET_FILE:needlesteerd>
+                 $<TARGET_FILE:needlectl> ${PROJECT_SOURCE_DIR})
+set_tests_properties("ros2: needlesteerd on the ROS 2 profile is found by multicast across a link, on ROS_DOMAIN_ID"
+                     PROPERTIES SKIP_RETURN_CODE 77)
 
 # Steering in every direction (issue 20): the default path turned about its insertion axis,
 # mirrored and with the gel yawed (600 nodes, the first half of the path), each within twice the

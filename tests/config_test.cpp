@@ -188,6 +188,31 @@ TEST_CASE("The daemon's DDS file must exist, its robot namespace be a ROS 2 name
                       "letter then letters, digits or '_', separated by '/'"));
 }
 
+TEST_CASE("The DDS domain is taken from the variable a scenario names when it is set",
+          "[config][dds]") {
+  const std::vector<std::string> ros = {"daemon.dds_domain=4",
+                                        "daemon.dds_domain_variable=\"NEEDLESTEER_TEST_DOMAIN\""};
+  unsetenv("NEEDLESTEER_TEST_DOMAIN");
+  CHECK(load_scenario(std::nullopt, ros).daemon.dds_domain == 4);  // unset: dds_domain
+  setenv("NEEDLESTEER_TEST_DOMAIN", "23", 1);
+  CHECK(load_scenario(std::nullopt, ros).daemon.dds_domain == 23);
+  CHECK(load_scenario(std::nullopt, {"daemon.dds_domain=4"}).daemon.dds_domain == 4);
+  for (const char* bad : {"233", "-1", "07", "x", ""}) {
+    setenv("NEEDLESTEER_TEST_DOMAIN", bad, 1);
+    CHECK_THAT(override_error(ros),
+               Contains(std::string("daemon.dds_domain_variable = \"NEEDLESTEER_TEST_DOMAIN\": "
+                                    "NEEDLESTEER_TEST_DOMAIN = \"") +
+                        bad + "\" in the environment, allowed a domain id in [0, 232]"));
+  }
+  unsetenv("NEEDLESTEER_TEST_DOMAIN");
+  CHECK_THAT(override_error({"daemon.dds_domain_variable=\"ROS DOMAIN\""}),
+             Contains("not an environment variable's name"));
+  CHECK_THAT(override_error({"daemon.dds_interface=\"eth0:1\""}),
+             Contains("daemon.dds_interface = \"eth0:1\": \"eth0:1\": a network interface's name "
+                      "has no '/', ':' or white space"));
+  CHECK(load_scenario(std::nullopt).daemon.dds_interface == "lo");
+}
+
 TEST_CASE("An unreachable start pose is rejected", "[config][errors]") {
   // The loader takes the scenario (it solves no inverse kinematics); setting up the insertion
   // refuses it, located where the path came from.

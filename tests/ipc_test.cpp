@@ -53,13 +53,13 @@ TEST_CASE("Topics and types are named as ROS 2 names them", "[ipc]") {
   const ipc::Participant participant(testing::test_dds_settings());
   const ipc::Writer<ipc::Setpoint> setpoint(participant);
   CHECK(topic_name(setpoint.get()) == "rt/needlesteer/setpoint");
-  CHECK(type_name(setpoint.get()) == "needlesteer::msg::dds_::Setpoint_");
+  CHECK(type_name(setpoint.get()) == "needlesteer_msgs::msg::dds_::Setpoint_");
   const ipc::Reader<ipc::JointCommand> command(participant);
   CHECK(topic_name(command.get()) == "rt/needlesteer/joint_command");
-  CHECK(type_name(command.get()) == "needlesteer::msg::dds_::JointCommand_");
+  CHECK(type_name(command.get()) == "needlesteer_msgs::msg::dds_::JointCommand_");
   const ipc::Reader<ipc::TipError> tip(participant);
   CHECK(topic_name(tip.get()) == "rt/needlesteer/tip_error");
-  CHECK(type_name(tip.get()) == "needlesteer::msg::dds_::TipError_");
+  CHECK(type_name(tip.get()) == "needlesteer_msgs::msg::dds_::TipError_");
 }
 
 TEST_CASE("A joint command crosses loopback unchanged", "[ipc]") {
@@ -214,9 +214,9 @@ TEST_CASE("The measurements' topics: ROS 2 names, a sensor stream's QoS, samples
   ipc::Reader<ipc::TipMeasurement> tip_reader(daemon);
   ipc::Reader<ipc::MarkerMeasurement> marker_reader(daemon);
   CHECK(topic_name(tip_writer.get()) == "rt/needlesteer/tip_measurement");
-  CHECK(type_name(tip_writer.get()) == "needlesteer::msg::dds_::TipMeasurement_");
+  CHECK(type_name(tip_writer.get()) == "needlesteer_msgs::msg::dds_::TipMeasurement_");
   CHECK(topic_name(marker_reader.get()) == "rt/needlesteer/marker_measurement");
-  CHECK(type_name(marker_reader.get()) == "needlesteer::msg::dds_::MarkerMeasurement_");
+  CHECK(type_name(marker_reader.get()) == "needlesteer_msgs::msg::dds_::MarkerMeasurement_");
   CHECK_FALSE(ipc::Topic<ipc::TipMeasurement>::qos.reliable);  // as joint_state: the newest counts
   CHECK_FALSE(ipc::Topic<ipc::MarkerMeasurement>::qos.transient_local);
   REQUIRE(wait_matched(tip_writer, 1, &ipc::Writer<ipc::TipMeasurement>::matched_readers));
