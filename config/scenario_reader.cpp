@@ -10,6 +10,7 @@
 #include <numbers>
 #include <regex>
 
+#include "config/layers.hpp"
 #include "config/ros_name.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/toml_reader.hpp"
@@ -442,6 +443,22 @@ std::string interface_name_error(const std::string& name) {
   return "";
 }
 
+// The interface of the DDS traffic: a Linux interface name, and one there is when the
+// configuration file refers to it (Cyclone would otherwise refuse a nameless interface).
+void read_dds_interface(TableReader& table, DaemonConfig& daemon) {
+  daemon.dds_interface = table.text("dds_interface");
+  if (const std::string error = interface_name_error(daemon.dds_interface); !error.empty()) {
+    table.fail("dds_interface", "\"" + daemon.dds_interface + "\": " + error);
+  }
+  if (daemon.dds_interface.empty() && !daemon.dds_config_file.empty() &&
+      read_text_file(daemon.dds_config_file, "DDS configuration")
+              .find("${NEEDLESTEER_DDS_INTERFACE") != std::string::npos) {
+    table.fail("dds_interface", daemon.dds_config_file.string() +
+                                    " names the interface ${NEEDLESTEER_DDS_INTERFACE}: give it "
+                                    "here (eth0, ...)");
+  }
+}
+
 DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_dir) {
   DaemonConfig daemon;
   daemon.setpoint_max_age_s = table.number("setpoint_max_age_s", Range::left_open(0.0, 3600.0));
@@ -462,10 +479,6 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.lock_memory = table.boolean("lock_memory");
   daemon.dds_domain = table.integer("dds_domain", Range::closed(0, 232));
   read_dds_domain_variable(table, daemon);
-  daemon.dds_interface = table.text("dds_interface");
-  if (const std::string error = interface_name_error(daemon.dds_interface); !error.empty()) {
-    table.fail("dds_interface", "\"" + daemon.dds_interface + "\": " + error);
-  }
   const std::string dds_config = table.text("dds_config");
   if (!dds_config.empty()) {
     daemon.dds_config_file = base_dir / dds_config;
@@ -474,6 +487,7 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
                                    " (relative names are resolved from the scenario's folder)");
     }
   }
+  read_dds_interface(table, daemon);
   read_daemon_safety(table, daemon);
   daemon.security = read_security(table.table("security"), base_dir);
   table.finish();

@@ -157,6 +157,9 @@ add_test(NAME "steering: the path turned, mirrored and with the gel yawed is fol
                  --build ${PROJECT_BINARY_DIR} --nodes 600 --short --check --jobs 1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/directions)
 
+# Cross-vendor: a Fast DDS client of the daemon (tests/fastdds).
+add_subdirectory(fastdds)
+
 # Fuzz targets: their seed corpora replayed here, and a bounded libFuzzer run of each in a clang
 # build of their own (tests/fuzz/CMakeLists.txt, docs/building.md "Fuzzing").
 add_subdirectory(fuzz)

@@ -211,6 +211,11 @@ TEST_CASE("The DDS domain is taken from the variable a scenario names when it is
              Contains("daemon.dds_interface = \"eth0:1\": \"eth0:1\": a network interface's name "
                       "has no '/', ':' or white space"));
   CHECK(load_scenario(std::nullopt).daemon.dds_interface == "lo");
+  const std::string ros2_xml = std::string(NEEDLESTEER_SOURCE_DIR) + "/config/dds/ros2.xml";
+  CHECK_THAT(
+      override_error({"daemon.dds_config=\"" + ros2_xml + "\"", "daemon.dds_interface=\"\""}),
+      Contains("daemon.dds_interface = \"\": " + ros2_xml +
+               " names the interface ${NEEDLESTEER_DDS_INTERFACE}: give it here"));
 }
 
 TEST_CASE("An unreachable start pose is rejected", "[config][errors]") {
