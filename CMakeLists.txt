@@ -55,6 +55,7 @@ endif()
 
 add_subdirectory(daemon)
 add_subdirectory(systemd)
+include(Install)
 
 include(CTest)
 if(BUILD_TESTING)

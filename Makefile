@@ -11,7 +11,7 @@ UNITY ?= ON
 # Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
 PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build demo closed-loop-demo evaluation figures test lint format sanitize clean
+.PHONY: all deps configure build demo closed-loop-demo evaluation figures test lint format sanitize package clean
 
 all: build
 
@@ -52,6 +52,11 @@ figures: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Debian packages (CPack, cmake/Install.cmake): build/needlesteer_<version>_amd64.deb (the programs,
+# the systemd units, the configuration) and needlesteer-dev (libraries, headers, CMake package).
+package: build
+	@cd $(BUILD_DIR) && cpack
 
 # clang-format check and clang-tidy over the project's sources (warnings are errors).
 lint: configure

@@ -4,6 +4,8 @@
 # the build tree holding just its folder (a symbolic link), PUBLIC, so an include of a library a
 # target does not link fails to build: the layering that scripts/check_layers.py checks in
 # make lint is also what the build allows.
+include(GNUInstallDirs)
+set(NEEDLESTEER_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/needlesteer)
 
 # needlesteer_folder_root(<out-var> <name> [<subfolder>]): the include root of the current source
 # folder (or of its subfolder), for target <name>: <build>/include/<name>/<folder> links to it.
@@ -24,13 +26,31 @@ endfunction()
 
 # needlesteer_library(<name> [FOLDER <subfolder>] SOURCES <files>... [PUBLIC <targets>...]
 #                     [PRIVATE <targets>...]): FOLDER when the library is a subfolder's alone.
+# Installed (cmake/Install.cmake): the library in the export set needlesteerTargets, its folder's
+# headers under include/needlesteer/<folder>/, which is its include root there.
 function(needlesteer_library name)
   cmake_parse_arguments(ARG "" "FOLDER" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
   needlesteer_folder_root(root ${name} ${ARG_FOLDER})
-  target_include_directories(${name} PUBLIC ${root})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${root}>
+                                            $<INSTALL_INTERFACE:${NEEDLESTEER_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   needlesteer_target_defaults(${name})
+  needlesteer_install_library(${name} ${ARG_FOLDER})
+endfunction()
+
+# needlesteer_install_library(<name> [<subfolder>]): the library and the headers of its folder.
+function(needlesteer_install_library name)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARGC GREATER 1)
+    set(source ${source}/${ARGV1})
+  endif()
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${source})
+  file(GLOB headers ${source}/*.hpp)
+  install(TARGETS ${name} EXPORT needlesteerTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          COMPONENT Development)
+  install(FILES ${headers} DESTINATION ${NEEDLESTEER_INSTALL_INCLUDEDIR}/${folder}
+          COMPONENT Development)
 endfunction()
 
 # needlesteer_program(<name> [FOLDER <subfolder>] SOURCES <files>... [LIBS <targets>...]): an

@@ -14,4 +14,4 @@ needlesteer_library(needlesteer_daemon
   PRIVATE PkgConfig::SYSTEMD)
 
 needlesteer_program(needlesteerd SOURCES needlesteerd.cpp LIBS needlesteer_daemon needlesteer_app)
-install(TARGETS needlesteerd RUNTIME DESTINATION bin)
+install(TARGETS needlesteerd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)

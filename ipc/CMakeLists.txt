@@ -10,8 +10,20 @@ needlesteer_library(needlesteer_ipc
   SOURCES dds_error.cpp dds_security.cpp participant.cpp topics.cpp state.cpp sample_checks.cpp
           stamp.cpp measurement_samples.cpp dds_settings.cpp publication_monitor.cpp
           interface_filter.cpp
-          ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp ${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.c
   PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim needlesteer_inverse needlesteer_config
-  PRIVATE needlesteer_idl OpenSSL::Crypto)
-# The generated header is part of ipc's interface (ipc/topics.hpp includes it).
-target_include_directories(needlesteer_ipc PUBLIC ${PROJECT_BINARY_DIR}/idl)
+  PRIVATE OpenSSL::Crypto)
+# The generated types: their .c compiled here (not through needlesteer_idl, an INTERFACE target
+# that an installed package could not carry), their header part of ipc's interface (ipc/topics.hpp
+# includes it), installed beside ipc's.
+add_dependencies(needlesteer_ipc needlesteer_idl_generate)
+target_include_directories(needlesteer_ipc PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>)
+# (idlc's header names the files it was made from, by their paths here: installed without them.)
+install(CODE "
+  file(READ \"${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.h\" header)
+  string(REGEX REPLACE \"  File name: [^\\n]*\\n  Source: [^\\n]*\\n\" \"  Source: idl/needlesteer_msgs.idl\\n\"
+         header \"\${header}\")
+  set(target \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${NEEDLESTEER_INSTALL_INCLUDEDIR}/needlesteer_msgs.h\")
+  message(STATUS \"Installing: \${target}\")
+  file(WRITE \"\${target}\" \"\${header}\")
+" COMPONENT Development)

@@ -12,9 +12,9 @@ install(CODE "
     message(STATUS \"Installing: \${target}\")
     configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/\${unit}.in\" \"\${target}\" @ONLY)
   endforeach()
-")
+" COMPONENT Runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/config/dds/loopback.xml
               ${PROJECT_SOURCE_DIR}/config/dds/shared_memory.xml
               ${PROJECT_SOURCE_DIR}/config/dds/ros2.xml
               ${PROJECT_SOURCE_DIR}/config/dds/roudi.toml
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/needlesteer/dds)
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/needlesteer/dds COMPONENT Runtime)

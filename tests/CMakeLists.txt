@@ -149,6 +149,14 @@ add_test(NAME "ros2: needlesteerd on the ROS 2 profile is found by multicast acr
 set_tests_properties("ros2: needlesteerd on the ROS 2 profile is found by multicast across a link, on ROS_DOMAIN_ID"
                      PROPERTIES SKIP_RETURN_CODE 77)
 
+# Installing (cmake/Install.cmake): into a staging root, a find_package(needlesteer) consumer and
+# the installed programs; and make package's Debian packages.
+add_test(NAME "install: a staging root builds a find_package(needlesteer) consumer and runs the installed daemon"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME "package: make package builds needlesteer and needlesteer-dev .debs that apt can install"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
+
 # Steering in every direction (issue 20): the default path turned about its insertion axis,
 # mirrored and with the gel yawed (600 nodes, the first half of the path), each within twice the
 # unturned path's mean and max error and clear of its obstacle (tools/eval/directions.py --check).

@@ -33,4 +33,4 @@ needlesteer_program(needlectl FOLDER needlectl
           needlectl/security_options.cpp
   LIBS needlesteer_ipc needlesteer_config CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json
        tomlplusplus::tomlplusplus)
-install(TARGETS needlectl RUNTIME DESTINATION bin)
+install(TARGETS needlectl needlesteer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)

@@ -1,0 +1,45 @@
+#!/bin/bash
+# `cmake --install` into a staging root: a program built against it with find_package(needlesteer)
+# runs; no installed text file names the build or source tree; the installed needlesteerd runs
+# from there (started from /, on a domain of its own) and the installed needlectl reads its status;
+# the installed unit names the installed program.
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd) source=$(cd "$2" && pwd)
+stage=$(mktemp -d)
+pid=""
+trap '[[ -n $pid ]] && kill "$pid" 2>/dev/null; rm -rf "$stage"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$stage/usr" > "$stage/install.log" || { cat "$stage/install.log"; fail "cmake --install"; }
+for file in bin/needlesteerd bin/needlectl bin/needlesteer lib/cmake/needlesteer/needlesteerConfig.cmake \
+            include/needlesteer/config/scenario_loader.hpp include/needlesteer/needlesteer_msgs.h \
+            lib/systemd/system/needlesteerd.service share/needlesteer/dds/ros2.xml \
+            share/needlesteer/scenarios/simple.toml share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg; do
+  [[ -e $stage/usr/$file ]] || fail "not installed: $file"
+done
+if leaks=$(grep -rIl -e "$build" -e "$source" "$stage/usr"); then
+  fail "installed files name the build or source tree: $leaks"
+fi
+grep -q "^ExecStart=$stage/usr/bin/needlesteerd " "$stage/usr/lib/systemd/system/needlesteerd.service" \
+  || fail "the unit does not name the installed needlesteerd"
+
+cmake -S "$source/tests/install_consumer" -B "$stage/consumer" -DCMAKE_PREFIX_PATH="$stage/usr" \
+  > "$stage/consumer.log" 2>&1 && cmake --build "$stage/consumer" >> "$stage/consumer.log" 2>&1 \
+  || { cat "$stage/consumer.log"; fail "the consumer of find_package(needlesteer) did not build"; }
+shown=$("$stage/consumer/consumer")
+[[ $shown == "gel nodes 600, 6 waypoints; topic needlesteer/status of type needlesteer_msgs::msg::dds_::Status_" ]] \
+  || fail "the consumer printed: $shown"
+
+domain=$((150 + $$ % 40))
+cd /
+"$stage/usr/bin/needlesteerd" --set gel.target_nodes=300 --set daemon.dds_domain=$domain > "$stage/daemon.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  grep -q "needlesteerd ready" "$stage/daemon.log" && break
+  kill -0 "$pid" 2>/dev/null || { cat "$stage/daemon.log"; fail "the installed needlesteerd stopped"; }
+  sleep 0.1
+done
+status=$("$stage/usr/bin/needlectl" --domain $domain status) || fail "installed needlectl: $status"
+[[ $status == "state READY"* ]] || fail "the installed daemon's status: $status"
+echo "installed into a staging root: the consumer printed \"$shown\"; needlesteerd READY"
