@@ -4,10 +4,11 @@
 Each source belongs to the folder of the table below that holds it (the longest match). A source
 may include headers of its own folder and of folders in lower ranks; an include of a folder of
 its own rank (daemon/ and tools/, or two fem/ libraries side by side) or of a higher one climbs
-the layering and is refused. tests/ and bench/ sit above everything. Includes are resolved
-against the repository root ("fem/sim/insertion_step.hpp"); an include that names no folder of
-the table (a system header, a test's own helper) is not the layering's business, but one that
-climbs out of its folder with "../" is refused, as it would walk around the rule.
+the layering and is refused. python/ (the Python module) sits above daemon/ and tools/, tests/
+and bench/ above everything. Includes are resolved against the repository root
+("fem/sim/insertion_step.hpp"); an include that names no folder of the table (a system header, a
+test's own helper) is not the layering's business, but one that climbs out of its folder with
+"../" is refused, as it would walk around the rule.
 
 Usage: check_layers.py [ROOT]   (exit 0 clean, 1 with one line per forbidden include)
 """
@@ -30,6 +31,7 @@ RANKS = [
     ["ipc"],
     ["app"],
     ["daemon", "tools"],
+    ["python"],
     ["tests", "bench"],
 ]
 RANK = {folder: rank for rank, folders in enumerate(RANKS) for folder in folders}

@@ -157,6 +157,17 @@ add_test(NAME "install: a staging root builds a find_package(needlesteer) consum
 add_test(NAME "package: make package builds needlesteer and needlesteer-dev .debs that apt can install"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
 
+# The Python module (python/, docs/PYTHON.md): its runs are needlesteer run's, and the example
+# script plots one.
+add_test(NAME "python: the module's run, trace and summary are needlesteer run's; sweeps and errors"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_test.py
+                 $<TARGET_FILE_DIR:needlesteer_python> $<TARGET_FILE:needlesteer>)
+add_test(NAME "python: the example script plots a run"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/examples/plot_run.py --nodes 300
+                 --max-steps 80 --out ${CMAKE_CURRENT_BINARY_DIR}/python_example.png)
+set_tests_properties("python: the example script plots a run" PROPERTIES
+                     ENVIRONMENT PYTHONPATH=$<TARGET_FILE_DIR:needlesteer_python>)
+
 # Steering in every direction (issue 20): the default path turned about its insertion axis,
 # mirrored and with the gel yawed (600 nodes, the first half of the path), each within twice the
 # unturned path's mean and max error and clear of its obstacle (tools/eval/directions.py --check).

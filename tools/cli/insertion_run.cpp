@@ -19,6 +19,7 @@
 #include "fem/inverse/joint_scale.hpp"
 #include "runtime/insertion_session.hpp"
 #include "tools/cli/insertion_trace.hpp"
+#include "tools/cli/joints_csv.hpp"
 #include "tools/cli/json_pose.hpp"
 #include "tools/cli/plant_coupling.hpp"
 #include "tools/cli/scene.hpp"
@@ -236,6 +237,22 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
 
 }  // namespace
 
+std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controller,
+                                                    const std::string& joints_file,
+                                                    const config::Scenario& scenario) {
+  if (controller != runtime::Controller::replay) {
+    return std::nullopt;
+  }
+  const robot::JointLimits& limits = scenario.robot.chain.limits();
+  if (!joints_file.empty()) {
+    return read_joints_csv(joints_file, limits);
+  }
+  if (!scenario.replay.joints_file.empty()) {
+    return read_joints_csv(scenario.replay.joints_file, limits);
+  }
+  return std::nullopt;  // the scenario's straight push
+}
+
 RunResult run_insertion(const RunRequest& request) {
   Run run(request);
   std::filesystem::create_directories(request.out_dir);
@@ -262,6 +279,9 @@ RunResult run_insertion(const RunRequest& request) {
       break;
     }
     trace.write(record);
+    if (request.on_step) {
+      request.on_step(record);
+    }
     constraints.write(k, run.session.data());
     statistics.add(record);
     if (request.vtk && (k % request.vtk_every == 0 || k == steps)) {

@@ -5,6 +5,7 @@
 // the tracking measured on the deformable state every step, the files written to the output
 // folder: trace.csv, summary.json, scene.json (for the plots) and optional VTK frames.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "config/scenario.hpp"
 #include "robot/joint_trajectory.hpp"
 #include "runtime/insertion_session.hpp"
+#include "tools/cli/insertion_trace.hpp"
 
 namespace needlesteer::cli {
 
@@ -34,12 +36,20 @@ struct RunRequest {
   /// the steps allow: a free-running compliance worker's linearisations then age as they do there.
   bool paced = false;
   int max_steps = 0;  ///< stop after this many cycles (0: the whole insertion)
+  /// Called with each step's record, after the files have it (the Python module's trace).
+  std::function<void(const StepRecord&)> on_step;
 };
 
 struct RunResult {
   nlohmann::json summary;
   std::string fault;  ///< empty when the run completed
 };
+
+/// A replay's motion: joints_file's (when not ""), else the scenario's [replay] joints file's, else
+/// none (the scenario's straight push); none for the other controllers. Throws for a bad file.
+std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controller,
+                                                    const std::string& joints_file,
+                                                    const config::Scenario& scenario);
 
 /// Runs and writes the files; throws for bad input (config::ConfigError) and unwritable files.
 RunResult run_insertion(const RunRequest& request);

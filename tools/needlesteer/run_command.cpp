@@ -12,7 +12,6 @@
 
 #include "app/scenario_options.hpp"
 #include "tools/cli/insertion_run.hpp"
-#include "tools/cli/joints_csv.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -31,21 +30,6 @@ struct RunOptions {
   int max_steps = 0;
   int vtk_every = 10;
 };
-
-std::optional<robot::JointTrajectory> replay_joints(const RunOptions& options,
-                                                    const config::Scenario& scenario) {
-  if (options.controller != runtime::Controller::replay) {
-    return std::nullopt;
-  }
-  const robot::JointLimits& limits = scenario.robot.chain.limits();
-  if (!options.joints_file.empty()) {
-    return cli::read_joints_csv(options.joints_file, limits);
-  }
-  if (!scenario.replay.joints_file.empty()) {
-    return cli::read_joints_csv(scenario.replay.joints_file, limits);
-  }
-  return std::nullopt;  // the scenario's straight push
-}
 
 // The forward simulation's quantities (issue 4): what a replay shows.
 void print_insertion(const nlohmann::json& s) {
@@ -92,7 +76,7 @@ void run(const RunOptions& options) {
   cli::RunRequest request;
   request.scenario = options.scenario.load();
   request.controller = options.controller;
-  request.joints = replay_joints(options, request.scenario);
+  request.joints = cli::replay_joints(options.controller, options.joints_file, request.scenario);
   if (!options.plant_file.empty() || !options.plant_overrides.empty()) {
     request.plant = options.scenario.load_plant(options.plant_file, options.plant_overrides);
   }
