@@ -4,7 +4,8 @@
 set(Python_EXECUTABLE /usr/bin/python3)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
-pybind11_add_module(needlesteer_python MODULE needlesteer_module.cpp trace_columns.cpp)
+# NO_EXTRAS: no link-time optimisation (clang-tidy refuses its -fno-fat-lto-objects), no strip.
+pybind11_add_module(needlesteer_python MODULE NO_EXTRAS needlesteer_module.cpp trace_columns.cpp)
 set_target_properties(needlesteer_python PROPERTIES OUTPUT_NAME needlesteer)
 needlesteer_folder_root(python_root needlesteer_python)
 target_include_directories(needlesteer_python PRIVATE ${python_root})

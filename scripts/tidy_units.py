@@ -10,6 +10,7 @@ file of that name includes (clang's support for unified sources). A batch lives 
 where clang-tidy would not find the project's configuration, so each unit gets the project's
 .clang-tidy with the checks that apply to its first source (tests/.clang-tidy for the tests), and
 its sources' diagnostics are shown through the header filter (HeaderFilterRegex covers .cpp).
+tests/install_consumer/ is built against the installed package, by tests/install_test.sh, not here.
 What a batch loses: misc-unused-using-decls and misc-unused-alias-decls look at the main file only. Every tracked .cpp must be in a unit.
 
 Usage: tidy_units.py BUILD_DIR; exits 1 when clang-tidy reports anything or a source is in no unit.
@@ -24,10 +25,15 @@ import sys
 UNITY_BATCH = re.compile(r"/Unity/unity_\d+_cxx\.cxx$")
 
 
+# Built by another build than this one: the consumer of the installed package (tests/install_test.sh
+# builds it against a staging root).
+OTHER_BUILDS = ("tests/install_consumer/",)
+
+
 def tracked_sources(root):
     listing = subprocess.run(["git", "ls-files", "*.cpp"], cwd=root, capture_output=True,
                              text=True, check=True).stdout.split()
-    return {os.path.join(root, name) for name in listing}
+    return {os.path.join(root, name) for name in listing if not name.startswith(OTHER_BUILDS)}
 
 
 def unified_copy(batch_path, text, lint_dir):
