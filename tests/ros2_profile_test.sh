@@ -2,12 +2,14 @@
 # needlesteerd on the ROS 2 profile (config/dds/ros2.xml on interface vd, the domain from
 # ROS_DOMAIN_ID), run by tests/in_netns.sh: a client at the link's other end (the peer namespace,
 # interface vp, the same profile) finds it by multicast discovery and reads its status; the
-# daemon on its default, loopback, profile is not found from there.
+# daemon on its default, loopback, profile is not found from there; an interface that does not
+# exist is refused.
 # Usage: in_netns.sh ros2_profile_test.sh NEEDLESTEERD NEEDLECTL SOURCE_DIR
 set -euo pipefail
 daemon=$1 ctl=$2 source=$3
 work=$(mktemp -d)
-trap 'kill "$pid" 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+pid=""
+trap '[[ -n $pid ]] && kill "$pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$work"' EXIT
 
 start_daemon() {  # start_daemon LOG [--set KEY=VALUE ...]
   local log=$1
@@ -42,4 +44,15 @@ if shown=$(status_from_peer 23); then
   echo "FAILED: the daemon on the loopback profile was found from another interface: $shown" >&2
   exit 1
 fi
+kill "$pid"
+wait "$pid" || true
+pid=""
+
+# An interface this machine does not have is refused, naming the key.
+if refused=$("$daemon" --set gel.target_nodes=300 --set 'daemon.dds_interface="eth9x"' 2>&1); then
+  echo "FAILED: needlesteerd started on interface eth9x" >&2
+  exit 1
+fi
+[[ $refused == *'daemon.dds_interface = "eth9x": no such network interface on this machine'* ]] \
+  || { echo "FAILED: the refusal: $refused" >&2; exit 1; }
 echo "the ROS 2 profile: found from the peer on domain 23 by multicast; the loopback profile: not"
