@@ -40,7 +40,8 @@ set(CPACK_COMPONENTS_ALL Runtime Development)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME needlesteer)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)  # dpkg-shlibdeps: the libraries the programs link
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "iceoryx, libopenblas0-pthread")  # shared memory; fast BLAS
+# Shared memory; a fast BLAS; the Python module's interpreter and arrays.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "iceoryx, libopenblas0-pthread, python3, python3-numpy")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME needlesteer-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)

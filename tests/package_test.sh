@@ -19,7 +19,8 @@ done
 contents=$(dpkg-deb -c "$runtime")
 for file in ./usr/bin/needlesteerd ./usr/bin/needlectl ./usr/bin/needlesteer \
             ./usr/lib/systemd/system/needlesteerd.service ./usr/share/needlesteer/dds/ros2.xml \
-            ./usr/share/needlesteer/scenarios/simple.toml; do
+            ./usr/share/needlesteer/scenarios/simple.toml \
+            ./usr/lib/python3/dist-packages/needlesteer.cpython-311-x86_64-linux-gnu.so; do
   [[ $contents == *" $file"* ]] || fail "needlesteer lacks $file"
 done
 contents=$(dpkg-deb -c "$dev")
