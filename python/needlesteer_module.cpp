@@ -184,12 +184,6 @@ py::array_t<double> points(const std::vector<Eigen::Vector3d>& p_G_m) {
   return array;
 }
 
-RunArguments run_arguments(const std::string& controller, const std::string& joints_file,
-                           const std::optional<std::vector<std::string>>& plant, int max_steps,
-                           const std::optional<std::filesystem::path>& out_dir) {
-  return {controller, joints_file, plant, max_steps, out_dir};
-}
-
 void define_scenario(py::module_& module) {
   py::class_<Scenario>(module, "Scenario",
                        "A scenario as loaded: the built-in default or a file, with overrides")
@@ -231,7 +225,7 @@ PYBIND11_MODULE(needlesteer, module) {
                            const std::string& joints_file,
                            const std::optional<std::vector<std::string>>& plant, int max_steps,
                            const std::optional<std::filesystem::path>& out_dir) {
-    return run(scenario, run_arguments(controller, joints_file, plant, max_steps, out_dir));
+    return run(scenario, RunArguments{controller, joints_file, plant, max_steps, out_dir});
   };
   module.def("run", run_with, arg("scenario"), arg("controller") = "inverse",
              arg("joints_file") = "", arg("plant") = py::none(), arg("max_steps") = 0,
@@ -245,7 +239,7 @@ PYBIND11_MODULE(needlesteer, module) {
       [](const Scenario& scenario, const std::string& key, const py::sequence& values,
          const std::string& controller, int max_steps) {
         return sweep(scenario, key, values,
-                     run_arguments(controller, "", std::nullopt, max_steps, std::nullopt));
+                     RunArguments{controller, "", std::nullopt, max_steps, std::nullopt});
       },
       arg("scenario"), arg("key"), arg("values"), arg("controller") = "inverse",
       arg("max_steps") = 0,
