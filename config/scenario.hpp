@@ -1,6 +1,8 @@
 #pragma once
 // The typed scenario: every value of a scenario file, validated and in SI units (the loader turns
-// *_deg keys into radians). Frames follow ARCHITECTURE.md section 7:
+// *_deg keys into radians). Every value is read from the scenario's layers over the built-in
+// default, config/scenarios/simple.toml, the one place a default is written: the zeros below only
+// value-initialise. Frames follow ARCHITECTURE.md section 7:
 //   W world, R robot base, E robot flange, B needle base, G gel rest frame.
 #include <array>
 #include <cstdint>
@@ -105,8 +107,6 @@ struct ComplianceConfig {
   /// Free-running worker: how many threads its factorisations use (CHOLMOD's OpenMP, the BLAS);
   /// 0: the hardware threads less one, the control thread's (runtime/thread_pools.hpp).
   int worker_threads = 0;
-  /// Tests only: the worker sleeps this long (s) before each linearisation (a slow worker).
-  double test_worker_delay_s = 0.0;
 };
 
 /// A knot of a piecewise-linear function of time.
@@ -120,6 +120,8 @@ struct RunConfig {
   double setpoint_speed_per_s = 0.0;  ///< dc/dt when no schedule is given
   std::vector<Knot>
       setpoint_schedule;          ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
+  /// The setpoint's changes are followed at most this fast (runtime/progress_limiter.hpp).
+  double max_progress_rate_per_s = 0.0;
   double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
   std::filesystem::path output_dir;
   bool write_vtk = false;
@@ -172,14 +174,6 @@ struct StartPose {
   Eigen::Isometry3d X_RE = Eigen::Isometry3d::Identity();    ///< flange, as reached
   Eigen::Isometry3d X_RB = Eigen::Isometry3d::Identity();    ///< needle base, as reached
   Eigen::Isometry3d X_RTip = Eigen::Isometry3d::Identity();  ///< needle tip (straight needle)
-};
-
-/// A fault the tests inject to see the fault boundaries at work (docs/DAEMON.md); never in use.
-enum class TestFault {
-  none,
-  step_throws,    ///< the session's step throws (as a CHOLMOD wrapper or bad_alloc would)
-  worker_throws,  ///< the compliance worker thread throws
-  jacobian_nan,   ///< from the third step, the Jacobian's perturbation is NaN: J is not finite
 };
 
 /// What the controller does with the plant's measurements (docs/controller.md, "Closed loop").
@@ -251,8 +245,6 @@ struct DaemonConfig {
   double max_joint_deviation_rad = 0.0;    ///< FAULT when a measured joint is this far from command
   double status_rate_Hz = 0.0;             ///< rate of the status topic
   int max_consecutive_overruns = 0;        ///< FAULT after this many overruns in a row; 0: never
-  double test_step_delay_s = 0.0;          ///< tests only: every control step made this much slower
-  TestFault test_fault = TestFault::none;  ///< tests only
   int realtime_priority = 0;  ///< SCHED_FIFO priority of the control thread; 0: ordinary
   int cpu = -1;               ///< CPU the control thread is pinned to; -1: any
   bool lock_memory = false;   ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
@@ -269,7 +261,6 @@ struct DaemonConfig {
   // The guards of docs/SAFETY.md.
   std::string robot_namespace;           ///< in every topic's name (ipc/participant.hpp); "": none
   double approach_speed_fraction = 0.0;  ///< of the joint speed and acceleration limits
-  double max_progress_rate_per_s = 0.0;  ///< faster setpoint changes are clamped to it (counted)
   double done_tolerance_m = 0.0;         ///< DONE: the tip this close to the path's end; else FAULT
   DdsSecurityConfig security;
 };

@@ -262,7 +262,6 @@ ComplianceConfig read_compliance(TableReader table) {
   compliance.hold_distance_m = table.number("hold_distance_m", Range::left_open(0.0, 0.1));
   compliance.max_age_s = table.number("max_age_s", Range::left_open(0.0, 60.0));
   compliance.worker_threads = table.integer("worker_threads", Range::closed(0, 256));
-  compliance.test_worker_delay_s = table.number("test_worker_delay_s", Range::closed(0.0, 60.0));
   table.finish();
   return compliance;
 }
@@ -289,6 +288,8 @@ RunConfig read_run(TableReader table) {
   run.rate_Hz = table.number("rate_Hz", Range::left_open(0.0, 1000.0));
   run.setpoint_speed_per_s = table.number("setpoint_speed_per_s", Range::left_open(0.0, 10.0));
   run.setpoint_schedule = read_knots(table, "setpoint_schedule", Range::closed(0.0, 1.0));
+  run.max_progress_rate_per_s =
+      table.number("max_progress_rate_per_s", Range::left_closed(0.0, 10.0));
   run.start_standoff_m = table.number("start_standoff_m", Range::left_open(0.0, 0.1));
   run.output_dir = table.text("output_dir");  // relative to the working directory, like a CLI path
   run.write_vtk = table.boolean("write_vtk");
@@ -351,7 +352,8 @@ EquilibriumConfig read_equilibrium(TableReader table) {
   return equilibrium;
 }
 
-// The guards of docs/SAFETY.md: the robot's topics, the approach, the progress rate, DONE.
+// The guards of docs/SAFETY.md: the robot's topics, the approach, DONE (the progress rate is
+// run's: it limits every insertion).
 void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
   daemon.robot_namespace = table.text("robot_namespace");
   if (const std::string error = ros_namespace_error(daemon.robot_namespace); !error.empty()) {
@@ -359,8 +361,7 @@ void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
   }
   daemon.approach_speed_fraction =
       table.number("approach_speed_fraction", Range::left_closed(0.0, 1.0));
-  daemon.max_progress_rate_per_s =
-      table.number("max_progress_rate_per_s", Range::left_closed(0.0, 10.0));
+  table.moved("max_progress_rate_per_s", "run.max_progress_rate_per_s");
   daemon.done_tolerance_m = table.number("done_tolerance_m", Range::left_closed(0.0, 0.1));
 }
 
@@ -468,12 +469,6 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.status_rate_Hz = table.number("status_rate_Hz", Range::left_open(0.0, 100.0));
   daemon.max_consecutive_overruns =
       table.integer("max_consecutive_overruns", Range::closed(0, 1000000));
-  daemon.test_step_delay_s = table.number("test_step_delay_s", Range::closed(0.0, 60.0));
-  daemon.test_fault =
-      table.choice<TestFault>("test_fault", {{"none", TestFault::none},
-                                             {"step_throws", TestFault::step_throws},
-                                             {"worker_throws", TestFault::worker_throws},
-                                             {"jacobian_nan", TestFault::jacobian_nan}});
   daemon.realtime_priority = table.integer("realtime_priority", Range::closed(0, 99));
   daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
   daemon.lock_memory = table.boolean("lock_memory");

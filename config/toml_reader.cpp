@@ -93,6 +93,12 @@ const toml::node& TableReader::require(std::string_view key) {
   return *node;
 }
 
+void TableReader::moved(std::string_view key, std::string_view new_key_path) {
+  if (table_->contains(key)) {
+    fail(key, "this key moved: set " + std::string(new_key_path) + " instead");
+  }
+}
+
 void TableReader::fail(std::string_view key, std::string_view problem) const {
   const toml::node* node = table_->get(key);
   if (node == nullptr) {

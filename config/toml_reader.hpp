@@ -54,6 +54,8 @@ class TableReader {
   /// An array of tables (an array of inline tables or [[key]] sections); may be empty.
   std::vector<TableReader> tables(std::string_view key);
 
+  /// A key that moved elsewhere is refused naming its new place (not as an unknown key).
+  void moved(std::string_view key, std::string_view new_key_path);
   /// Rejects keys that no accessor read. Call after reading everything.
   void finish() const;
 

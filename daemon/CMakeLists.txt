@@ -8,10 +8,13 @@ needlesteer_library(needlesteer_daemon_state
   PUBLIC needlesteer_ipc)
 
 needlesteer_library(needlesteer_daemon
-  SOURCES session_exchange.cpp session_loader.cpp control_loop.cpp
+  SOURCES session_exchange.cpp session_loader.cpp control_loop.cpp input_checks.cpp
+          end_check.cpp measured_robot.cpp status_encoding.cpp
           dds_bridge.cpp realtime.cpp service_notify.cpp secure_participant.cpp daemon.cpp
-  PUBLIC needlesteer_daemon_state needlesteer_runtime needlesteer_ipc spdlog::spdlog
+          needlesteerd_main.cpp
+  PUBLIC needlesteer_daemon_state needlesteer_runtime needlesteer_ipc needlesteer_app
+         spdlog::spdlog
   PRIVATE PkgConfig::SYSTEMD)
 
-needlesteer_program(needlesteerd SOURCES needlesteerd.cpp LIBS needlesteer_daemon needlesteer_app)
+needlesteer_program(needlesteerd SOURCES needlesteerd.cpp LIBS needlesteer_daemon)
 install(TARGETS needlesteerd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)

@@ -37,9 +37,7 @@ LoopSettings loop_settings(const config::Scenario& scenario) {
           .joint_state_max_age_s = scenario.daemon.joint_state_max_age_s,
           .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
           .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
-          .test_step_delay_s = scenario.daemon.test_step_delay_s,
           .approach_speed_fraction = scenario.daemon.approach_speed_fraction,
-          .max_progress_rate_per_s = scenario.daemon.max_progress_rate_per_s,
           .done_tolerance_m = scenario.daemon.done_tolerance_m,
           // Twice the status rate: the status published is at most half its period old.
           .status_every_cycles = std::max(
@@ -59,10 +57,12 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
 
 }  // namespace
 
-Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with)
-    : sessions_(std::make_unique<InsertionSession>(scenario)),
+Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with,
+               runtime::SessionSeam* seam)
+    : sessions_(std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr,
+                                                   seam)),
       scenario_(scenario),
-      loader_(std::move(scenario_with), sessions_, scenario),
+      loader_(std::move(scenario_with), sessions_, scenario, seam),
       participant_(create_participant(scenario, dds_settings(scenario.daemon))),
       dds_inputs_(participant_, inputs_, loader_,
                   {scenario.robot.chain.limits(), scenario.daemon.max_joint_deviation_rad},

@@ -26,7 +26,9 @@ class Daemon {
  public:
   /// Builds everything the threads use; throws on a bad configuration or DDS set-up.
   /// scenario_with makes the scenario of a trajectory received over DDS (session_loader.hpp).
-  Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with);
+  /// seam: a test's, in every session (runtime/session_seam.hpp); null in production.
+  Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with,
+         runtime::SessionSeam* seam = nullptr);
   /// Runs until SIGTERM or SIGINT (block them in every thread first: block_stop_signals).
   /// The exit status: 0 after a clean stop.
   int run();

@@ -26,8 +26,11 @@ std::string trajectory_layer(const ipc::Trajectory& sample) {
 }
 
 SessionLoader::SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange,
-                             config::Scenario first)
-    : scenario_with_(std::move(scenario_with)), exchange_(exchange), newest_(std::move(first)) {}
+                             config::Scenario first, runtime::SessionSeam* seam)
+    : scenario_with_(std::move(scenario_with)),
+      exchange_(exchange),
+      newest_(std::move(first)),
+      seam_(seam) {}
 
 void SessionLoader::submit(const ipc::Trajectory& sample) { samples_.publish(sample); }
 
@@ -65,7 +68,8 @@ bool SessionLoader::work() {
 
 void SessionLoader::build_fresh() {
   const auto start = std::chrono::steady_clock::now();
-  auto session = std::make_unique<InsertionSession>(newest_);
+  auto session =
+      std::make_unique<InsertionSession>(newest_, runtime::Controller::inverse, nullptr, seam_);
   session->set_trajectory_sequence_number(newest_sequence_);
   spdlog::info("reset: a fresh session built in {:.2f} s",
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -77,7 +81,8 @@ void SessionLoader::load(const ipc::Trajectory& sample) {
   try {
     const auto start = std::chrono::steady_clock::now();
     config::Scenario scenario = scenario_with_(trajectory_layer(sample), source);
-    auto session = std::make_unique<InsertionSession>(scenario);
+    auto session =
+        std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr, seam_);
     session->set_trajectory_sequence_number(sample.sequence_number);
     spdlog::info("{}: {} points, path {:.1f} mm, session built in {:.1f} s", source,
                  sample.point_count, session->path_length_m() * 1e3,

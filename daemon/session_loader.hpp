@@ -28,8 +28,10 @@ std::string trajectory_layer(const ipc::Trajectory& sample);
 
 class SessionLoader {
  public:
-  /// `first` is the scenario of the session the daemon starts with.
-  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange, config::Scenario first);
+  /// `first` is the scenario of the session the daemon starts with; seam: a test's, handed to
+  /// every session built (runtime/session_seam.hpp), null in production.
+  SessionLoader(ScenarioWithLayer scenario_with, SessionExchange& exchange, config::Scenario first,
+                runtime::SessionSeam* seam = nullptr);
 
   /// The DDS input thread: a new sample (wait-free; the newest wins).
   void submit(const ipc::Trajectory& sample);
@@ -48,6 +50,7 @@ class SessionLoader {
   runtime::LatestValue<ipc::Trajectory> samples_;
   config::Scenario newest_;  ///< the scenario of the newest session offered (or the first)
   std::uint32_t newest_sequence_ = 0;
+  runtime::SessionSeam* seam_;
 };
 
 }  // namespace needlesteer::daemon

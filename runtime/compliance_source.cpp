@@ -30,8 +30,8 @@ double compliance_clock_s() {
 }
 
 ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
-                                   const config::ComplianceConfig& config)
-    : model_(model), config_(config), request_(model), linearizer_(model) {
+                                   const config::ComplianceConfig& config, SessionSeam* seam)
+    : model_(model), config_(config), seam_(seam), request_(model), linearizer_(model) {
   if (free_running(config_)) {
     requests_ = std::make_unique<runtime::LatestValue<fem::LinearizationRequest>>(
         [&model] { return fem::LinearizationRequest(model); });
@@ -78,18 +78,13 @@ void ComplianceSource::run_worker() {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
-      if (inject_worker_fault_.load()) {
-        throw std::runtime_error("injected fault (daemon.test_fault = worker_throws)");
-      }
       const double taken_s = compliance_clock_s();
-      // Tests only: a slow worker (in slices, so that stopping it does not wait out the delay).
-      while (compliance_clock_s() - taken_s < config_.test_worker_delay_s &&
-             !stop_.load(std::memory_order_relaxed)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (seam_ != nullptr) {
+        seam_->before_refresh();  // a test's slow or failing worker
       }
       fem::GelLinearization& result = results_->write_slot();
       linearizer_.compute(model_, requests_->current(), result);
-      result.compute_s = compliance_clock_s() - taken_s;  // the refresh, a throttle's sleep too
+      result.compute_s = compliance_clock_s() - taken_s;  // the refresh, a test's delay too
       results_->publish_written();
     }
   } catch (const std::exception& error) {  // the worker thread's fault boundary

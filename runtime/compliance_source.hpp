@@ -27,6 +27,7 @@
 #include "fem/sim/fault_text.hpp"
 #include "fem/sim/gel_linearization.hpp"
 #include "runtime/latest_value.hpp"
+#include "runtime/session_seam.hpp"
 
 namespace needlesteer::runtime {
 
@@ -44,7 +45,10 @@ double compliance_clock_s();
 
 class ComplianceSource {
  public:
-  ComplianceSource(const fem::InsertionModel& model, const config::ComplianceConfig& config);
+  /// seam: a test's, called by the worker before each refresh (session_seam.hpp); null in
+  /// production.
+  ComplianceSource(const fem::InsertionModel& model, const config::ComplianceConfig& config,
+                   SessionSeam* seam = nullptr);
   ~ComplianceSource();
   ComplianceSource(const ComplianceSource&) = delete;
   ComplianceSource& operator=(const ComplianceSource&) = delete;
@@ -73,8 +77,6 @@ class ComplianceSource {
   [[nodiscard]] LinearizationStatus status(const fem::InsertionData& data, double now_s) const;
   [[nodiscard]] const char* fault() const { return fault_.c_str(); }
   [[nodiscard]] bool sync() const { return config_.mode == config::ComplianceMode::sync; }
-  /// Tests only: the worker throws in its next linearisation (the fault boundary's test).
-  void inject_worker_fault() { inject_worker_fault_.store(true); }
 
  private:
   void stop_worker();
@@ -85,6 +87,7 @@ class ComplianceSource {
 
   const fem::InsertionModel& model_;
   config::ComplianceConfig config_;
+  SessionSeam* seam_;
   fem::LinearizationRequest request_;  ///< lock-step: the state to linearise
   fem::GelLinearization lockstep_;     ///< lock-step: the linearisation in use
   fem::GelLinearizer linearizer_;      ///< lock-step's, and the worker's
@@ -96,7 +99,6 @@ class ComplianceSource {
   std::unique_ptr<runtime::LatestValue<fem::LinearizationRequest>> requests_;
   std::unique_ptr<runtime::LatestValue<fem::GelLinearization>> results_;
   std::atomic<bool> stop_{false};
-  std::atomic<bool> inject_worker_fault_{false};
   /// The worker's fault boundary: what it threw (written before worker_failed_ is set).
   fem::FaultText worker_fault_;
   std::atomic<bool> worker_failed_{false};

@@ -1,7 +1,5 @@
 #include "runtime/insertion_session.hpp"
 
-#include <limits>
-#include <stdexcept>
 
 #include "config/fem_adapter.hpp"
 
@@ -20,34 +18,21 @@ const char* controller_name(Controller controller) {
 }
 
 InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller,
-                                   const config::StartPose* start)
+                                   const config::StartPose* start, SessionSeam* seam)
     : scenario_(scenario),
       controller_(controller),
       start_(start != nullptr ? *start : config::require_reachable_start(scenario)),
       model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
-      compliance_(model_, scenario.compliance),
+      compliance_(model_, scenario.compliance, seam),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
+      seam_(seam),
       q_rad_(start_.ik.q_rad),
       feedback_(scenario, model_) {
   feedback_.attach(data_);
   compliance_.start(data_, compliance_clock_s());
   feedback_.record(model_, data_, now_s_);
-  inject_test_fault();
-}
-
-// Tests only (daemon.test_fault): the faults the fault boundaries must turn into FAULT.
-void InsertionSession::inject_test_fault() {
-  switch (scenario_.daemon.test_fault) {
-    case config::TestFault::none:
-    case config::TestFault::step_throws:   // in step()
-    case config::TestFault::jacobian_nan:  // in step(), after warm-up steps
-      break;
-    case config::TestFault::worker_throws:
-      compliance_.inject_worker_fault();
-      break;
-  }
 }
 
 bool InsertionSession::prepare(CycleResult& result) {
@@ -62,11 +47,8 @@ bool InsertionSession::prepare(CycleResult& result) {
 }
 
 bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, CycleResult& result) {
-  if (scenario_.daemon.test_fault == config::TestFault::step_throws) {
-    throw std::runtime_error("injected fault (daemon.test_fault = step_throws)");
-  }
-  if (scenario_.daemon.test_fault == config::TestFault::jacobian_nan && data_.steps >= 2) {
-    options_.dq_rad = std::numeric_limits<double>::quiet_NaN();
+  if (seam_ != nullptr) {
+    seam_->before_step(data_.steps, options_);  // a test's failing, slow or non-finite step
   }
   result.constraint_solves = 1;
   feedback_.register_gel_pose(data_);

@@ -64,10 +64,11 @@ class InsertionSession {
   /// Reads the scenario's mesh file, builds the models, takes the first linearisation. Throws
   /// config::ConfigError (and fem::MeshError) for what the scenario asks that cannot be built.
   /// start: where the robot starts, when not the scenario's own start pose (a plant driven by
-  /// another's controller starts where that one does).
+  /// another's controller starts where that one does). seam: a test's (session_seam.hpp), null
+  /// in production; it must outlive the session.
   explicit InsertionSession(const config::Scenario& scenario,
                             Controller controller = Controller::inverse,
-                            const config::StartPose* start = nullptr);
+                            const config::StartPose* start = nullptr, SessionSeam* seam = nullptr);
   InsertionSession(const InsertionSession&) = delete;
   InsertionSession& operator=(const InsertionSession&) = delete;
 
@@ -140,7 +141,6 @@ class InsertionSession {
 
  private:
   void measure(double c, CycleResult& result) const;
-  void inject_test_fault();
 
   const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone
   const Controller controller_;
@@ -150,7 +150,8 @@ class InsertionSession {
   fem::StepReport last_step_;  ///< the last committed step's report: what a held cycle reports
   ComplianceSource compliance_;
   fem::EmbeddedPath path_;
-  fem::InverseOptions options_;  ///< not const: a test fault may change it
+  fem::InverseOptions options_;  ///< not const: a test's seam may change it
+  SessionSeam* seam_;
   robot::JointVector q_rad_;
   ErrorStatistics errors_;
   MeasurementFeedback feedback_;

@@ -12,6 +12,7 @@
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
+#include "fault_injection.hpp"
 #include "fem/sim/insertion_step.hpp"
 #include "runtime/compliance_source.hpp"
 
@@ -31,13 +32,14 @@ config::Scenario push_scenario() {
 double now_s() { return runtime::compliance_clock_s(); }
 
 struct Push {
-  Push(config::Scenario s, const config::ComplianceConfig& compliance)
+  Push(config::Scenario s, const config::ComplianceConfig& compliance, double worker_delay_s = 0.0)
       : scenario(std::move(s)),
         model(config::make_insertion_model(scenario, config::require_reachable_start(scenario),
                                            config::make_gel_mesh(scenario.gel, ""))),
         data(model),
         push(config::straight_push(scenario, config::require_reachable_start(scenario))),
-        source(model, compliance) {
+        source(model, compliance, &faults) {
+    faults.worker_delay_s = worker_delay_s;
     source.start(data, now_s());
   }
 
@@ -54,6 +56,7 @@ struct Push {
   fem::InsertionModel model;
   fem::InsertionData data;
   robot::JointTrajectory push;
+  testing::FaultInjection faults;  ///< a slow worker, when asked
   runtime::ComplianceSource source;
 };
 
@@ -63,12 +66,10 @@ config::ComplianceConfig lockstep(int every) {
   return {.mode = config::ComplianceMode::async, .refresh_every_steps = every, .max_age_s = 0.2};
 }
 
-config::ComplianceConfig free_running(double max_age_s, double hold_distance_m = 0.002,
-                                      double worker_delay_s = 0.0) {
+config::ComplianceConfig free_running(double max_age_s, double hold_distance_m = 0.002) {
   return {.mode = config::ComplianceMode::async,
           .hold_distance_m = hold_distance_m,
-          .max_age_s = max_age_s,
-          .test_worker_delay_s = worker_delay_s};
+          .max_age_s = max_age_s};
 }
 
 }  // namespace
@@ -151,7 +152,7 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
 TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a silent step",
           "[async]") {
   // The worker held up for 5 s: past its next refresh, nothing new arrives.
-  Push run(push_scenario(), free_running(1e-9, 0.002, 5.0));
+  Push run(push_scenario(), free_running(1e-9, 0.002), 5.0);
   REQUIRE(run.source.prepare(run.data, now_s()));  // the start-up linearisation is current
   run.step(1);
   // The bound is 4 of the worker's refresh times when that is longer than max_age_s.
@@ -169,7 +170,7 @@ TEST_CASE(
     "[async]") {
   // Each refresh takes 0.5 s (20 periods); the push moves the tip a few tenths of a millimetre a
   // period, so the tip reaches 1 mm from the linearised state well before the refresh.
-  Push run(push_scenario(), free_running(2.0, 0.001, 0.5));
+  Push run(push_scenario(), free_running(2.0, 0.001), 0.5);
   int k = 0;
   double least_factor = 1.0;
   for (int cycle = 0; cycle < 40 && run.source.hold_reason(run.data) == nullptr; ++cycle) {

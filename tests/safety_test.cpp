@@ -181,7 +181,7 @@ TEST_CASE("A trajectory taken in READY is approached at limited speed, never jum
 
 TEST_CASE("A setpoint jump is limited to the progress rate and counted, DONE at the path's end",
           "[safety]") {
-  LoopFixture run(small_scenario());  // daemon.max_progress_rate_per_s = 0.1
+  LoopFixture run(small_scenario());  // run.max_progress_rate_per_s = 0.1
   run.send_setpoint(0.0);
   run.inputs.actions.push(ipc::Action::start);
   run.cycle();
@@ -204,7 +204,7 @@ TEST_CASE("A setpoint jump is limited to the progress rate and counted, DONE at 
 }
 
 TEST_CASE("A tip that settles off the path's end is a FAULT, not DONE", "[safety]") {
-  LoopFixture run(small_scenario(), {.max_progress_rate_per_s = 0.5, .done_tolerance_m = 1e-7});
+  LoopFixture run(small_scenario({"run.max_progress_rate_per_s=0.5"}), {.done_tolerance_m = 1e-7});
   run.send_setpoint(1.0);
   run.inputs.actions.push(ipc::Action::start);
   for (int cycles = 0; run.state() != daemon::State::fault && cycles < 700; ++cycles) {

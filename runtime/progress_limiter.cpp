@@ -1,0 +1,33 @@
+#include "runtime/progress_limiter.hpp"
+
+#include <cmath>
+
+namespace needlesteer::runtime {
+
+ProgressLimiter::ProgressLimiter(const config::RunConfig& run)
+    : max_rate_per_s_(run.max_progress_rate_per_s), period_s_(1.0 / run.rate_Hz) {}
+
+double ProgressLimiter::follow(double setpoint, double now_s, double factor) {
+  const double elapsed_s = following_ ? now_s - last_s_ : period_s_;
+  last_s_ = now_s;
+  following_ = true;
+  const double largest = max_rate_per_s_ * elapsed_s;
+  const double change = setpoint - progress_;
+  if (std::abs(change) > largest) {
+    ++limited_cycles_;
+    progress_ += factor * std::copysign(largest, change);
+  } else {
+    // At full pace c is the setpoint itself (no rounding drift from adding changes).
+    progress_ = factor == 1.0 ? setpoint : progress_ + factor * change;
+  }
+  return progress_;
+}
+
+void ProgressLimiter::hold() { following_ = false; }
+
+void ProgressLimiter::restart() {
+  progress_ = 0.0;
+  following_ = false;
+}
+
+}  // namespace needlesteer::runtime
