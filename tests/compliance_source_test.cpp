@@ -1,4 +1,4 @@
-// The async compliance mode (ARCHITECTURE.md section 2, fem/sim/compliance_source.hpp): the
+// The async compliance mode (ARCHITECTURE.md section 2, runtime/compliance_source.hpp): the
 // linearisation's point columns rebuild the sync step's compliance exactly, lock-step refreshes
 // follow the sync insertion, the free-running worker delivers, and a stale linearisation is a
 // fault.

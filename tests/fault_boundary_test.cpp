@@ -1,4 +1,4 @@
-// The fault boundaries of ARCHITECTURE.md section 5c, on whole control cycles of the daemon: a
+// The fault boundaries of ARCHITECTURE.md section 5d, on whole control cycles of the daemon: a
 // step that throws, a compliance worker that throws and a NaN in the Jacobian each become FAULT
 // with its reason in the status, and the command holds where it was; the NaN's fault path
 // allocates nothing on the control thread. And a reset off the control thread: the session loader

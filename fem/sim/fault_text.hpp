@@ -1,6 +1,6 @@
 #pragma once
 // A fault's reason in a fixed-size buffer: written, formatted and copied without allocating, so a
-// step that fails in the control thread reports why in real time (ARCHITECTURE.md section 5c).
+// step that fails in the control thread reports why in real time (ARCHITECTURE.md section 5d).
 // Longer reasons are cut at the buffer's end.
 #include <algorithm>
 #include <array>
