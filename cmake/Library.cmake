@@ -3,18 +3,22 @@
 # but no target sees the repository root itself. Each library gets an include root of its own in
 # the build tree holding just its folder (a symbolic link), PUBLIC, so an include of a library a
 # target does not link fails to build: the layering that scripts/check_layers.py checks in
-# make lint is also what the build allows.
+# make lint is also what the build allows. Which library may link which is the layer order,
+# checked at configure time (cmake/Layers.cmake) on every target made here.
 include(GNUInstallDirs)
+include(Layers)
 set(NEEDLESTEER_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/needlesteer)
 
 # needlesteer_folder_root(<out-var> <name> [<subfolder>]): the include root of the current source
 # folder (or of its subfolder), for target <name>: <build>/include/<name>/<folder> links to it.
+# The target is of that folder for the layer check too.
 function(needlesteer_folder_root out name)
   set(source ${CMAKE_CURRENT_SOURCE_DIR})
   if(ARGC GREATER 2)
     set(source ${source}/${ARGV2})
   endif()
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${source})
+  needlesteer_layered_target(${name} ${folder})
   set(root ${PROJECT_BINARY_DIR}/include/${name})
   get_filename_component(parent ${root}/${folder} DIRECTORY)
   file(MAKE_DIRECTORY ${parent})
