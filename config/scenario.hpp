@@ -119,7 +119,7 @@ struct RunConfig {
   double rate_Hz = 0.0;
   double setpoint_speed_per_s = 0.0;  ///< dc/dt when no schedule is given
   std::vector<Knot>
-      setpoint_schedule;          ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
+      setpoint_schedule;  ///< piecewise-linear progress c(t) in [0, 1]; empty: the speed
   /// The setpoint's changes are followed at most this fast (runtime/progress_limiter.hpp).
   double max_progress_rate_per_s = 0.0;
   double start_standoff_m = 0.0;  ///< tip distance in front of the entry point at the start
@@ -242,12 +242,12 @@ struct DaemonConfig {
   double setpoint_max_age_s = 0.0;  ///< HOLD while the newest setpoint is older than this
   /// Once a robot driver publishes joint states: a FAULT while inserting when the newest is older.
   double joint_state_max_age_s = 0.0;
-  double max_joint_deviation_rad = 0.0;    ///< FAULT when a measured joint is this far from command
-  double status_rate_Hz = 0.0;             ///< rate of the status topic
-  int max_consecutive_overruns = 0;        ///< FAULT after this many overruns in a row; 0: never
-  int realtime_priority = 0;  ///< SCHED_FIFO priority of the control thread; 0: ordinary
-  int cpu = -1;               ///< CPU the control thread is pinned to; -1: any
-  bool lock_memory = false;   ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
+  double max_joint_deviation_rad = 0.0;  ///< FAULT when a measured joint is this far from command
+  double status_rate_Hz = 0.0;           ///< rate of the status topic
+  int max_consecutive_overruns = 0;      ///< FAULT after this many overruns in a row; 0: never
+  int realtime_priority = 0;             ///< SCHED_FIFO priority of the control thread; 0: ordinary
+  int cpu = -1;                          ///< CPU the control thread is pinned to; -1: any
+  bool lock_memory = false;              ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up
   /// The DDS domain: dds_domain, or the value of the environment variable dds_domain_variable
   /// names when it is set (ROS 2's ROS_DOMAIN_ID), read when the scenario is.
   int dds_domain = 0;

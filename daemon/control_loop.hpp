@@ -123,7 +123,7 @@ class ControlLoop {
   std::int64_t now_ns_ = 0;  ///< the cycle's start
   StateMachine machine_;
   bool have_setpoint_ = false;
-  bool reset_pending_ = false;     ///< a reset asked for the fresh session it waits for
+  bool reset_pending_ = false;  ///< a reset asked for the fresh session it waits for
   bool at_start_ = true;  ///< the command has reached the session's start pose (else: approach)
 };
 

@@ -3,9 +3,8 @@
 namespace needlesteer::daemon {
 
 void MeasuredRobot::start(std::int64_t now_ns, bool driver_matched) {
-  measured_ = driver_matched ||
-              (newest_.received_ns != 0 &&
-               seconds_since(newest_.received_ns, now_ns) <= limits_.max_age_s);
+  measured_ = driver_matched || (newest_.received_ns != 0 &&
+                                 seconds_since(newest_.received_ns, now_ns) <= limits_.max_age_s);
 }
 
 MeasuredRobot::Reading MeasuredRobot::read(runtime::LatestValue<TimedJointState>& mailbox,
@@ -24,9 +23,8 @@ MeasuredRobot::Reading MeasuredRobot::read(runtime::LatestValue<TimedJointState>
     return Reading::none;
   }
   const robot::JointVector& answered = commands.answered(newest_.command_sequence_number, last_rad);
-  return following_error(newest_, answered, now_ns, limits_, error_rad, reason)
-             ? Reading::following
-             : Reading::fault;
+  return following_error(newest_, answered, now_ns, limits_, error_rad, reason) ? Reading::following
+                                                                                : Reading::fault;
 }
 
 }  // namespace needlesteer::daemon

@@ -13,8 +13,7 @@ namespace needlesteer::daemon {
 
 /// The exit status (app/run_cli.hpp's). add_options: more options on the same command line;
 /// seam: in every session, null in production.
-int needlesteerd_main(int argc, char** argv,
-                      const std::function<void(CLI::App&)>& add_options = {},
+int needlesteerd_main(int argc, char** argv, const std::function<void(CLI::App&)>& add_options = {},
                       runtime::SessionSeam* seam = nullptr);
 
 }  // namespace needlesteer::daemon

@@ -132,8 +132,8 @@ void write_hold_reasons(const HoldReasons& reasons, std::span<char> out) {
   out[0] = '\0';
   for (const char* reason : in_order) {
     if (reason != nullptr && used < out.size()) {
-      const int n = std::snprintf(out.data() + used, out.size() - used, "%s%s",
-                                  used > 0 ? "; " : "", reason);
+      const int n =
+          std::snprintf(out.data() + used, out.size() - used, "%s%s", used > 0 ? "; " : "", reason);
       used += n > 0 ? static_cast<std::size_t>(n) : 0;
     }
   }
@@ -156,7 +156,8 @@ ipc::Status encode_status(const LoopFacts& facts, const LoopTiming& timing) {
 }
 
 CycleWriter::CycleWriter(ControlOutputs& outputs, int status_every_cycles)
-    : outputs_(outputs), status_every_cycles_(static_cast<std::uint32_t>(std::max(1, status_every_cycles))) {}
+    : outputs_(outputs),
+      status_every_cycles_(static_cast<std::uint32_t>(std::max(1, status_every_cycles))) {}
 
 void CycleWriter::write(const LoopFacts& facts, bool stepping, double step_s) {
   if (!outputs_.cycles.push(encode_cycle(facts, sequence_))) {

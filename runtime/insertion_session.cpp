@@ -1,6 +1,5 @@
 #include "runtime/insertion_session.hpp"
 
-
 #include "config/fem_adapter.hpp"
 
 namespace needlesteer::runtime {

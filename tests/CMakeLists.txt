@@ -74,6 +74,7 @@ needlesteer_test(registration_tests
 
 needlesteer_test(runtime_tests
   SOURCES compliance_source_test.cpp lockfree_test.cpp thread_pools_test.cpp
+          progress_limiter_test.cpp
   LIBS needlesteer_runtime)
 target_compile_definitions(runtime_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -98,8 +99,8 @@ catch_discover_tests(netns_tests TEST_PREFIX "netns_tests: " EXTRA_ARGS -w NoTes
                      PROPERTIES SKIP_RETURN_CODE 77)
 
 needlesteer_test(daemon_tests
-  SOURCES daemon_test.cpp
-  LIBS needlesteer_daemon_state needlesteer_runtime)
+  SOURCES daemon_test.cpp loop_pieces_test.cpp
+  LIBS needlesteer_daemon)
 
 needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp thread_pool_counter.cpp

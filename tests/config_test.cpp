@@ -374,3 +374,11 @@ TEST_CASE("Path report: the path's shape and the obstacles' clearances from the 
     CHECK(o.path_clearance_m <= 0.003);
   }
 }
+
+TEST_CASE("A key that moved is refused naming its new place", "[config]") {
+  CHECK_THAT(override_error({"daemon.max_progress_rate_per_s=0.2"}),
+             Contains("daemon.max_progress_rate_per_s = 0.2: this key moved: set "
+                      "run.max_progress_rate_per_s instead"));
+  CHECK(load_scenario(std::nullopt, {"run.max_progress_rate_per_s=0.2"})
+            .run.max_progress_rate_per_s == 0.2);
+}
