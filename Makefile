@@ -11,7 +11,7 @@ UNITY ?= ON
 # Debian's interpreter, the one python3-matplotlib installs into (not a pyenv or venv shim).
 PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build demo closed-loop-demo evaluation figures test lint format sanitize package clean
+.PHONY: all deps configure build demo closed-loop-demo evaluation figures test lint format sanitize fuzz package clean
 
 all: build
 
@@ -64,6 +64,12 @@ lint: configure
 
 format:
 	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' | xargs clang-format -i
+
+# Every libFuzzer target for FUZZ_SECONDS each (10 minutes by default) in the clang build
+# build/fuzz, from the corpus earlier runs grew; make test runs each for a few seconds only.
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	@bash tests/fuzz/run_all.sh . $(BUILD_DIR)/fuzz $(FUZZ_SECONDS)
 
 # Debug build with AddressSanitizer + UndefinedBehaviorSanitizer, then every test.
 sanitize: deps

@@ -8,7 +8,8 @@
 #   the fuzz build's <name>_fuzz for NEEDLESTEER_FUZZ_SECONDS (run.sh) after the test that builds
 #   it (build.sh, in <build>/fuzz). A finding fails the test and stays in
 #   <build>/fuzz/findings/<name>/.
-set(NEEDLESTEER_FUZZ_SECONDS 30 CACHE STRING "Seconds of libFuzzer per fuzz target in ctest")
+# A short run in ctest catches what a change breaks near the seeds; `make fuzz` is the long run.
+set(NEEDLESTEER_FUZZ_SECONDS 10 CACHE STRING "Seconds of libFuzzer per fuzz target in ctest")
 option(NEEDLESTEER_FUZZ_TESTS "Run the libFuzzer targets (a clang build in <build>/fuzz) in ctest" ON)
 
 set(NEEDLESTEER_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
