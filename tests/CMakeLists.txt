@@ -116,16 +116,23 @@ needlesteer_test(safety_tests
   SOURCES safety_test.cpp
   LIBS needlesteer_daemon)
 
+# needlesteerd with faults injected through its sessions' seam (tests/fault_injection.hpp; never
+# installed): the end-to-end tests of the fault boundaries, the deadlines and the watchdog run it.
+add_executable(fault_injecting_daemon fault_injecting_daemon.cpp)
+target_link_libraries(fault_injecting_daemon PRIVATE needlesteer_daemon)
+needlesteer_target_defaults(fault_injecting_daemon)
+
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp
   LIBS needlesteer_ipc nlohmann_json::nlohmann_json)
 target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
+  FAULT_INJECTING_DAEMON="$<TARGET_FILE:fault_injecting_daemon>"
   NEEDLECTL="$<TARGET_FILE:needlectl>"
   NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>"
   IOX_ROUDI="${IOX_ROUDI}")
-add_dependencies(daemon_e2e_tests needlesteerd needlectl needlesteer)
+add_dependencies(daemon_e2e_tests needlesteerd fault_injecting_daemon needlectl needlesteer)
 
 # The installed systemd units verify without warnings (needs the programs built: ctest after make).
 add_test(NAME "systemd: the installed units pass systemd-analyze verify"
