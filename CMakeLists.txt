@@ -12,6 +12,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Libraries in Debian's multiarch directory (lib/x86_64-linux-gnu) whatever the prefix, as the
+# packages (prefix /usr) have them: GNUInstallDirs (cmake/Library.cmake) chooses it for /usr only,
+# and the build's install rules are the packages' too. A build tree that GNUInstallDirs gave its
+# "lib" before keeps it no longer; a -DCMAKE_INSTALL_LIBDIR of the user's is kept.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  get_property(libdir_help CACHE CMAKE_INSTALL_LIBDIR PROPERTY HELPSTRING)
+  if(libdir_help STREQUAL "Object code libraries (lib)")
+    unset(CMAKE_INSTALL_LIBDIR CACHE)
+  endif()
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE} CACHE PATH "Object code libraries")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)

@@ -1,8 +1,8 @@
 #!/bin/bash
 # `cmake --install` into a staging root: a program built against it with find_package(needlesteer)
-# runs; no installed text file names the build or source tree; the installed needlesteerd runs
-# from there (started from /, on a domain of its own) and the installed needlectl reads its status;
-# the installed unit names the installed program.
+# (in lib/<multiarch>/cmake) runs; no installed text file names the build or source tree; the
+# installed needlesteerd runs from there (started from /, on a domain of its own) and the installed
+# needlectl reads its status; the installed unit names the installed program.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd) source=$(cd "$2" && pwd)
@@ -11,11 +11,15 @@ pid=""
 trap '[[ -n $pid ]] && kill "$pid" 2>/dev/null; rm -rf "$stage"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
+multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
+
 cmake --install "$build" --prefix "$stage/usr" > "$stage/install.log" || { cat "$stage/install.log"; fail "cmake --install"; }
-for file in bin/needlesteerd bin/needlectl bin/needlesteer lib/cmake/needlesteer/needlesteerConfig.cmake \
-            include/needlesteer/config/scenario_loader.hpp include/needlesteer/needlesteer_msgs.h \
-            lib/systemd/system/needlesteerd.service share/needlesteer/dds/ros2.xml \
-            share/needlesteer/scenarios/simple.toml share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg; do
+for file in bin/needlesteerd bin/needlectl bin/needlesteer \
+            "lib/$multiarch/cmake/needlesteer/needlesteerConfig.cmake" \
+            "lib/$multiarch/libneedlesteer_config.a" include/needlesteer/config/scenario_loader.hpp \
+            include/needlesteer/needlesteer_msgs.h lib/systemd/system/needlesteerd.service \
+            share/needlesteer/dds/ros2.xml share/needlesteer/scenarios/simple.toml \
+            share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg; do
   [[ -e $stage/usr/$file ]] || fail "not installed: $file"
 done
 if leaks=$(grep -rIl -e "$build" -e "$source" "$stage/usr"); then

@@ -9,6 +9,7 @@ build=$(cd "$1" && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
+multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
 
 cpack --config "$build/CPackConfig.cmake" -B "$out" > "$out/cpack.log" 2>&1 || { cat "$out/cpack.log"; fail "cpack"; }
 runtime=$(ls "$out"/needlesteer_*_amd64.deb) dev=$(ls "$out"/needlesteer-dev_*_amd64.deb)
@@ -24,10 +25,12 @@ for file in ./usr/bin/needlesteerd ./usr/bin/needlectl ./usr/bin/needlesteer \
   [[ $contents == *" $file"* ]] || fail "needlesteer lacks $file"
 done
 contents=$(dpkg-deb -c "$dev")
-for file in ./usr/lib/cmake/needlesteer/needlesteerConfig.cmake ./usr/lib/libneedlesteer_ipc.a \
-            ./usr/include/needlesteer/ipc/topics.hpp ./usr/include/needlesteer/needlesteer_msgs.h; do
+for file in "./usr/lib/$multiarch/cmake/needlesteer/needlesteerConfig.cmake" \
+            "./usr/lib/$multiarch/libneedlesteer_ipc.a" ./usr/include/needlesteer/ipc/topics.hpp \
+            ./usr/include/needlesteer/needlesteer_msgs.h; do
   [[ $contents == *" $file"* ]] || fail "needlesteer-dev lacks $file"
 done
+[[ $contents != *" ./usr/lib/lib"* ]] || fail "needlesteer-dev has libraries outside /usr/lib/$multiarch"
 dpkg-deb -x "$runtime" "$out/root"
 grep -q '^ExecStart=/usr/bin/needlesteerd ' "$out/root/usr/lib/systemd/system/needlesteerd.service" \
   || fail "the packaged unit does not name /usr/bin/needlesteerd"
