@@ -1,7 +1,7 @@
 # What `cmake --install` puts in place (docs/building.md "Installing"): the libraries, their
-# headers and the CMake package needlesteer (needlesteer::<library> targets), the programs, the
-# systemd units and DDS configurations (systemd/), the scenarios, the IDL and the ROS 2 interface
-# package; and `make package`: Debian packages of them (CPack), needlesteer (the programs, the
+# headers and the CMake package needlesteer (needlesteer::<library> targets), the programs and
+# their manual pages (cmake/ManPages.cmake), the systemd units and DDS configurations (systemd/),
+# the scenarios, the IDL and the ROS 2 interface package, the documentation; and `make package`: Debian packages of them (CPack), needlesteer (the programs, the
 # units, the configuration) and needlesteer-dev (libraries, headers, CMake package).
 include(CMakePackageConfigHelpers)
 set(NEEDLESTEER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/needlesteer)
@@ -26,6 +26,13 @@ install(FILES ros2/needlesteer_msgs/package.xml ros2/needlesteer_msgs/CMakeLists
         DESTINATION ${NEEDLESTEER_DATA_DIR}/ros2/needlesteer_msgs COMPONENT Runtime)
 install(DIRECTORY ${PROJECT_BINARY_DIR}/ros2/needlesteer_msgs/msg
         DESTINATION ${NEEDLESTEER_DATA_DIR}/ros2/needlesteer_msgs COMPONENT Runtime)
+
+# The user's documentation next to the programs (the unit's Documentation= names DAEMON.md, the
+# manual pages all of it).
+set(user_docs DAEMON.md SAFETY.md SECURITY.md configuration.md PYTHON.md)
+list(TRANSFORM user_docs PREPEND docs/ OUTPUT_VARIABLE user_doc_files)
+install(FILES ${user_doc_files} DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)
+include(ManPages)
 
 # make package: one .deb per component, installing under /usr (the units name /usr/bin/...).
 set(CPACK_GENERATOR DEB)

@@ -1,8 +1,9 @@
 #!/bin/bash
 # `cmake --install` into a staging root: a program built against it with find_package(needlesteer)
-# (in lib/<multiarch>/cmake) runs; no installed text file names the build or source tree; the
-# installed needlesteerd runs from there (started from /, on a domain of its own) and the installed
-# needlectl reads its status; the installed unit names the installed program.
+# (in lib/<multiarch>/cmake) runs; no installed text file or manual page names the build or source
+# tree; the installed needlesteerd runs from there (started from /, on a domain of its own) and the
+# installed needlectl reads its status; the installed unit names the installed program and
+# documentation.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd) source=$(cd "$2" && pwd)
@@ -19,14 +20,22 @@ for file in bin/needlesteerd bin/needlectl bin/needlesteer \
             "lib/$multiarch/libneedlesteer_config.a" include/needlesteer/config/scenario_loader.hpp \
             include/needlesteer/needlesteer_msgs.h lib/systemd/system/needlesteerd.service \
             share/needlesteer/dds/ros2.xml share/needlesteer/scenarios/simple.toml \
-            share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg; do
+            share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg share/man/man8/needlesteerd.8.gz \
+            share/man/man1/needlectl.1.gz share/man/man1/needlesteer.1.gz \
+            share/doc/needlesteer/DAEMON.md; do
   [[ -e $stage/usr/$file ]] || fail "not installed: $file"
 done
 if leaks=$(grep -rIl -e "$build" -e "$source" "$stage/usr"); then
   fail "installed files name the build or source tree: $leaks"
 fi
-grep -q "^ExecStart=$stage/usr/bin/needlesteerd " "$stage/usr/lib/systemd/system/needlesteerd.service" \
+if leaks=$(zgrep -l -e "$build" -e "$source" "$stage"/usr/share/man/man*/*.gz); then
+  fail "manual pages name the build or source tree: $leaks"
+fi
+unit=$stage/usr/lib/systemd/system/needlesteerd.service
+grep -q "^ExecStart=$stage/usr/bin/needlesteerd " "$unit" \
   || fail "the unit does not name the installed needlesteerd"
+grep -qx "Documentation=man:needlesteerd(8) file:$stage/usr/share/doc/needlesteer/DAEMON.md" "$unit" \
+  || fail "the unit does not name the installed DAEMON.md"
 
 cmake -S "$source/tests/install_consumer" -B "$stage/consumer" -DCMAKE_PREFIX_PATH="$stage/usr" \
   > "$stage/consumer.log" 2>&1 && cmake --build "$stage/consumer" >> "$stage/consumer.log" 2>&1 \
