@@ -12,6 +12,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Release builds keep line tables and function descriptions (-g1: backtraces with file and line,
+# at no measurable compile cost, unlike -g); the packages ship the programs stripped and these in
+# needlesteer-dbgsym (cmake/SplitDebugSymbols.cmake).
+add_compile_options($<$<CONFIG:Release>:-g1>)
+
 # Libraries in Debian's multiarch directory (lib/x86_64-linux-gnu) whatever the prefix, as the
 # packages (prefix /usr) have them: GNUInstallDirs (cmake/Library.cmake) chooses it for /usr only,
 # and the build's install rules are the packages' too. A build tree that GNUInstallDirs gave its

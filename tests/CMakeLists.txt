@@ -150,11 +150,11 @@ set_tests_properties("ros2: needlesteerd on the ROS 2 profile is found by multic
                      PROPERTIES SKIP_RETURN_CODE 77)
 
 # Installing (cmake/Install.cmake): into a staging root, a find_package(needlesteer) consumer and
-# the installed programs; and make package's Debian packages.
+# the installed programs; and make package's Debian packages, lintian's verdict on them included.
 add_test(NAME "install: a staging root builds a find_package(needlesteer) consumer and runs the installed daemon"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
-add_test(NAME "package: make package builds needlesteer and needlesteer-dev .debs that apt can install"
+add_test(NAME "package: make package builds needlesteer, -dev and -dbgsym .debs that lintian accepts and apt can install"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
 
 # The Python module (python/, docs/PYTHON.md): its runs are needlesteer run's, and the example

@@ -7,8 +7,9 @@
   <version>0.1.0</version>
   <description>The messages of needlesteerd, the needle-insertion controller: its DDS topics as
     a ROS 2 interface package (generated from idl/needlesteer_msgs.idl).</description>
-  <maintainer email="needlesteer@example.org">needlesteer</maintainer>
-  <license>TODO: the needlesteer project has not chosen its licence yet</license>
+  <!-- The Debian packages' maintainer too (NEEDLESTEER_MAINTAINER, cmake/Package.cmake). -->
+  <maintainer email="maintainers@users.noreply.needlesteer.example">Needlesteer maintainers</maintainer>
+  <license>Apache-2.0</license>
 
   <buildtool_depend>ament_cmake</buildtool_depend>
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
