@@ -53,8 +53,9 @@ figures: build
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# Debian packages (CPack, cmake/Install.cmake): build/needlesteer_<version>_amd64.deb (the programs,
-# the systemd units, the configuration) and needlesteer-dev (libraries, headers, CMake package).
+# Debian packages (CPack, cmake/Package.cmake): build/needlesteer_<version>_amd64.deb (the programs,
+# the systemd units, the configuration), needlesteer-dev (libraries, headers, CMake package) and
+# needlesteer-dbgsym (the programs' debug symbols).
 package: build
 	@cd $(BUILD_DIR) && cpack
 

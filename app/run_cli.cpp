@@ -7,8 +7,24 @@
 
 namespace needlesteer::app {
 
+namespace {
+
+// A group in CLI11's layout (entries indented by two, descriptions from column 30), so that the
+// manual page generator reads it as the EXIT STATUS section.
+constexpr const char* kExitStatusHelp =
+    "Exit status:\n"
+    "  0                           success\n"
+    "  1                           a failure: the run or the insertion did not complete (a "
+    "FAULT),\n"
+    "                              the daemon did not answer, or an unexpected error\n"
+    "  2                           a bad command line, configuration or input file (a one-line\n"
+    "                              message names it)\n";
+
+}  // namespace
+
 int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv,
             const std::function<void()>& after_parse) {
+  app.footer(kExitStatusHelp);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

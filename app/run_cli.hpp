@@ -18,7 +18,8 @@ struct Command {
 
 /// Parses argv into app, calls after_parse (logging set-up), then runs the chosen command.
 /// Exit statuses: 2 for command-line and configuration errors (one-line message on stderr),
-/// 1 for any other failure, 0 on success.
+/// 1 for any other failure, 0 on success; --help says so in its footer (and the manual page,
+/// scripts/help_to_man.py, in its EXIT STATUS).
 int run_cli(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv,
             const std::function<void()>& after_parse);
 
