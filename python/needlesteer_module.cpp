@@ -1,7 +1,7 @@
 // The Python module `needlesteer` (pybind11): a scenario loaded with overrides, an insertion run
 // with a controller (inverse, rigid, replay), a sweep over one key; a run's trace as numpy arrays
 // (SI units) and its summary as a dict (the keys of DIR/summary.json, docs/simulation.md). The
-// runs are `needlesteer run`'s own (tools/cli/insertion_run), files included; docs/PYTHON.md.
+// runs are `needlesteer run`'s own (offline/insertion_run), files included; docs/PYTHON.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -17,8 +17,8 @@
 
 #include "config/config_error.hpp"
 #include "config/scenario_loader.hpp"
+#include "offline/insertion_run.hpp"
 #include "python/trace_columns.hpp"
-#include "tools/cli/insertion_run.hpp"
 
 namespace py = pybind11;
 
@@ -120,10 +120,11 @@ struct RunArguments {
 
 // One run: `needlesteer run`'s, the GIL released while it steps.
 py::dict run(const Scenario& scenario, const RunArguments& arguments) {
-  cli::RunRequest request;
+  offline::RunRequest request;
   request.scenario = scenario.loaded;
   request.controller = controller_of(arguments.controller);
-  request.joints = cli::replay_joints(request.controller, arguments.joints_file, scenario.loaded);
+  request.joints =
+      offline::replay_joints(request.controller, arguments.joints_file, scenario.loaded);
   if (arguments.plant_overrides) {
     request.plant = config::load_plant_scenario(scenario.file, scenario.overrides, std::nullopt,
                                                 *arguments.plant_overrides);
@@ -132,11 +133,11 @@ py::dict run(const Scenario& scenario, const RunArguments& arguments) {
   const TemporaryFolder scratch;
   request.out_dir = arguments.out_dir.value_or(scratch.path);
   TraceColumns columns;
-  request.on_step = [&columns](const cli::StepRecord& record) { columns.add(record); };
-  cli::RunResult result;
+  request.on_step = [&columns](const offline::StepRecord& record) { columns.add(record); };
+  offline::RunResult result;
   {
     const py::gil_scoped_release unlocked;
-    result = cli::run_insertion(request);
+    result = offline::run_insertion(request);
   }
   py::dict run;
   run["summary"] = py::module_::import("json").attr("loads")(result.summary.dump());

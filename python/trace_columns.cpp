@@ -11,9 +11,9 @@ void append(std::vector<double>& column, const Vector& value) {
 
 }  // namespace
 
-void TraceColumns::add(const cli::StepRecord& record) {
+void TraceColumns::add(const offline::StepRecord& record) {
   const fem::StepReport& r = record.report;
-  const cli::Tracking& k = record.tracking;
+  const offline::Tracking& k = record.tracking;
   ++rows;
   t_s.push_back(record.t_s);
   append(q_rad, record.q_rad);
@@ -29,7 +29,7 @@ void TraceColumns::add(const cli::StepRecord& record) {
   needle_max_deflection_m.push_back(r.needle_max_deflection_m);
   step_time_s.push_back(r.times.total_ms() * 1e-3);
   anchors.push_back(r.anchors);
-  phase.emplace_back(cli::phase_name(r.phase));
+  phase.emplace_back(offline::phase_name(r.phase));
   counted.push_back(record.counted);
   held.push_back(record.held);
   if (record.plant) {

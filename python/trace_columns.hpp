@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/cli/insertion_trace.hpp"
+#include "offline/insertion_trace.hpp"
 
 namespace needlesteer::python {
 
@@ -30,7 +30,7 @@ struct TraceColumns {
   std::vector<double> plant_tip_w_m;         ///< rows x 3; empty without a plant
   std::vector<double> plant_target_error_m;  ///< empty without a plant
 
-  void add(const cli::StepRecord& record);
+  void add(const offline::StepRecord& record);
 };
 
 }  // namespace needlesteer::python

@@ -30,6 +30,7 @@ RANKS = [
     ["plant"],
     ["ipc"],
     ["app"],
+    ["offline"],
     ["daemon", "tools"],
     ["python"],
     ["tests", "bench"],

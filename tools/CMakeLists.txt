@@ -1,15 +1,3 @@
-# What `needlesteer`'s commands share: the insertion run and its result files (trace, summary,
-# VTK frames), joints files, JSON output of poses.
-needlesteer_library(needlesteer_cli FOLDER cli
-  SOURCES cli/json_pose.cpp cli/vtk_writer.cpp cli/joints_csv.cpp cli/insertion_trace.cpp
-          cli/insertion_run.cpp cli/scene.cpp cli/plant_coupling.cpp
-  PUBLIC needlesteer_runtime needlesteer_plant needlesteer_app nlohmann_json::nlohmann_json)
-
-# The fuzz build needs the library only (its joints reader), and has no DDS for needlectl.
-if(NEEDLESTEER_FUZZ)
-  return()
-endif()
-
 # Defined here, not in their folders, so that the programs are build/tools/needlesteer and
 # build/tools/needlectl.
 # `needlesteer bench` draws its plot with tools/plot/plot_bench.py, compiled in.
@@ -25,7 +13,7 @@ needlesteer_program(needlesteer FOLDER needlesteer
           needlesteer/run_command.cpp needlesteer/sweep_command.cpp needlesteer/plant_command.cpp
           needlesteer/plant_node.cpp needlesteer/bench_command.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/bench_plot.cpp
-  LIBS needlesteer_cli needlesteer_ipc)
+  LIBS needlesteer_offline needlesteer_ipc)
 
 # needlectl: the DDS client of needlesteerd.
 needlesteer_program(needlectl FOLDER needlectl

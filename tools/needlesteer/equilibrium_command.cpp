@@ -14,8 +14,8 @@
 #include "app/scenario_options.hpp"
 #include "config/fem_adapter.hpp"
 #include "config/layers.hpp"
-#include "tools/cli/json_pose.hpp"
-#include "tools/cli/vtk_writer.hpp"
+#include "offline/json_pose.hpp"
+#include "offline/vtk_writer.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -48,8 +48,8 @@ nlohmann::json needle_summary(const fem::NeedleEquilibrium& needle) {
           {"nodes", needle.model.node_count()},
           {"iterations", needle.result.iterations},
           {"residual_norms", needle.result.residual_norms},
-          {"tip", cli::pose_to_json(X_WTip)},
-          {"tip_direction", cli::to_json(fem::tip_direction(needle.model, state))},
+          {"tip", offline::pose_to_json(X_WTip)},
+          {"tip_direction", offline::to_json(fem::tip_direction(needle.model, state))},
           {"tip_load_N", needle.tip_load_N},
           {"tip_deflection_over_L", tip_B.x() / L},
           {"tip_shortening_over_L", (L - tip_B.z()) / L},
@@ -71,19 +71,19 @@ nlohmann::json gel_summary(const config::Scenario& scenario, const fem::GelEquil
           {"max_displacement_m", max_u},
           {"max_displacement_node", node},
           {"max_displacement_node_W_m",
-           cli::to_json(scenario.gel.X_WG * Eigen::Vector3d(gel.result.x.col(node)))}};
+           offline::to_json(scenario.gel.X_WG * Eigen::Vector3d(gel.result.x.col(node)))}};
 }
 
 void write_vtk(const std::filesystem::path& dir, const config::Scenario& scenario,
                const fem::Equilibrium& result) {
   if (result.needle) {
-    cli::write_needle_vtu(dir / "needle.vtu", result.needle->result.state, result.needle->rest);
+    offline::write_needle_vtu(dir / "needle.vtu", result.needle->result.state, result.needle->rest);
   }
   if (result.gel) {
     const Eigen::Matrix3Xd x_W = scenario.gel.X_WG * result.gel->result.x;
     const Eigen::Matrix3Xd u_W = scenario.gel.X_WG.linear() *
                                  (result.gel->result.x - result.gel->model.mesh.rest_positions_G_m);
-    cli::write_gel_vtu(dir / "gel.vtu", result.gel->model.mesh, x_W, u_W);
+    offline::write_gel_vtu(dir / "gel.vtu", result.gel->model.mesh, x_W, u_W);
   }
 }
 
@@ -118,8 +118,9 @@ void run(const EquilibriumOptions& options) {
   }
   const fem::Equilibrium result =
       fem::solve_equilibrium(config::equilibrium_problem(scenario, X_WB, std::move(mesh)));
-  nlohmann::json summary{
-      {"scenario", scenario.source}, {"needle_base", cli::pose_to_json(X_WB)}, {"frame", "world"}};
+  nlohmann::json summary{{"scenario", scenario.source},
+                         {"needle_base", offline::pose_to_json(X_WB)},
+                         {"frame", "world"}};
   bool ok = true;
   if (result.needle) {
     summary["needle"] = needle_summary(*result.needle);

@@ -9,7 +9,7 @@
 #include "app/scenario_options.hpp"
 #include "config/config_error.hpp"
 #include "config/start_pose.hpp"
-#include "tools/cli/json_pose.hpp"
+#include "offline/json_pose.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -44,12 +44,12 @@ void run(const KinematicsOptions& options) {
   const Eigen::Isometry3d X_RE = chain.flange_pose(q_rad);
   const nlohmann::json out{
       {"frame", "robot base"},
-      {"q_rad", cli::joints_to_json(q_rad)},
+      {"q_rad", offline::joints_to_json(q_rad)},
       {"within_limits", within_limits},
-      {"flange", cli::pose_to_json(X_RE)},
-      {"needle_base", cli::pose_to_json(X_RE * scenario.robot.X_EB)},
+      {"flange", offline::pose_to_json(X_RE)},
+      {"needle_base", offline::pose_to_json(X_RE * scenario.robot.X_EB)},
       {"needle_tip",
-       cli::pose_to_json(X_RE * config::tip_in_flange(scenario.robot, scenario.needle))},
+       offline::pose_to_json(X_RE * config::tip_in_flange(scenario.robot, scenario.needle))},
   };
   std::cout << out.dump(2) << '\n';
 }

@@ -41,7 +41,7 @@ std::string command_error(const ipc::JointCommand& command, const robot::JointLi
 
 PlantNode::PlantNode(const config::Scenario& scenario, const ipc::DdsSettings& settings)
     : plant_(scenario),
-      scene_(cli::embed_scene(scenario, plant_.session().model())),
+      scene_(offline::embed_scene(scenario, plant_.session().model())),
       limits_(scenario.robot.chain.limits()),
       participant_(settings),
       commands_(participant_),
@@ -81,7 +81,7 @@ void PlantNode::cycle(double t_s, double wall_s) {
   }
   errors_.add(result.counted && controller_steps_, result.objective.e.norm());
   const fem::InsertionModel& model = plant_.session().model();
-  hits_ |= cli::measure_obstacles(model, plant_.session().data(), scene_).hit_mask;
+  hits_ |= offline::measure_obstacles(model, plant_.session().data(), scene_).hit_mask;
   publish(plant_.sense(t_s), t_s, wall_s);
 }
 

@@ -16,10 +16,10 @@
 
 #include "config/scenario.hpp"
 #include "ipc/endpoint.hpp"
+#include "offline/scene.hpp"
 #include "plant/plant.hpp"
 #include "runtime/cycle_clock.hpp"
 #include "runtime/error_statistics.hpp"
-#include "tools/cli/scene.hpp"
 
 namespace needlesteer::tools {
 
@@ -45,7 +45,7 @@ class PlantNode {
   void refuse(const std::string& what);
 
   plant::Plant plant_;
-  cli::Scene scene_;
+  offline::Scene scene_;
   robot::JointLimits limits_;
   ipc::Participant participant_;
   ipc::Reader<ipc::JointCommand> commands_;

@@ -11,7 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scenario_options.hpp"
-#include "tools/cli/insertion_run.hpp"
+#include "offline/insertion_run.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -73,10 +73,11 @@ void print_tracking(const nlohmann::json& s) {
 }
 
 void run(const RunOptions& options) {
-  cli::RunRequest request;
+  offline::RunRequest request;
   request.scenario = options.scenario.load();
   request.controller = options.controller;
-  request.joints = cli::replay_joints(options.controller, options.joints_file, request.scenario);
+  request.joints =
+      offline::replay_joints(options.controller, options.joints_file, request.scenario);
   if (!options.plant_file.empty() || !options.plant_overrides.empty()) {
     request.plant = options.scenario.load_plant(options.plant_file, options.plant_overrides);
   }
@@ -87,7 +88,7 @@ void run(const RunOptions& options) {
   request.progress = ::isatty(STDERR_FILENO) == 1;
   request.paced = options.paced;
   request.max_steps = options.max_steps;
-  const cli::RunResult result = cli::run_insertion(request);
+  const offline::RunResult result = offline::run_insertion(request);
   print_insertion(result.summary);
   if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
     print_tracking(result.summary);
@@ -110,7 +111,7 @@ app::Command add_run_command(CLI::App& app) {
       "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
       "DIR/trace.csv, DIR/summary.json and DIR/scene.json",
       options->scenario);
-  cli::add_controller_option(*command, options->controller);
+  offline::add_controller_option(*command, options->controller);
   command->add_option("--joints", options->joints_file,
                       "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");

@@ -13,7 +13,7 @@
 #include "config/scenario.hpp"
 #include "config/start_pose.hpp"
 #include "fem/inverse/joint_scale.hpp"
-#include "tools/cli/json_pose.hpp"
+#include "offline/json_pose.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -47,14 +47,14 @@ nlohmann::json start_pose_json(const config::Scenario& scenario, const config::S
   return {
       {"scenario", scenario.source},
       {"frame", "robot base (entry point and path tangent: world)"},
-      {"q_rad", cli::joints_to_json(start.ik.q_rad)},
-      {"q_deg", cli::joints_to_json(start.ik.q_rad * 180.0 / std::numbers::pi)},
-      {"entry_point_W_m", cli::to_json(start.p_WEntry)},
-      {"path_tangent_W", cli::to_json(start.u_WPath)},
+      {"q_rad", offline::joints_to_json(start.ik.q_rad)},
+      {"q_deg", offline::joints_to_json(start.ik.q_rad * 180.0 / std::numbers::pi)},
+      {"entry_point_W_m", offline::to_json(start.p_WEntry)},
+      {"path_tangent_W", offline::to_json(start.u_WPath)},
       {"standoff_m", scenario.run.start_standoff_m},
-      {"flange", cli::pose_to_json(start.X_RE)},
-      {"needle_base", cli::pose_to_json(start.X_RB)},
-      {"needle_tip", cli::pose_to_json(start.X_RTip)},
+      {"flange", offline::pose_to_json(start.X_RE)},
+      {"needle_base", offline::pose_to_json(start.X_RB)},
+      {"needle_tip", offline::pose_to_json(start.X_RTip)},
       {"ik",
        {{"position_error_m", start.ik.position_error_m},
         {"axis_error_rad", start.ik.rotation_error_rad},

@@ -11,7 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scenario_options.hpp"
-#include "tools/cli/insertion_run.hpp"
+#include "offline/insertion_run.hpp"
 #include "tools/needlesteer/commands.hpp"
 
 namespace needlesteer::tools {
@@ -81,12 +81,12 @@ void run(const SweepOptions& options) {
   for (const std::string& value : options.values) {
     app::ScenarioOptions scenario = options.scenario;
     scenario.overrides.push_back(options.key + "=" + value);
-    cli::RunRequest request;
+    offline::RunRequest request;
     request.scenario = scenario.load();
     request.controller = options.controller;
     request.out_dir = dir / (options.key + "=" + value);
     request.progress = ::isatty(STDERR_FILENO) == 1;
-    const cli::RunResult result = cli::run_insertion(request);
+    const offline::RunResult result = offline::run_insertion(request);
     std::cout << fmt::format("{} = {}: target error mean {:.3f} mm, max {:.3f} mm{}\n", options.key,
                              value, result.summary["target_error_mean_mm"].get<double>(),
                              result.summary["target_error_max_mm"].get<double>(),
@@ -113,7 +113,7 @@ app::Command add_sweep_command(CLI::App& app) {
   command->add_option("--values", options->values, "Comma-separated values, e.g. 0.001,0.01,0.1")
       ->required()
       ->delimiter(',');
-  cli::add_controller_option(*command, options->controller);
+  offline::add_controller_option(*command, options->controller);
   command->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
   return {command, [options] { run(*options); }};
 }

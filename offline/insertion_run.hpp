@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
+#include "offline/insertion_trace.hpp"
 #include "robot/joint_trajectory.hpp"
 #include "runtime/insertion_session.hpp"
-#include "tools/cli/insertion_trace.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 /// Registers --controller inverse|rigid|replay (default inverse) on a command.
 void add_controller_option(CLI::App& command, runtime::Controller& controller);
@@ -54,4 +54,4 @@ std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controll
 /// Runs and writes the files; throws for bad input (config::ConfigError) and unwritable files.
 RunResult run_insertion(const RunRequest& request);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -1,9 +1,9 @@
-#include "tools/cli/vtk_writer.hpp"
+#include "offline/vtk_writer.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 namespace {
 
@@ -94,4 +94,4 @@ void write_needle_vtu(const std::filesystem::path& file, const fem::NeedleState&
   write_vtu(file, x, u, cells, kVtkLine);
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -9,7 +9,7 @@
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/sim/insertion_model.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 struct EmbeddedObstacle {
   fem::MaterialPoint center;
@@ -33,4 +33,4 @@ struct ObstacleClearance {
 ObstacleClearance measure_obstacles(const fem::InsertionModel& model,
                                     const fem::InsertionData& data, const Scene& scene);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

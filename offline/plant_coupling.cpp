@@ -1,9 +1,9 @@
-#include "tools/cli/plant_coupling.hpp"
+#include "offline/plant_coupling.hpp"
 
 #include <bit>
 #include <numbers>
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 PlantCoupling::PlantCoupling(const config::Scenario& plant_scenario,
                              const runtime::InsertionSession& controller)
@@ -53,4 +53,4 @@ void PlantCoupling::summarize(nlohmann::json& summary,
   summary["gel_stiffness_estimate"] = feedback.gel_stiffness_factor;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

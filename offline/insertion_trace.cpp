@@ -1,4 +1,4 @@
-#include "tools/cli/insertion_trace.hpp"
+#include "offline/insertion_trace.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -10,7 +10,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 const char* phase_name(fem::ContactPhase phase) {
   switch (phase) {
@@ -228,4 +228,4 @@ nlohmann::json RunStatistics::to_json() const {
             {"SC", phase_median(times_, [](const fem::PhaseTimes& t) { return t.sc_ms; })}}}};
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

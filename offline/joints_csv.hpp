@@ -11,7 +11,7 @@
 #include "robot/joint_limits.hpp"
 #include "robot/joint_trajectory.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 /// Parses CSV text; errors (config::ConfigError) name `source`, the line, the column, the value
 /// and what is allowed.
@@ -22,4 +22,4 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
 robot::JointTrajectory read_joints_csv(const std::filesystem::path& file,
                                        const robot::JointLimits& limits);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

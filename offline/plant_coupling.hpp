@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
+#include "offline/insertion_trace.hpp"
+#include "offline/scene.hpp"
 #include "plant/plant.hpp"
 #include "runtime/insertion_session.hpp"
-#include "tools/cli/insertion_trace.hpp"
-#include "tools/cli/scene.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 class PlantCoupling {
  public:
@@ -36,4 +36,4 @@ class PlantCoupling {
   std::string fault_;
 };
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -12,7 +12,7 @@
 #include "fem/sim/insertion_step.hpp"
 #include "runtime/compliance_source.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 /// The name of a contact phase in files ("approach", "contact", "punctured").
 const char* phase_name(fem::ContactPhase phase);
@@ -110,4 +110,4 @@ class RunStatistics {
   unsigned obstacles_hit_mask_ = 0;
 };
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -1,4 +1,4 @@
-#include "tools/cli/joints_csv.hpp"
+#include "offline/joints_csv.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 #include "config/layers.hpp"
 #include "config/range.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 namespace {
 
@@ -149,4 +149,4 @@ robot::JointTrajectory read_joints_csv(const std::filesystem::path& file,
   return parse_joints_csv(config::read_text_file(file, "joints file"), file.string(), limits);
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

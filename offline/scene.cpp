@@ -1,10 +1,10 @@
-#include "tools/cli/scene.hpp"
+#include "offline/scene.hpp"
 
 #include <algorithm>
 
 #include "config/scenario_geometry.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 Scene embed_scene(const config::Scenario& scenario, const fem::InsertionModel& model) {
   Scene scene{config::scenario_path_W(scenario), {}};
@@ -38,4 +38,4 @@ ObstacleClearance measure_obstacles(const fem::InsertionModel& model,
   return result;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

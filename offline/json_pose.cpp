@@ -1,6 +1,6 @@
-#include "tools/cli/json_pose.hpp"
+#include "offline/json_pose.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 nlohmann::json to_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -20,4 +20,4 @@ nlohmann::json joints_to_json(const Eigen::Matrix<double, 6, 1>& q) {
   return values;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -5,7 +5,7 @@
 #include "fem/mesh/tet_mesh.hpp"
 #include "fem/needle/needle_model.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 /// The gel's tetrahedra at positions x_W (world), with the point field "displacement" (m).
 void write_gel_vtu(const std::filesystem::path& file, const fem::TetMesh& mesh,
@@ -15,4 +15,4 @@ void write_gel_vtu(const std::filesystem::path& file, const fem::TetMesh& mesh,
 void write_needle_vtu(const std::filesystem::path& file, const fem::NeedleState& state,
                       const fem::NeedleState& rest);
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline

@@ -1,4 +1,4 @@
-#include "tools/cli/insertion_run.hpp"
+#include "offline/insertion_run.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -17,15 +17,15 @@
 #include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/joint_scale.hpp"
+#include "offline/insertion_trace.hpp"
+#include "offline/joints_csv.hpp"
+#include "offline/json_pose.hpp"
+#include "offline/plant_coupling.hpp"
+#include "offline/scene.hpp"
+#include "offline/vtk_writer.hpp"
 #include "runtime/insertion_session.hpp"
-#include "tools/cli/insertion_trace.hpp"
-#include "tools/cli/joints_csv.hpp"
-#include "tools/cli/json_pose.hpp"
-#include "tools/cli/plant_coupling.hpp"
-#include "tools/cli/scene.hpp"
-#include "tools/cli/vtk_writer.hpp"
 
-namespace needlesteer::cli {
+namespace needlesteer::offline {
 
 void add_controller_option(CLI::App& command, runtime::Controller& controller) {
   command
@@ -301,4 +301,4 @@ RunResult run_insertion(const RunRequest& request) {
   return result;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline
