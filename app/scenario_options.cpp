@@ -35,22 +35,6 @@ config::Scenario ScenarioOptions::load_with(const std::string& layer,
   return config::load_scenario(path, overrides, program_defaults, layer, source_name);
 }
 
-config::Scenario ScenarioOptions::load_plant(
-    const std::string& plant_file, const std::vector<std::string>& plant_overrides) const {
-  std::optional<std::filesystem::path> controller;
-  if (!file.empty()) {
-    controller = file;
-  }
-  std::optional<std::filesystem::path> plant;
-  if (!plant_file.empty()) {
-    plant = plant_file;
-  }
-  config::Scenario scenario =
-      config::load_plant_scenario(controller, overrides, plant, plant_overrides);
-  spdlog::info("plant: {}", scenario.source);
-  return scenario;
-}
-
 CLI::App* add_scenario_command(CLI::App& app, const std::string& name,
                                const std::string& description, ScenarioOptions& options) {
   CLI::App* command = app.add_subcommand(name, description);

@@ -21,10 +21,6 @@ struct ScenarioOptions {
   void add_to(CLI::App& command);
   /// Loads and validates the scenario; throws config::ConfigError.
   [[nodiscard]] config::Scenario load() const;
-  /// A plant's scenario over this one (config::load_plant_scenario): plant_file ("" none) and
-  /// plant_overrides on top.
-  [[nodiscard]] config::Scenario load_plant(const std::string& plant_file,
-                                            const std::vector<std::string>& plant_overrides) const;
   /// The same with a TOML layer over everything (named source_name in messages).
   [[nodiscard]] config::Scenario load_with(const std::string& layer,
                                            const std::string& source_name) const;

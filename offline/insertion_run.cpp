@@ -18,7 +18,6 @@
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/joint_scale.hpp"
 #include "offline/insertion_trace.hpp"
-#include "offline/joints_csv.hpp"
 #include "offline/json_pose.hpp"
 #include "offline/plant_coupling.hpp"
 #include "offline/scene.hpp"
@@ -26,21 +25,6 @@
 #include "runtime/insertion_session.hpp"
 
 namespace needlesteer::offline {
-
-void add_controller_option(CLI::App& command, runtime::Controller& controller) {
-  command
-      .add_option_function<std::string>(
-          "--controller",
-          [&controller](const std::string& name) {
-            controller = name == "rigid"    ? runtime::Controller::rigid
-                         : name == "replay" ? runtime::Controller::replay
-                                            : runtime::Controller::inverse;
-          },
-          "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
-          "deformable simulation; replay: --joints FILE.csv or the scenario's push")
-      ->check(CLI::IsMember({"inverse", "rigid", "replay"}))
-      ->default_str("inverse");
-}
 
 namespace {
 
@@ -236,22 +220,6 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
 }
 
 }  // namespace
-
-std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controller,
-                                                    const std::string& joints_file,
-                                                    const config::Scenario& scenario) {
-  if (controller != runtime::Controller::replay) {
-    return std::nullopt;
-  }
-  const robot::JointLimits& limits = scenario.robot.chain.limits();
-  if (!joints_file.empty()) {
-    return read_joints_csv(joints_file, limits);
-  }
-  if (!scenario.replay.joints_file.empty()) {
-    return read_joints_csv(scenario.replay.joints_file, limits);
-  }
-  return std::nullopt;  // the scenario's straight push
-}
 
 RunResult run_insertion(const RunRequest& request) {
   Run run(request);

@@ -1,5 +1,5 @@
 #pragma once
-// One insertion run of `needlesteer run` (and of each value of `needlesteer sweep`): the
+// One insertion run (`needlesteer run`, each value of a sweep, the Python module's run): the
 // simulation driven by a controller (inverse: the inverse FE step of the paper; rigid: the same
 // loop on pure kinematics, replayed in the deformable simulation; replay: a given joint motion),
 // the tracking measured on the deformable state every step, the files written to the output
@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "config/scenario.hpp"
@@ -19,9 +18,7 @@
 
 namespace needlesteer::offline {
 
-/// Registers --controller inverse|rigid|replay (default inverse) on a command.
-void add_controller_option(CLI::App& command, runtime::Controller& controller);
-
+/// A run: what it runs, loaded (load_request of run_spec.hpp), and where and how it runs.
 struct RunRequest {
   config::Scenario scenario;
   runtime::Controller controller = runtime::Controller::inverse;
@@ -44,12 +41,6 @@ struct RunResult {
   nlohmann::json summary;
   std::string fault;  ///< empty when the run completed
 };
-
-/// A replay's motion: joints_file's (when not ""), else the scenario's [replay] joints file's, else
-/// none (the scenario's straight push); none for the other controllers. Throws for a bad file.
-std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controller,
-                                                    const std::string& joints_file,
-                                                    const config::Scenario& scenario);
 
 /// Runs and writes the files; throws for bad input (config::ConfigError) and unwritable files.
 RunResult run_insertion(const RunRequest& request);

@@ -9,7 +9,7 @@ pybind11_add_module(needlesteer_python MODULE NO_EXTRAS needlesteer_module.cpp t
 set_target_properties(needlesteer_python PROPERTIES OUTPUT_NAME needlesteer)
 needlesteer_folder_root(python_root needlesteer_python)
 target_include_directories(needlesteer_python PRIVATE ${python_root})
-target_link_libraries(needlesteer_python PRIVATE needlesteer_offline)
+target_link_libraries(needlesteer_python PRIVATE needlesteer_offline spdlog::spdlog)
 needlesteer_target_defaults(needlesteer_python)
 install(TARGETS needlesteer_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages
         COMPONENT Runtime)

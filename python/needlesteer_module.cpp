@@ -1,7 +1,7 @@
 // The Python module `needlesteer` (pybind11): a scenario loaded with overrides, an insertion run
 // with a controller (inverse, rigid, replay), a sweep over one key; a run's trace as numpy arrays
 // (SI units) and its summary as a dict (the keys of DIR/summary.json, docs/simulation.md). The
-// runs are `needlesteer run`'s own (offline/insertion_run), files included; docs/PYTHON.md.
+// runs are `needlesteer run`'s own (the offline layer, offline/), files included; docs/PYTHON.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,8 +16,8 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
-#include "config/scenario_loader.hpp"
 #include "offline/insertion_run.hpp"
+#include "offline/run_spec.hpp"
 #include "python/trace_columns.hpp"
 
 namespace py = pybind11;
@@ -26,30 +26,21 @@ namespace needlesteer::python {
 
 namespace {
 
-// A scenario as loaded: the file (none: the built-in default) and overrides it came from, so that
-// a sweep loads it again with one more.
+// A scenario as loaded, with the file (none: the built-in default) and overrides it came from, so
+// that a sweep loads it again with one more and a plant's scenario is read over them.
 struct Scenario {
-  std::optional<std::filesystem::path> file;
-  std::vector<std::string> overrides;
+  offline::ScenarioSource source;
   config::Scenario loaded;
 };
 
-Scenario load(const std::optional<std::filesystem::path>& file,
-              const std::vector<std::string>& overrides) {
-  return {file, overrides, config::load_scenario(file, overrides)};
+Scenario load_source(offline::ScenarioSource source) {
+  config::Scenario loaded = source.load();
+  return {std::move(source), std::move(loaded)};
 }
 
-runtime::Controller controller_of(const std::string& name) {
-  if (name == "inverse") {
-    return runtime::Controller::inverse;
-  }
-  if (name == "rigid") {
-    return runtime::Controller::rigid;
-  }
-  if (name == "replay") {
-    return runtime::Controller::replay;
-  }
-  throw py::value_error("controller \"" + name + "\": allowed inverse, rigid or replay");
+Scenario load(const std::optional<std::filesystem::path>& file,
+              const std::vector<std::string>& overrides) {
+  return load_source({file, overrides});
 }
 
 template <class T>
@@ -118,17 +109,28 @@ struct RunArguments {
   std::optional<std::filesystem::path> out_dir;
 };
 
+offline::RunSpec run_spec(const Scenario& scenario, const RunArguments& arguments) {
+  offline::RunSpec spec{scenario.source, offline::controller_named(arguments.controller),
+                        arguments.joints_file, std::nullopt};
+  if (arguments.plant_overrides) {
+    spec.plant = offline::PlantSource{std::nullopt, *arguments.plant_overrides};
+  }
+  return spec;
+}
+
+// A run's dict: its summary (as Python's json reads summary.json), its trace and its fault.
+py::dict run_dict(const offline::RunResult& result, const TraceColumns& columns) {
+  py::dict run;
+  run["summary"] = py::module_::import("json").attr("loads")(result.summary.dump());
+  run["trace"] = trace_dict(columns);
+  run["fault"] = result.fault;
+  return run;
+}
+
 // One run: `needlesteer run`'s, the GIL released while it steps.
 py::dict run(const Scenario& scenario, const RunArguments& arguments) {
-  offline::RunRequest request;
-  request.scenario = scenario.loaded;
-  request.controller = controller_of(arguments.controller);
-  request.joints =
-      offline::replay_joints(request.controller, arguments.joints_file, scenario.loaded);
-  if (arguments.plant_overrides) {
-    request.plant = config::load_plant_scenario(scenario.file, scenario.overrides, std::nullopt,
-                                                *arguments.plant_overrides);
-  }
+  offline::RunRequest request =
+      offline::request_for(run_spec(scenario, arguments), scenario.loaded);
   request.max_steps = arguments.max_steps;
   const TemporaryFolder scratch;
   request.out_dir = arguments.out_dir.value_or(scratch.path);
@@ -139,11 +141,7 @@ py::dict run(const Scenario& scenario, const RunArguments& arguments) {
     const py::gil_scoped_release unlocked;
     result = offline::run_insertion(request);
   }
-  py::dict run;
-  run["summary"] = py::module_::import("json").attr("loads")(result.summary.dump());
-  run["trace"] = trace_dict(columns);
-  run["fault"] = result.fault;
-  return run;
+  return run_dict(result, columns);
 }
 
 // A Python value as the TOML of an override: true/false, a quoted string, a number.
@@ -165,9 +163,7 @@ py::list sweep(const Scenario& scenario, const std::string& key, const py::seque
                const RunArguments& arguments) {
   py::list runs;
   for (const py::handle value : values) {
-    std::vector<std::string> overrides = scenario.overrides;
-    overrides.push_back(key + "=" + toml_value(value));
-    py::dict one = run(load(scenario.file, overrides), arguments);
+    py::dict one = run(load_source(scenario.source.with(key + "=" + toml_value(value))), arguments);
     one["value"] = value;
     runs.append(one);
   }
@@ -189,7 +185,7 @@ void define_scenario(py::module_& module) {
   py::class_<Scenario>(module, "Scenario",
                        "A scenario as loaded: the built-in default or a file, with overrides")
       .def_property_readonly("source", [](const Scenario& s) { return s.loaded.source; })
-      .def_property_readonly("overrides", [](const Scenario& s) { return s.overrides; })
+      .def_property_readonly("overrides", [](const Scenario& s) { return s.source.overrides; })
       .def_property_readonly("gel_target_nodes",
                              [](const Scenario& s) { return s.loaded.gel.target_nodes; })
       .def_property_readonly("rate_Hz", [](const Scenario& s) { return s.loaded.run.rate_Hz; })
@@ -201,7 +197,7 @@ void define_scenario(py::module_& module) {
           "the path followed: the spline through the waypoints, sampled (G, m)")
       .def("__repr__", [](const Scenario& s) {
         return "<needlesteer.Scenario " + s.loaded.source + " with " +
-               std::to_string(s.overrides.size()) + " override(s)>";
+               std::to_string(s.source.overrides.size()) + " override(s)>";
       });
 }
 

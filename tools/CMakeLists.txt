@@ -11,9 +11,9 @@ needlesteer_program(needlesteer FOLDER needlesteer
   SOURCES needlesteer/main.cpp needlesteer/kinematics_command.cpp
           needlesteer/start_pose_command.cpp needlesteer/equilibrium_command.cpp
           needlesteer/run_command.cpp needlesteer/sweep_command.cpp needlesteer/plant_command.cpp
-          needlesteer/plant_node.cpp needlesteer/bench_command.cpp
+          needlesteer/plant_node.cpp needlesteer/bench_command.cpp needlesteer/offline_options.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/bench_plot.cpp
-  LIBS needlesteer_offline needlesteer_ipc)
+  LIBS needlesteer_offline needlesteer_app needlesteer_ipc)
 
 # needlectl: the DDS client of needlesteerd.
 needlesteer_program(needlectl FOLDER needlectl

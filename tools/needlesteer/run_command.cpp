@@ -12,7 +12,9 @@
 
 #include "app/scenario_options.hpp"
 #include "offline/insertion_run.hpp"
+#include "offline/run_spec.hpp"
 #include "tools/needlesteer/commands.hpp"
+#include "tools/needlesteer/offline_options.hpp"
 
 namespace needlesteer::tools {
 
@@ -72,15 +74,18 @@ void print_tracking(const nlohmann::json& s) {
       s["path_error_max_mm"].get<double>(), s["obstacle_hits"].get<int>());
 }
 
-void run(const RunOptions& options) {
-  offline::RunRequest request;
-  request.scenario = options.scenario.load();
-  request.controller = options.controller;
-  request.joints =
-      offline::replay_joints(options.controller, options.joints_file, request.scenario);
+// The run the options describe: --plant or --plant-set make a plant of its own.
+offline::RunSpec run_spec(const RunOptions& options) {
+  offline::RunSpec spec{scenario_source(options.scenario), options.controller, options.joints_file,
+                        std::nullopt};
   if (!options.plant_file.empty() || !options.plant_overrides.empty()) {
-    request.plant = options.scenario.load_plant(options.plant_file, options.plant_overrides);
+    spec.plant = offline::PlantSource{file_or_none(options.plant_file), options.plant_overrides};
   }
+  return spec;
+}
+
+void run(const RunOptions& options) {
+  offline::RunRequest request = offline::load_request(run_spec(options));
   request.out_dir = options.out_dir.empty() ? request.scenario.run.output_dir
                                             : std::filesystem::path(options.out_dir);
   request.vtk = options.vtk || request.scenario.run.write_vtk;
@@ -111,7 +116,7 @@ app::Command add_run_command(CLI::App& app) {
       "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
       "DIR/trace.csv, DIR/summary.json and DIR/scene.json",
       options->scenario);
-  offline::add_controller_option(*command, options->controller);
+  add_controller_option(*command, options->controller);
   command->add_option("--joints", options->joints_file,
                       "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");

@@ -13,6 +13,7 @@
 #include "app/scenario_options.hpp"
 #include "offline/insertion_run.hpp"
 #include "tools/needlesteer/commands.hpp"
+#include "tools/needlesteer/offline_options.hpp"
 
 namespace needlesteer::tools {
 
@@ -113,7 +114,7 @@ app::Command add_sweep_command(CLI::App& app) {
   command->add_option("--values", options->values, "Comma-separated values, e.g. 0.001,0.01,0.1")
       ->required()
       ->delimiter(',');
-  offline::add_controller_option(*command, options->controller);
+  add_controller_option(*command, options->controller);
   command->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
   return {command, [options] { run(*options); }};
 }
