@@ -5,6 +5,6 @@
 # build too: tests/fuzz links its joints reader.
 needlesteer_library(needlesteer_offline
   SOURCES json_pose.cpp vtk_writer.cpp joints_csv.cpp insertion_trace.cpp insertion_run.cpp
-          scene.cpp plant_coupling.cpp run_spec.cpp
+          scene.cpp plant_coupling.cpp run_spec.cpp sweep.cpp
   PUBLIC needlesteer_runtime needlesteer_plant nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog)

@@ -1,7 +1,8 @@
 // The Python module `needlesteer` (pybind11): a scenario loaded with overrides, an insertion run
 // with a controller (inverse, rigid, replay), a sweep over one key; a run's trace as numpy arrays
 // (SI units) and its summary as a dict (the keys of DIR/summary.json, docs/simulation.md). The
-// runs are `needlesteer run`'s own (the offline layer, offline/), files included; docs/PYTHON.md.
+// runs and sweeps are `needlesteer run`'s and `needlesteer sweep`'s own (the offline layer,
+// offline/), files included; docs/PYTHON.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -18,6 +19,7 @@
 #include "config/config_error.hpp"
 #include "offline/insertion_run.hpp"
 #include "offline/run_spec.hpp"
+#include "offline/sweep.hpp"
 #include "python/trace_columns.hpp"
 
 namespace py = pybind11;
@@ -33,14 +35,11 @@ struct Scenario {
   config::Scenario loaded;
 };
 
-Scenario load_source(offline::ScenarioSource source) {
-  config::Scenario loaded = source.load();
-  return {std::move(source), std::move(loaded)};
-}
-
 Scenario load(const std::optional<std::filesystem::path>& file,
               const std::vector<std::string>& overrides) {
-  return load_source({file, overrides});
+  offline::ScenarioSource source{file, overrides};
+  config::Scenario loaded = source.load();
+  return {std::move(source), std::move(loaded)};
 }
 
 template <class T>
@@ -159,13 +158,32 @@ std::string toml_value(const py::handle& value) {
                        py::repr(value).cast<std::string>());
 }
 
+// `needlesteer sweep`'s runs, one after another, the GIL released while they step: a list of
+// run() dicts, each with its value.
 py::list sweep(const Scenario& scenario, const std::string& key, const py::sequence& values,
                const RunArguments& arguments) {
-  py::list runs;
+  offline::SweepRequest request;
+  request.run = run_spec(scenario, arguments);
+  request.key = key;
   for (const py::handle value : values) {
-    py::dict one = run(load_source(scenario.source.with(key + "=" + toml_value(value))), arguments);
-    one["value"] = value;
+    request.values.push_back(toml_value(value));
+  }
+  const TemporaryFolder scratch;
+  request.out_dir = arguments.out_dir.value_or(scratch.path);
+  request.max_steps = arguments.max_steps;
+  TraceColumns columns;
+  request.on_step = [&columns](const offline::StepRecord& record) { columns.add(record); };
+  py::list runs;
+  request.on_run = [&](const std::string& /*toml*/, const offline::RunResult& result) {
+    const py::gil_scoped_acquire locked;
+    py::dict one = run_dict(result, columns);
+    one["value"] = values[runs.size()];
     runs.append(one);
+    columns = TraceColumns{};
+  };
+  {
+    const py::gil_scoped_release unlocked;
+    offline::run_sweep(request);
   }
   return runs;
 }
@@ -234,12 +252,14 @@ PYBIND11_MODULE(needlesteer, module) {
   module.def(
       "sweep",
       [](const Scenario& scenario, const std::string& key, const py::sequence& values,
-         const std::string& controller, int max_steps) {
+         const std::string& controller, int max_steps,
+         const std::optional<std::filesystem::path>& out_dir) {
         return sweep(scenario, key, values,
-                     RunArguments{controller, "", std::nullopt, max_steps, std::nullopt});
+                     RunArguments{controller, "", std::nullopt, max_steps, out_dir});
       },
       arg("scenario"), arg("key"), arg("values"), arg("controller") = "inverse",
-      arg("max_steps") = 0,
+      arg("max_steps") = 0, arg("out_dir") = py::none(),
       "One run per value of a scenario key (needlesteer sweep): a list of run() dicts, each "
-      "with its 'value'.");
+      "with its 'value'. out_dir: where the sweep's files go (DIR/KEY=VALUE/ per run, "
+      "sweep.csv, sweep.md; none: not kept).");
 }

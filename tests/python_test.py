@@ -2,8 +2,9 @@
 """The Python module (python/): a run from Python is `needlesteer run`'s, to the digit (sync mode,
 deterministic): its summary equals the CLI's summary.json for the same scenario, and its trace's
 arrays are trace.csv's columns in SI units; the trace's counted rows give the summary's mean;
-a sweep runs one value after another; the controllers are all there; a bad key or controller is
-an error naming it. Usage: python_test.py MODULE_DIR NEEDLESTEER_TOOL"""
+a sweep runs one value after another and, given a folder, writes needlesteer sweep's files there
+(DIR/KEY=VALUE/, sweep.csv); the controllers are all there; a bad key or controller is an error
+naming it. Usage: python_test.py MODULE_DIR NEEDLESTEER_TOOL"""
 import csv
 import json
 import pathlib
@@ -70,9 +71,21 @@ replay = needlesteer.run(scenario, controller="replay", max_steps=STEPS)
 expect(rigid["summary"]["controller"] == "rigid" and replay["summary"]["controller"] == "replay",
        "the rigid and replay controllers")
 
-runs = needlesteer.sweep(scenario, "controller.dq_rad", [1e-4, 2e-4], max_steps=40)
-expect([r["value"] for r in runs] == [1e-4, 2e-4], "the sweep's values")
-expect(all(len(r["trace"]["t_s"]) == 40 for r in runs), "each of the sweep's runs")
+with tempfile.TemporaryDirectory() as folder:
+    runs = needlesteer.sweep(scenario, "controller.dq_rad", [1e-4, 2e-4], max_steps=40,
+                             out_dir=folder)
+    expect([r["value"] for r in runs] == [1e-4, 2e-4], "the sweep's values")
+    expect(all(len(r["trace"]["t_s"]) == 40 for r in runs), "each of the sweep's runs")
+    with open(pathlib.Path(folder) / "sweep.csv") as stream:
+        table = list(csv.DictReader(stream))
+    expect([row["controller.dq_rad"] for row in table] == ["0.0001", "0.0002"],
+           f"sweep.csv's values: {table}")
+    for r, row in zip(runs, table):
+        written = pathlib.Path(folder) / f"controller.dq_rad={row['controller.dq_rad']}"
+        expect(json.loads((written / "summary.json").read_text()) == r["summary"],
+               f"{written}/summary.json is not the run's summary")
+        expect(float(row["target_error_max_mm"]) ==
+               float(f"{r['summary']['target_error_max_mm']:.4g}"), f"sweep.csv's row {row}")
 
 for bad, message in ((lambda: needlesteer.load_scenario(overrides=["gel.target_nodez=3"]),
                       "gel.target_nodez"),

@@ -1,6 +1,7 @@
 // `needlesteer sweep`: one run per value of one scenario key (the paper's sensitivity studies:
 // controller.dq_rad, controller.blend_depth_m, gel.target_nodes, interaction.anchor_spacing_m),
-// each in DIR/KEY=VALUE/, and a table of the results in DIR/sweep.csv and DIR/sweep.md.
+// each in DIR/KEY=VALUE/, and a table of the results in DIR/sweep.csv and DIR/sweep.md
+// (offline/sweep.hpp).
 #include <unistd.h>
 
 #include <fstream>
@@ -11,7 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scenario_options.hpp"
-#include "offline/insertion_run.hpp"
+#include "offline/sweep.hpp"
 #include "tools/needlesteer/commands.hpp"
 #include "tools/needlesteer/offline_options.hpp"
 
@@ -27,77 +28,24 @@ struct SweepOptions {
   std::string out_dir = "results/sweep";
 };
 
-// The table's columns: summary keys.
-const std::vector<std::string> kColumns{"completed",
-                                        "target_error_mean_mm",
-                                        "target_error_max_mm",
-                                        "path_error_mean_mm",
-                                        "path_error_max_mm",
-                                        "final_target_error_mm",
-                                        "obstacle_hits",
-                                        "gel_max_displacement_mm",
-                                        "needle_max_deflection_mm",
-                                        "nodes",
-                                        "step_time_ms_median"};
-
-std::string cell(const nlohmann::json& value) {
-  if (value.is_number_float()) {
-    return fmt::format("{:.4g}", value.get<double>());
-  }
-  return value.dump();
-}
-
-void write_tables(const std::filesystem::path& dir, const std::string& key,
-                  const std::vector<std::pair<std::string, nlohmann::json>>& rows) {
-  std::ofstream csv(dir / "sweep.csv");
-  std::ofstream md(dir / "sweep.md");
-  csv << key;
-  md << "| " << key;
-  for (const std::string& column : kColumns) {
-    csv << ',' << column;
-    md << " | " << column;
-  }
-  csv << '\n';
-  md << " |\n|---";
-  for (std::size_t i = 0; i < kColumns.size(); ++i) {
-    md << "|---";
-  }
-  md << "|\n";
-  for (const auto& [value, summary] : rows) {
-    csv << value;
-    md << "| " << value;
-    for (const std::string& column : kColumns) {
-      csv << ',' << cell(summary[column]);
-      md << " | " << cell(summary[column]);
-    }
-    csv << '\n';
-    md << " |\n";
-  }
-}
-
 void run(const SweepOptions& options) {
-  const std::filesystem::path dir(options.out_dir);
-  std::filesystem::create_directories(dir);
-  std::vector<std::pair<std::string, nlohmann::json>> rows;
-  for (const std::string& value : options.values) {
-    app::ScenarioOptions scenario = options.scenario;
-    scenario.overrides.push_back(options.key + "=" + value);
-    offline::RunRequest request;
-    request.scenario = scenario.load();
-    request.controller = options.controller;
-    request.out_dir = dir / (options.key + "=" + value);
-    request.progress = ::isatty(STDERR_FILENO) == 1;
-    const offline::RunResult result = offline::run_insertion(request);
+  offline::SweepRequest request;
+  request.run.scenario = scenario_source(options.scenario);
+  request.run.controller = options.controller;
+  request.key = options.key;
+  request.values = options.values;
+  request.out_dir = options.out_dir;
+  request.progress = ::isatty(STDERR_FILENO) == 1;
+  request.on_run = [&options](const std::string& value, const offline::RunResult& result) {
     std::cout << fmt::format("{} = {}: target error mean {:.3f} mm, max {:.3f} mm{}\n", options.key,
                              value, result.summary["target_error_mean_mm"].get<double>(),
                              result.summary["target_error_max_mm"].get<double>(),
                              result.fault.empty() ? "" : " (FAULT: " + result.fault + ")");
-    rows.emplace_back(value, result.summary);
-  }
-  write_tables(dir, options.key, rows);
-  std::ifstream table(dir / "sweep.md");
+  };
+  offline::run_sweep(request);
+  std::ifstream table(request.out_dir / "sweep.md");
   std::cout << table.rdbuf();
-  spdlog::info("wrote {}/sweep.csv and sweep.md", dir.string());
+  spdlog::info("wrote {}/sweep.csv and sweep.md", request.out_dir.string());
 }
 
 }  // namespace
