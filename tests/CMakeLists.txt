@@ -42,6 +42,10 @@ target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
                                              NEEDLESTEER_TOOL="$<TARGET_FILE:needlesteer>")
 add_dependencies(cli_tests needlesteer)
 
+needlesteer_test(offline_tests
+  SOURCES offline_test.cpp
+  LIBS needlesteer_offline)
+
 needlesteer_test(mesh_tests
   SOURCES mesh_test.cpp
   LIBS needlesteer_mesh)
