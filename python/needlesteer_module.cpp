@@ -1,7 +1,8 @@
 // The Python module `needlesteer` (pybind11): a scenario loaded with overrides, an insertion run
 // with a controller (inverse, rigid, replay), a sweep over one key; a run's trace as numpy arrays
 // (SI units) and its summary as a dict (the keys of DIR/summary.json, docs/simulation.md). The
-// runs are `needlesteer run`'s own (tools/cli/insertion_run), files included; docs/PYTHON.md.
+// runs and sweeps are `needlesteer run`'s and `needlesteer sweep`'s own (the offline layer,
+// offline/), files included; docs/PYTHON.md.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,9 +17,10 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
-#include "config/scenario_loader.hpp"
+#include "offline/insertion_run.hpp"
+#include "offline/run_spec.hpp"
+#include "offline/sweep.hpp"
 #include "python/trace_columns.hpp"
-#include "tools/cli/insertion_run.hpp"
 
 namespace py = pybind11;
 
@@ -26,30 +28,18 @@ namespace needlesteer::python {
 
 namespace {
 
-// A scenario as loaded: the file (none: the built-in default) and overrides it came from, so that
-// a sweep loads it again with one more.
+// A scenario as loaded, with the file (none: the built-in default) and overrides it came from, so
+// that a sweep loads it again with one more and a plant's scenario is read over them.
 struct Scenario {
-  std::optional<std::filesystem::path> file;
-  std::vector<std::string> overrides;
+  offline::ScenarioSource source;
   config::Scenario loaded;
 };
 
 Scenario load(const std::optional<std::filesystem::path>& file,
               const std::vector<std::string>& overrides) {
-  return {file, overrides, config::load_scenario(file, overrides)};
-}
-
-runtime::Controller controller_of(const std::string& name) {
-  if (name == "inverse") {
-    return runtime::Controller::inverse;
-  }
-  if (name == "rigid") {
-    return runtime::Controller::rigid;
-  }
-  if (name == "replay") {
-    return runtime::Controller::replay;
-  }
-  throw py::value_error("controller \"" + name + "\": allowed inverse, rigid or replay");
+  offline::ScenarioSource source{file, overrides};
+  config::Scenario loaded = source.load();
+  return {std::move(source), std::move(loaded)};
 }
 
 template <class T>
@@ -118,31 +108,39 @@ struct RunArguments {
   std::optional<std::filesystem::path> out_dir;
 };
 
-// One run: `needlesteer run`'s, the GIL released while it steps.
-py::dict run(const Scenario& scenario, const RunArguments& arguments) {
-  cli::RunRequest request;
-  request.scenario = scenario.loaded;
-  request.controller = controller_of(arguments.controller);
-  request.joints = cli::replay_joints(request.controller, arguments.joints_file, scenario.loaded);
+offline::RunSpec run_spec(const Scenario& scenario, const RunArguments& arguments) {
+  offline::RunSpec spec{scenario.source, offline::controller_named(arguments.controller),
+                        arguments.joints_file, std::nullopt};
   if (arguments.plant_overrides) {
-    request.plant = config::load_plant_scenario(scenario.file, scenario.overrides, std::nullopt,
-                                                *arguments.plant_overrides);
+    spec.plant = offline::PlantSource{std::nullopt, *arguments.plant_overrides};
   }
-  request.max_steps = arguments.max_steps;
-  const TemporaryFolder scratch;
-  request.out_dir = arguments.out_dir.value_or(scratch.path);
-  TraceColumns columns;
-  request.on_step = [&columns](const cli::StepRecord& record) { columns.add(record); };
-  cli::RunResult result;
-  {
-    const py::gil_scoped_release unlocked;
-    result = cli::run_insertion(request);
-  }
+  return spec;
+}
+
+// A run's dict: its summary (as Python's json reads summary.json), its trace and its fault.
+py::dict run_dict(const offline::RunResult& result, const TraceColumns& columns) {
   py::dict run;
   run["summary"] = py::module_::import("json").attr("loads")(result.summary.dump());
   run["trace"] = trace_dict(columns);
   run["fault"] = result.fault;
   return run;
+}
+
+// One run: `needlesteer run`'s, the GIL released while it steps.
+py::dict run(const Scenario& scenario, const RunArguments& arguments) {
+  offline::RunRequest request =
+      offline::request_for(run_spec(scenario, arguments), scenario.loaded);
+  request.max_steps = arguments.max_steps;
+  const TemporaryFolder scratch;
+  request.out_dir = arguments.out_dir.value_or(scratch.path);
+  TraceColumns columns;
+  request.on_step = [&columns](const offline::StepRecord& record) { columns.add(record); };
+  offline::RunResult result;
+  {
+    const py::gil_scoped_release unlocked;
+    result = offline::run_insertion(request);
+  }
+  return run_dict(result, columns);
 }
 
 // A Python value as the TOML of an override: true/false, a quoted string, a number.
@@ -160,15 +158,32 @@ std::string toml_value(const py::handle& value) {
                        py::repr(value).cast<std::string>());
 }
 
+// `needlesteer sweep`'s runs, one after another, the GIL released while they step: a list of
+// run() dicts, each with its value.
 py::list sweep(const Scenario& scenario, const std::string& key, const py::sequence& values,
                const RunArguments& arguments) {
-  py::list runs;
+  offline::SweepRequest request;
+  request.run = run_spec(scenario, arguments);
+  request.key = key;
   for (const py::handle value : values) {
-    std::vector<std::string> overrides = scenario.overrides;
-    overrides.push_back(key + "=" + toml_value(value));
-    py::dict one = run(load(scenario.file, overrides), arguments);
-    one["value"] = value;
+    request.values.push_back(toml_value(value));
+  }
+  const TemporaryFolder scratch;
+  request.out_dir = arguments.out_dir.value_or(scratch.path);
+  request.max_steps = arguments.max_steps;
+  TraceColumns columns;
+  request.on_step = [&columns](const offline::StepRecord& record) { columns.add(record); };
+  py::list runs;
+  request.on_run = [&](const std::string& /*toml*/, const offline::RunResult& result) {
+    const py::gil_scoped_acquire locked;
+    py::dict one = run_dict(result, columns);
+    one["value"] = values[runs.size()];
     runs.append(one);
+    columns = TraceColumns{};
+  };
+  {
+    const py::gil_scoped_release unlocked;
+    offline::run_sweep(request);
   }
   return runs;
 }
@@ -188,7 +203,7 @@ void define_scenario(py::module_& module) {
   py::class_<Scenario>(module, "Scenario",
                        "A scenario as loaded: the built-in default or a file, with overrides")
       .def_property_readonly("source", [](const Scenario& s) { return s.loaded.source; })
-      .def_property_readonly("overrides", [](const Scenario& s) { return s.overrides; })
+      .def_property_readonly("overrides", [](const Scenario& s) { return s.source.overrides; })
       .def_property_readonly("gel_target_nodes",
                              [](const Scenario& s) { return s.loaded.gel.target_nodes; })
       .def_property_readonly("rate_Hz", [](const Scenario& s) { return s.loaded.run.rate_Hz; })
@@ -200,7 +215,7 @@ void define_scenario(py::module_& module) {
           "the path followed: the spline through the waypoints, sampled (G, m)")
       .def("__repr__", [](const Scenario& s) {
         return "<needlesteer.Scenario " + s.loaded.source + " with " +
-               std::to_string(s.overrides.size()) + " override(s)>";
+               std::to_string(s.source.overrides.size()) + " override(s)>";
       });
 }
 
@@ -237,12 +252,14 @@ PYBIND11_MODULE(needlesteer, module) {
   module.def(
       "sweep",
       [](const Scenario& scenario, const std::string& key, const py::sequence& values,
-         const std::string& controller, int max_steps) {
+         const std::string& controller, int max_steps,
+         const std::optional<std::filesystem::path>& out_dir) {
         return sweep(scenario, key, values,
-                     RunArguments{controller, "", std::nullopt, max_steps, std::nullopt});
+                     RunArguments{controller, "", std::nullopt, max_steps, out_dir});
       },
       arg("scenario"), arg("key"), arg("values"), arg("controller") = "inverse",
-      arg("max_steps") = 0,
+      arg("max_steps") = 0, arg("out_dir") = py::none(),
       "One run per value of a scenario key (needlesteer sweep): a list of run() dicts, each "
-      "with its 'value'.");
+      "with its 'value'. out_dir: where the sweep's files go (DIR/KEY=VALUE/ per run, "
+      "sweep.csv, sweep.md; none: not kept).");
 }

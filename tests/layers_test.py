@@ -52,7 +52,7 @@ def includes_checked():
         write(tree, "fem/sim/climbs.cpp",
               '#include "fem/sim/own.hpp"\n#include "fem/mesh/below.hpp"\n'
               '#include "runtime/compliance_source.hpp"\n')
-        write(tree, "tools/cli/peer.cpp", '#include <vector>\n\n#include "daemon/daemon.hpp"\n')
+        write(tree, "tools/needlectl/peer.cpp", '#include <vector>\n\n#include "daemon/daemon.hpp"\n')
         write(tree, "fem/mesh/sideways.hpp", '#include "fem/solve/sparse_cholesky.hpp"\n')
         write(tree, "fem/gel/relative.cpp", '#include "../inverse/objective.hpp"\n')
         write(tree, "offline/run.cpp",
@@ -68,7 +68,7 @@ def includes_checked():
         expect(len(lines) == 5, f"expected 5 forbidden includes, got:\n{errors}")
         expect(any(l.startswith('fem/sim/climbs.cpp:3: #include "runtime/compliance_source.hpp"')
                    and "may not include runtime/" in l for l in lines), f"the climb:\n{errors}")
-        expect(any(l.startswith("tools/cli/peer.cpp:3:") and "peers" in l for l in lines),
+        expect(any(l.startswith("tools/needlectl/peer.cpp:3:") and "peers" in l for l in lines),
                f"the peers:\n{errors}")
         expect(any(l.startswith("fem/mesh/sideways.hpp:1:") and "peers" in l for l in lines),
                f"fem's peers:\n{errors}")

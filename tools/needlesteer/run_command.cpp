@@ -11,8 +11,10 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scenario_options.hpp"
-#include "tools/cli/insertion_run.hpp"
+#include "offline/insertion_run.hpp"
+#include "offline/run_spec.hpp"
 #include "tools/needlesteer/commands.hpp"
+#include "tools/needlesteer/offline_options.hpp"
 
 namespace needlesteer::tools {
 
@@ -72,14 +74,18 @@ void print_tracking(const nlohmann::json& s) {
       s["path_error_max_mm"].get<double>(), s["obstacle_hits"].get<int>());
 }
 
-void run(const RunOptions& options) {
-  cli::RunRequest request;
-  request.scenario = options.scenario.load();
-  request.controller = options.controller;
-  request.joints = cli::replay_joints(options.controller, options.joints_file, request.scenario);
+// The run the options describe: --plant or --plant-set make a plant of its own.
+offline::RunSpec run_spec(const RunOptions& options) {
+  offline::RunSpec spec{scenario_source(options.scenario), options.controller, options.joints_file,
+                        std::nullopt};
   if (!options.plant_file.empty() || !options.plant_overrides.empty()) {
-    request.plant = options.scenario.load_plant(options.plant_file, options.plant_overrides);
+    spec.plant = offline::PlantSource{file_or_none(options.plant_file), options.plant_overrides};
   }
+  return spec;
+}
+
+void run(const RunOptions& options) {
+  offline::RunRequest request = offline::load_request(run_spec(options));
   request.out_dir = options.out_dir.empty() ? request.scenario.run.output_dir
                                             : std::filesystem::path(options.out_dir);
   request.vtk = options.vtk || request.scenario.run.write_vtk;
@@ -87,7 +93,7 @@ void run(const RunOptions& options) {
   request.progress = ::isatty(STDERR_FILENO) == 1;
   request.paced = options.paced;
   request.max_steps = options.max_steps;
-  const cli::RunResult result = cli::run_insertion(request);
+  const offline::RunResult result = offline::run_insertion(request);
   print_insertion(result.summary);
   if (request.controller != runtime::Controller::replay) {  // a replay does not follow the path
     print_tracking(result.summary);
@@ -110,7 +116,7 @@ app::Command add_run_command(CLI::App& app) {
       "Insertion simulation driven by a controller (inverse, rigid or replay); writes "
       "DIR/trace.csv, DIR/summary.json and DIR/scene.json",
       options->scenario);
-  cli::add_controller_option(*command, options->controller);
+  add_controller_option(*command, options->controller);
   command->add_option("--joints", options->joints_file,
                       "replay: CSV of t_s, q1_rad..q6_rad (default: replay.joints_file, else "
                       "the push)");

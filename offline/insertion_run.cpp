@@ -1,4 +1,4 @@
-#include "tools/cli/insertion_run.hpp"
+#include "offline/insertion_run.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -17,30 +17,14 @@
 #include "config/straight_push.hpp"
 #include "fem/inverse/inverse_step.hpp"
 #include "fem/inverse/joint_scale.hpp"
+#include "offline/insertion_trace.hpp"
+#include "offline/json_pose.hpp"
+#include "offline/plant_coupling.hpp"
+#include "offline/scene.hpp"
+#include "offline/vtk_writer.hpp"
 #include "runtime/insertion_session.hpp"
-#include "tools/cli/insertion_trace.hpp"
-#include "tools/cli/joints_csv.hpp"
-#include "tools/cli/json_pose.hpp"
-#include "tools/cli/plant_coupling.hpp"
-#include "tools/cli/scene.hpp"
-#include "tools/cli/vtk_writer.hpp"
 
-namespace needlesteer::cli {
-
-void add_controller_option(CLI::App& command, runtime::Controller& controller) {
-  command
-      .add_option_function<std::string>(
-          "--controller",
-          [&controller](const std::string& name) {
-            controller = name == "rigid"    ? runtime::Controller::rigid
-                         : name == "replay" ? runtime::Controller::replay
-                                            : runtime::Controller::inverse;
-          },
-          "inverse: the inverse FE step; rigid: the rigid-model baseline replayed in the "
-          "deformable simulation; replay: --joints FILE.csv or the scenario's push")
-      ->check(CLI::IsMember({"inverse", "rigid", "replay"}))
-      ->default_str("inverse");
-}
+namespace needlesteer::offline {
 
 namespace {
 
@@ -237,22 +221,6 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
 
 }  // namespace
 
-std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controller,
-                                                    const std::string& joints_file,
-                                                    const config::Scenario& scenario) {
-  if (controller != runtime::Controller::replay) {
-    return std::nullopt;
-  }
-  const robot::JointLimits& limits = scenario.robot.chain.limits();
-  if (!joints_file.empty()) {
-    return read_joints_csv(joints_file, limits);
-  }
-  if (!scenario.replay.joints_file.empty()) {
-    return read_joints_csv(scenario.replay.joints_file, limits);
-  }
-  return std::nullopt;  // the scenario's straight push
-}
-
 RunResult run_insertion(const RunRequest& request) {
   Run run(request);
   std::filesystem::create_directories(request.out_dir);
@@ -301,4 +269,4 @@ RunResult run_insertion(const RunRequest& request) {
   return result;
 }
 
-}  // namespace needlesteer::cli
+}  // namespace needlesteer::offline
