@@ -5,10 +5,10 @@
 // loop's wake-up latency and step time from the status, prints the table, and aborts and resets
 // the daemon back to READY.
 //   build/bench/daemon_latency_bench [--domain N] [--dds-config FILE] [--seconds S]
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -16,30 +16,13 @@
 #include <CLI/CLI.hpp>
 
 #include "ipc/endpoint.hpp"
+#include "runtime/percentiles.hpp"
 
 namespace {
 
 using namespace needlesteer;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-
-struct Percentiles {
-  double p50 = 0.0;
-  double p99 = 0.0;
-  double max = 0.0;
-  std::size_t n = 0;
-};
-
-Percentiles percentiles(std::vector<double> values) {
-  if (values.empty()) {
-    return {};
-  }
-  std::sort(values.begin(), values.end());
-  const auto at = [&](double f) {
-    return values[static_cast<std::size_t>(f * static_cast<double>(values.size() - 1))];
-  };
-  return {at(0.5), at(0.99), values.back(), values.size()};
-}
 
 template <class Writer>
 void wait_matched(const Writer& writer) {
@@ -105,10 +88,18 @@ Measured measure(const ipc::Participant& participant, ipc::Reader<ipc::Status>& 
   return measured;
 }
 
-// n = 0: the daemon's own statistics (its last 512 cycles), not counted here.
-void print_row(const char* what, const Percentiles& p) {
-  const std::string n = p.n > 0 ? std::to_string(p.n) : "daemon";
+void print_row(const char* what, const runtime::Percentiles& p, const std::string& n) {
   std::printf("| %-44s | %8.3f | %8.3f | %8.3f | %6s |\n", what, p.p50, p.p99, p.max, n.c_str());
+}
+
+// The daemon's own statistics (of its last 512 cycles), not counted here.
+void print_daemon_row(const char* what, const runtime::Percentiles& p) {
+  print_row(what, p, "daemon");
+}
+
+// Values measured here: their percentiles and count.
+void print_measured_row(const char* what, std::vector<double> values) {
+  print_row(what, runtime::percentiles_in_place(values), std::to_string(values.size()));
 }
 
 }  // namespace
@@ -140,12 +131,12 @@ int main(int argc, char** argv) {
       seconds, status.cycles, status.overruns, status.skipped_cycles);
   std::printf("| %-44s | %8s | %8s | %8s | %6s |\n", "quantity (ms)", "p50", "p99", "max", "n");
   std::printf("|---|---|---|---|---|\n");
-  print_row("control loop wake-up latency (after deadline)",
-            {status.wakeup_latency_p50_s * 1e3, status.wakeup_latency_p99_s * 1e3,
-             status.wakeup_latency_max_s * 1e3, 0});
-  print_row("setpoint to joint command, over DDS", percentiles(measured.latencies_ms));
-  print_row("inverse step time", {status.step_time_p50_s * 1e3, status.step_time_p99_s * 1e3,
-                                  status.step_time_max_s * 1e3, 0});
-  print_row("linearisation age (status samples)", percentiles(measured.ages_ms));
+  print_daemon_row("control loop wake-up latency (after deadline)",
+                   {status.wakeup_latency_p50_s * 1e3, status.wakeup_latency_p99_s * 1e3,
+                    status.wakeup_latency_max_s * 1e3});
+  print_measured_row("setpoint to joint command, over DDS", measured.latencies_ms);
+  print_daemon_row("inverse step time", {status.step_time_p50_s * 1e3, status.step_time_p99_s * 1e3,
+                                         status.step_time_max_s * 1e3});
+  print_measured_row("linearisation age (status samples)", measured.ages_ms);
   return 0;
 }

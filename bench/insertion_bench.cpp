@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/timing.hpp"
@@ -14,16 +15,13 @@
 #include "config/start_pose.hpp"
 #include "config/straight_push.hpp"
 #include "fem/sim/insertion_step.hpp"
+#include "runtime/percentiles.hpp"
 
 namespace {
 
 using namespace needlesteer;
 
-double median(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
-                   values.end());
-  return values[values.size() / 2];
-}
+double median(std::vector<double> values) { return runtime::quantile(std::move(values), 0.5); }
 
 void row(int target_nodes, int steps) {
   const config::Scenario scenario =

@@ -1,11 +1,11 @@
 #pragma once
 // Benchmark helpers: medians of repeated timed batches, and a note of the machine they ran on.
-#include <algorithm>
 #include <chrono>
 #include <string>
 #include <vector>
 
 #include "app/machine_description.hpp"
+#include "runtime/percentiles.hpp"
 
 namespace needlesteer::bench {
 
@@ -22,8 +22,7 @@ double median_ns_per_call(F&& fn, int repeats = 21, int batch = 1000) {
     const auto stop = std::chrono::steady_clock::now();
     samples.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / batch);
   }
-  std::nth_element(samples.begin(), samples.begin() + repeats / 2, samples.end());
-  return samples[static_cast<std::size_t>(repeats / 2)];
+  return runtime::quantile_in_place(samples, 0.5);
 }
 
 using app::machine_description;

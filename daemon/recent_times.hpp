@@ -1,10 +1,14 @@
 #pragma once
 // The last N durations of something the control loop measures every cycle (step times, wake-up
-// latencies), and their percentiles for the status. A fixed ring: adding and the percentiles
-// never allocate (the percentiles sort a copy on the stack). Real-time safe.
+// latencies), and their percentiles for the status (runtime/percentiles.hpp's rule). A fixed
+// ring: adding and the percentiles never allocate (the percentiles sort a copy on the stack).
+// Real-time safe.
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <span>
+
+#include "runtime/percentiles.hpp"
 
 namespace needlesteer::daemon {
 
@@ -22,17 +26,10 @@ class RecentTimes {
 
   /// Over the last min(N, added) values; zeros when none.
   [[nodiscard]] Summary summary() const {
-    const std::size_t n = std::min(count_, N);
-    if (n == 0) {
-      return {};
-    }
-    std::array<double, N> sorted = ring_;
-    const auto end = sorted.begin() + static_cast<std::ptrdiff_t>(n);
-    std::sort(sorted.begin(), end);
-    const auto at = [&](double fraction) {
-      return sorted[static_cast<std::size_t>(fraction * static_cast<double>(n - 1))];
-    };
-    return {at(0.5), at(0.99), sorted[n - 1]};
+    std::array<double, N> recent = ring_;
+    const runtime::Percentiles p =
+        runtime::percentiles_in_place(std::span(recent).first(std::min(count_, N)));
+    return {p.p50, p.p99, p.max};
   }
 
  private:

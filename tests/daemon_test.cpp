@@ -1,10 +1,14 @@
-// The daemon's pure parts: the state machine of ARCHITECTURE.md section 3 and the control
-// cycle's schedule on absolute deadlines (overruns counted, missed deadlines skipped).
+// The daemon's pure parts: the state machine of ARCHITECTURE.md section 3, the control cycle's
+// schedule on absolute deadlines (overruns counted, missed deadlines skipped), and the
+// percentiles of its status.
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "daemon/daemon_state.hpp"
 #include "daemon/recent_times.hpp"
 #include "runtime/cycle_clock.hpp"
+#include "runtime/percentiles.hpp"
 
 using needlesteer::daemon::Event;
 using needlesteer::daemon::State;
@@ -171,4 +175,19 @@ TEST_CASE("RecentTimes: percentiles of the last N values", "[daemon]") {
   s = times.summary();
   CHECK(s.p50_s == 7e-3);
   CHECK(s.max_s == 7e-3);
+}
+
+TEST_CASE("Percentiles: the value at rank floor(q (n - 1)), one that was measured", "[daemon]") {
+  using needlesteer::runtime::quantile;
+  CHECK(quantile({}, 0.5) == 0.0);
+  CHECK(quantile({3.0}, 0.99) == 3.0);
+  CHECK(quantile({4.0, 1.0, 3.0, 2.0}, 0.5) == 2.0);  // of an even count, the lower middle one
+  CHECK(quantile({4.0, 1.0, 3.0, 2.0}, 1.0) == 4.0);
+  CHECK(quantile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.5) == 3.0);
+  CHECK(quantile({5.0, 1.0, 4.0, 2.0, 3.0}, 0.74) == 3.0);  // rank 2.96: 2, no interpolation
+  std::vector<double> values{0.3, 0.1, 0.2};
+  const needlesteer::runtime::Percentiles p = needlesteer::runtime::percentiles_in_place(values);
+  CHECK(p.p50 == 0.2);
+  CHECK(p.p99 == 0.2);  // rank floor(1.98) = 1
+  CHECK(p.max == 0.3);
 }

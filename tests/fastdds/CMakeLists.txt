@@ -19,7 +19,9 @@ add_custom_command(
 add_executable(fastdds_client fastdds_client.cpp ${fastdds_types}/needlesteer_msgs.cxx
                               ${fastdds_types}/needlesteer_msgsPubSubTypes.cxx)
 target_include_directories(fastdds_client SYSTEM PRIVATE ${fastdds_types})
-target_link_libraries(fastdds_client PRIVATE fastrtps fastcdr nlohmann_json::nlohmann_json)
+# needlesteer_runtime for its percentiles (runtime/percentiles.hpp), the rule the daemon reports by.
+target_link_libraries(fastdds_client PRIVATE fastrtps fastcdr nlohmann_json::nlohmann_json
+                                             needlesteer_runtime)
 target_compile_options(fastdds_client PRIVATE -Wall -Wextra -Werror)
 set_target_properties(fastdds_client PROPERTIES UNITY_BUILD OFF)
 

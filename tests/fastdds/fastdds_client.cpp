@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "needlesteer_msgsPubSubTypes.h"
+#include "runtime/percentiles.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 namespace msgs = needlesteer_msgs::msg::dds_;
@@ -178,9 +179,9 @@ struct Stream {
     for (std::size_t k = 1; k < stamps_s.size(); ++k) {
       intervals.push_back(stamps_s[k] - stamps_s[k - 1]);
     }
-    std::sort(intervals.begin(), intervals.end());
-    const double median = intervals.empty() ? 0.0 : intervals[intervals.size() / 2];
-    return {{"received", received}, {"missing", missing}, {"median_interval_s", median}};
+    return {{"received", received},
+            {"missing", missing},
+            {"median_interval_s", needlesteer::runtime::quantile(intervals, 0.5)}};
   }
 };
 
