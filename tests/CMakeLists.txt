@@ -117,7 +117,7 @@ needlesteer_test(safety_tests
 
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp
-  LIBS needlesteer_ipc nlohmann_json::nlohmann_json)
+  LIBS needlesteer_ipc needlesteer_runtime nlohmann_json::nlohmann_json)
 target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"

@@ -17,6 +17,7 @@
 
 #include "echo_driver.hpp"
 #include "ipc/endpoint.hpp"
+#include "motion_bounds.hpp"
 #include "robot/serial_chain.hpp"
 #include "run_program.hpp"
 #include "running_daemon.hpp"
@@ -29,6 +30,7 @@ using needlesteer::testing::EchoDriver;
 using needlesteer::testing::kCtl;
 using needlesteer::testing::kNodes;
 using needlesteer::testing::kTool;
+using needlesteer::testing::MotionBounds;
 using needlesteer::testing::run_program;
 using needlesteer::testing::RunningDaemon;
 using needlesteer::testing::TemporaryFolder;
@@ -302,43 +304,6 @@ TEST_CASE("needlesteerd: an insertion over shared memory (iceoryx)", "[daemon][d
 
 namespace {
 
-// Every joint command the daemon sends, checked as a robot would want them: finite, inside the
-// joint limits, and each step (a stop aside) inside the speed and acceleration limits.
-struct CommandMonitor {
-  robot::JointLimits limits = robot::SerialChain::rv1a().limits();
-  int received = 0;
-  int bad = 0;
-  double speed_ratio = 0.0;
-  double acceleration_ratio = 0.0;
-  std::optional<robot::JointVector> last;
-  robot::JointVector last_step = robot::JointVector::Zero();
-
-  void add(const ipc::JointCommand& command) {
-    const robot::JointVector q = Eigen::Map<const robot::JointVector>(command.position_rad);
-    ++received;
-    if (!q.allFinite() || !limits.contains(q) ||
-        !Eigen::Map<const robot::JointVector>(command.velocity_rad_s).allFinite()) {
-      ++bad;
-      return;
-    }
-    if (last) {
-      constexpr double kPeriod_s = 0.025;
-      const robot::JointVector step = q - *last;
-      speed_ratio =
-          std::max(speed_ratio,
-                   (step.array().abs() / (limits.speed_max_rad_s.array() * kPeriod_s)).maxCoeff());
-      if (!step.isZero()) {  // a stop is always allowed
-        acceleration_ratio = std::max(
-            acceleration_ratio, ((step - last_step).array().abs() /
-                                 (limits.acceleration_max_rad_s2.array() * kPeriod_s * kPeriod_s))
-                                    .maxCoeff());
-      }
-      last_step = step;
-    }
-    last = q;
-  }
-};
-
 // A hostile client's samples, each refused at the daemon's reader; false when one was not.
 bool send_hostile_samples(const ipc::Participant& attacker) {
   ipc::Writer<ipc::Setpoint> setpoints(attacker);
@@ -394,7 +359,9 @@ TEST_CASE(
   const ipc::Participant participant(client_settings(daemon.domain));
   ipc::Reader<ipc::JointCommand> commands(participant);
   ipc::Reader<ipc::Status> statuses(participant);
-  CommandMonitor monitor;
+  // Every joint command sent, judged as the daemon's command guard judges them, from the robot
+  // standing where the first one puts it.
+  MotionBounds monitor(robot::SerialChain::rv1a().limits(), 0.025, std::nullopt);
   const auto drain = [&] { commands.take_each([&](const auto& c) { monitor.add(c); }); };
   // The path moved 20 mm: another start pose, taken in READY, approached at the start.
   const std::string moved_csv =
@@ -416,11 +383,12 @@ TEST_CASE(
   INFO(result.out << result.err);
   CHECK(result.status == 0);
   CHECK_THAT(result.out, Catch::Matchers::StartsWith("DONE"));
-  CAPTURE(monitor.received, monitor.speed_ratio, monitor.acceleration_ratio);
-  CHECK(monitor.received > 100);
-  CHECK(monitor.bad == 0);
-  CHECK(monitor.speed_ratio <= 1.0);
-  CHECK(monitor.acceleration_ratio <= 1.0);
+  CAPTURE(monitor.received(), monitor.speed_ratio(), monitor.acceleration_ratio(),
+          monitor.first_refusal());
+  CHECK(monitor.received() > 100);
+  CHECK(monitor.refused() == 0);
+  CHECK(monitor.speed_ratio() <= 1.0);
+  CHECK(monitor.acceleration_ratio() <= 1.0);
   ipc::Status status{};
   REQUIRE(statuses.wait_newest(status, 2s) > 0);
   CHECK(attack.get());                       // each judged before the next was sent

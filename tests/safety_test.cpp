@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 #include <thread>
-#include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +16,7 @@
 #include "control_loop_fixture.hpp"
 #include "ipc/stamp.hpp"
 #include "ipc/state.hpp"
+#include "motion_bounds.hpp"
 #include "robot/serial_chain.hpp"
 #include "runtime/command_guard.hpp"
 #include "runtime/joint_approach.hpp"
@@ -23,6 +24,7 @@
 using namespace needlesteer;
 using Catch::Matchers::Contains;
 using testing::LoopFixture;
+using testing::MotionBounds;
 using testing::small_scenario;
 
 namespace {
@@ -37,28 +39,6 @@ const char* const kMovedPath =
     "[0.066, 0.030, 0.055]]";
 
 robot::JointVector mid_range() { return kLimits.middle(); }
-
-// The largest |dq| / (limit dt) and |ddq| / (limit dt^2) of consecutive commands.
-struct MotionBounds {
-  double speed_ratio = 0.0;
-  double acceleration_ratio = 0.0;
-  robot::JointVector last_q;
-  robot::JointVector last_step = robot::JointVector::Zero();
-
-  explicit MotionBounds(robot::JointVector q) : last_q(std::move(q)) {}
-  void add(const robot::JointVector& q) {
-    const robot::JointVector step = q - last_q;
-    speed_ratio =
-        std::max(speed_ratio,
-                 (step.array().abs() / (kLimits.speed_max_rad_s.array() * kPeriod_s)).maxCoeff());
-    acceleration_ratio = std::max(
-        acceleration_ratio, ((step - last_step).array().abs() /
-                             (kLimits.acceleration_max_rad_s2.array() * kPeriod_s * kPeriod_s))
-                                .maxCoeff());
-    last_step = step;
-    last_q = q;
-  }
-};
 
 }  // namespace
 
@@ -92,13 +72,47 @@ TEST_CASE("A command that is not finite, outside the joint limits or too fast is
   CHECK(guard.admit(guard.last_q_rad(), zero, reason));  // a stop is always admitted
 }
 
+TEST_CASE("A stream of commands is judged by the guard's own rule: a stop from speed passes",
+          "[safety]") {
+  // Joint 2 speeds up at 0.9 of its acceleration limit for 6 periods (to 0.675 of its speed
+  // limit), stops at once, then starts again a little over the acceleration limit.
+  const double a_rad_s2 = kLimits.acceleration_max_rad_s2[1];
+  std::vector<robot::JointVector> stream;
+  robot::JointVector q = mid_range();
+  double speed_rad_s = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    speed_rad_s += 0.9 * a_rad_s2 * kPeriod_s;
+    q[1] += speed_rad_s * kPeriod_s;
+    stream.push_back(q);
+  }
+  stream.push_back(q);  // the stop: to rest within one period
+  q[1] += 1.01 * a_rad_s2 * kPeriod_s * kPeriod_s;
+  stream.push_back(q);
+  runtime::CommandGuard guard(kLimits, kPeriod_s, mid_range());
+  MotionBounds bounds(kLimits, kPeriod_s, mid_range());
+  fem::FaultText reason;
+  std::vector<bool> admitted;
+  for (const robot::JointVector& command : stream) {
+    admitted.push_back(guard.admit(command, robot::JointVector::Zero(), reason));
+    bounds.add(command);
+  }
+  CHECK(admitted == std::vector<bool>{true, true, true, true, true, true, true, false});
+  CHECK(bounds.received() == 8);
+  CHECK(bounds.refused() == 1);
+  CHECK(bounds.first_refusal() == std::string(reason.c_str()));
+  CHECK_THAT(bounds.first_refusal(), Contains("joint 2's command would accelerate"));
+  CHECK(bounds.speed_ratio() == Approx(0.675));
+  // The stop is at rest at once, as the guard has it: its braking is no acceleration.
+  CHECK(bounds.acceleration_ratio() == Approx(1.01));
+}
+
 TEST_CASE("The approach to a new pose keeps inside its share of the limits, and arrives",
           "[safety]") {
   runtime::JointApproach approach(kLimits, kPeriod_s, 0.25);
   robot::JointVector q = mid_range();
   robot::JointVector target = q;
   target << 0.5, -0.3, 1.9, 1.0, -0.8, 2.0;
-  MotionBounds bounds(q);
+  MotionBounds bounds(kLimits, kPeriod_s, q);
   int cycles = 0;
   while (q != target && cycles < 10000) {
     q = approach.next(q, target);
@@ -106,10 +120,11 @@ TEST_CASE("The approach to a new pose keeps inside its share of the limits, and 
     ++cycles;
   }
   CHECK(q == target);
-  CAPTURE(cycles, bounds.speed_ratio, bounds.acceleration_ratio);
-  CHECK(bounds.speed_ratio <= 0.25 + 1e-9);
+  CAPTURE(cycles, bounds.speed_ratio(), bounds.acceleration_ratio(), bounds.first_refusal());
+  CHECK(bounds.refused() == 0);
+  CHECK(bounds.speed_ratio() <= 0.25 + 1e-9);
   // The landing step brakes harder than the profile, still far inside the full limit.
-  CHECK(bounds.acceleration_ratio <= 1.0);
+  CHECK(bounds.acceleration_ratio() <= 1.0);
   // Joint 2 moves 2.39 rad... no: the longest move in joint-time units sets the duration.
   CHECK(cycles > 40);
 }
@@ -155,28 +170,29 @@ TEST_CASE("A trajectory taken in READY is approached at limited speed, never jum
   }
   run.send_setpoint(0.0);
   run.inputs.actions.push(ipc::Action::start);
-  MotionBounds bounds(first_start);
+  MotionBounds bounds(run.exchange.first().model().chain.limits(), run.period_s, first_start);
   int cycles = 0;
   while (run.commanded() != new_start && cycles < 400) {
     run.cycle();
-    bounds.add(run.commanded());
+    bounds.add(run.samples.command);
     CHECK(run.state() == daemon::State::approach);
     CHECK(run.status.progress == 0.0);  // the insertion waits for the start pose
     ++cycles;
   }
   CHECK(run.commanded() == new_start);
-  CAPTURE(cycles, bounds.speed_ratio, bounds.acceleration_ratio);
-  CHECK(bounds.speed_ratio <= 0.25 + 1e-9);  // daemon.approach_speed_fraction
-  CHECK(bounds.acceleration_ratio <= 1.0);
+  CAPTURE(cycles, bounds.speed_ratio(), bounds.acceleration_ratio(), bounds.first_refusal());
+  CHECK(bounds.speed_ratio() <= 0.25 + 1e-9);  // daemon.approach_speed_fraction
+  CHECK(bounds.acceleration_ratio() <= 1.0);
   CHECK(cycles > 10);
   for (int k = 0; k < 20; ++k) {  // then the inverse steps, from the start pose
     run.send_setpoint(0.0025 * k);
     run.cycle();
-    bounds.add(run.commanded());
+    bounds.add(run.samples.command);
   }
   CHECK(run.state() == daemon::State::approach);
   CHECK(run.status.progress > 0.0);
-  CHECK(bounds.acceleration_ratio <= 1.0);
+  CHECK(bounds.refused() == 0);
+  CHECK(bounds.acceleration_ratio() <= 1.0);
 }
 
 TEST_CASE("A setpoint jump is limited to the progress rate and counted, DONE at the path's end",
