@@ -31,6 +31,7 @@ struct LoopFixture {
   std::int64_t now_ns = 1'000'000'000;
   std::uint32_t setpoints = 0;
   double setpoint = 0.0;
+  double setpoint_per_cycle = 0.0;
   bool has_setpoint = false;
 
   /// settings: the loop's, at the scenario's rate.
@@ -48,6 +49,14 @@ struct LoopFixture {
   /// From now on, c is published before every cycle (a client that publishes every period).
   void send_setpoint(double c) {
     setpoint = c;
+    setpoint_per_cycle = 0.0;
+    has_setpoint = true;
+  }
+
+  /// From now on, before every cycle a setpoint per_cycle further than the last one sent (from
+  /// 0): a client that ramps c along the path.
+  void ramp_setpoint(double per_cycle) {
+    setpoint_per_cycle = per_cycle;
     has_setpoint = true;
   }
 
@@ -55,6 +64,7 @@ struct LoopFixture {
   void cycle() {
     now_ns += static_cast<std::int64_t>(period_s * 1e9);
     if (has_setpoint) {
+      setpoint += setpoint_per_cycle;
       inputs.setpoint.publish({setpoint, ++setpoints, now_ns});
     }
     loop.cycle(now_ns);
