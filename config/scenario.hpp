@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "config/dds_security_files.hpp"
 #include "fem/constraint/constraint_space.hpp"
 #include "fem/sim/insertion_parameters.hpp"
 #include "robot/inverse_kinematics.hpp"
@@ -229,20 +230,6 @@ struct PlantConfig {
   SensorConfig markers;             ///< of gel.markers_m
 };
 
-/// needlesteerd's DDS Security (docs/SECURITY.md): its identity and the domain's signed policy.
-/// All empty: no security; otherwise all six are existing files.
-struct DdsSecurityConfig {
-  std::filesystem::path identity_ca;           ///< CA certificate that signs every identity (PEM)
-  std::filesystem::path identity_certificate;  ///< the daemon's certificate (PEM)
-  std::filesystem::path private_key;           ///< its private key (PEM, unencrypted)
-  std::filesystem::path permissions_ca;        ///< CA certificate that signs the documents (PEM)
-  std::filesystem::path governance;            ///< signed governance document (S/MIME, .p7s)
-  std::filesystem::path permissions;           ///< signed permissions document (S/MIME, .p7s)
-  std::filesystem::path crl;  ///< optional: identity_ca's revocation list (PEM); empty: none
-
-  [[nodiscard]] bool enabled() const { return !identity_certificate.empty(); }
-};
-
 /// needlesteerd, the real-time daemon (docs/DAEMON.md). Its rate is run.rate_Hz.
 struct DaemonConfig {
   double setpoint_max_age_s = 0.0;  ///< HOLD while the newest setpoint is older than this
@@ -271,7 +258,7 @@ struct DaemonConfig {
   double approach_speed_fraction = 0.0;  ///< of the joint speed and acceleration limits
   double max_progress_rate_per_s = 0.0;  ///< faster setpoint changes are clamped to it (counted)
   double done_tolerance_m = 0.0;         ///< DONE: the tip this close to the path's end; else FAULT
-  DdsSecurityConfig security;
+  DdsSecurityFiles security;             ///< all empty (no DDS Security), or all six existing files
 };
 
 struct Scenario {

@@ -380,27 +380,17 @@ std::filesystem::path read_security_file(TableReader& table, std::string_view ke
 }
 
 // All six files or none (none: no DDS Security).
-DdsSecurityConfig read_security(TableReader table, const std::filesystem::path& base_dir) {
-  DdsSecurityConfig security;
-  const std::pair<const char*, std::filesystem::path*> files[] = {
-      {"identity_ca", &security.identity_ca},
-      {"identity_certificate", &security.identity_certificate},
-      {"private_key", &security.private_key},
-      {"permissions_ca", &security.permissions_ca},
-      {"governance", &security.governance},
-      {"permissions", &security.permissions}};
-  int given = 0;
-  for (const auto& [key, path] : files) {
-    *path = read_security_file(table, key, base_dir);
-    given += path->empty() ? 0 : 1;
+DdsSecurityFiles read_security(TableReader table, const std::filesystem::path& base_dir) {
+  DdsSecurityFiles security;
+  for (const auto& [key, path] : kDdsSecurityFiles) {
+    security.*path = read_security_file(table, key, base_dir);
   }
-  for (const auto& [key, path] : files) {
-    if (given > 0 && path->empty()) {
-      table.fail(key, "DDS Security needs all six files of daemon.security, or none (no security)");
-    }
+  if (const std::string_view missing = first_missing(security); !missing.empty()) {
+    table.fail(missing,
+               "DDS Security needs all six files of daemon.security, or none (no security)");
   }
   security.crl = read_security_file(table, "crl", base_dir);
-  if (given == 0 && !security.crl.empty()) {
+  if (!security.enabled() && !security.crl.empty()) {
     table.fail("crl", "a revocation list needs the six files of daemon.security");
   }
   table.finish();

@@ -17,7 +17,7 @@ namespace needlesteer::daemon {
 
 ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
   ipc::DdsSettings settings = ipc::dds_settings(daemon, "needlesteerd");
-  settings.config = ipc::with_security(settings.config, security_files(daemon.security));
+  settings.config = ipc::with_security(settings.config, daemon.security);
   return settings;
 }
 

@@ -5,25 +5,14 @@
 
 namespace needlesteer::daemon {
 
-ipc::SecurityFiles security_files(const config::DdsSecurityConfig& security) {
-  return {.identity_ca = security.identity_ca.string(),
-          .identity_certificate = security.identity_certificate.string(),
-          .private_key = security.private_key.string(),
-          .permissions_ca = security.permissions_ca.string(),
-          .governance = security.governance.string(),
-          .permissions = security.permissions.string(),
-          .crl = security.crl.string()};
-}
-
 ipc::Participant create_participant(const config::Scenario& scenario,
                                     const ipc::DdsSettings& settings) {
-  const config::DdsSecurityConfig& security = scenario.daemon.security;
+  const ipc::SecurityFiles& security = scenario.daemon.security;
   if (!security.enabled()) {
     return ipc::Participant(settings);
   }
   const std::string where = scenario.source + ": daemon.security: ";
-  if (const std::string problem = ipc::identity_problem(security_files(security));
-      !problem.empty()) {
+  if (const std::string problem = ipc::identity_problem(security); !problem.empty()) {
     throw config::ConfigError(where + problem);
   }
   try {

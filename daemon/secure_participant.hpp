@@ -8,9 +8,6 @@
 
 namespace needlesteer::daemon {
 
-/// The files of [daemon.security] as ipc takes them (all empty: no security).
-ipc::SecurityFiles security_files(const config::DdsSecurityConfig& security);
-
 /// The participant of settings, which carry the security of `scenario.daemon` (dds_settings).
 /// With security on, the identity is checked first (its key, its CA); that failing, or Cyclone
 /// refusing the participant, throws config::ConfigError naming scenario.source and the keys.

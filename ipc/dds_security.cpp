@@ -12,15 +12,21 @@
 
 namespace needlesteer::ipc {
 
-bool SecurityFiles::enabled() const {
-  return !(identity_ca.empty() && identity_certificate.empty() && private_key.empty() &&
-           permissions_ca.empty() && governance.empty() && permissions.empty());
+SecurityFiles pki_folder_files(const std::filesystem::path& folder, const std::string& name) {
+  const std::filesystem::path crl = folder / "crl.pem";
+  return {.identity_ca = folder / "ca.pem",
+          .identity_certificate = folder / (name + ".pem"),
+          .private_key = folder / (name + "_key.pem"),
+          .permissions_ca = folder / "ca.pem",
+          .governance = folder / "governance.p7s",
+          .permissions = folder / "permissions.p7s",
+          .crl = std::filesystem::is_regular_file(crl) ? crl : std::filesystem::path()};
 }
 
 namespace {
 
 // The path as Cyclone's security plugins want it ("file:" and the absolute path), escaped for XML.
-std::string file_uri(const std::string& path) {
+std::string file_uri(const std::filesystem::path& path) {
   std::string uri = "file:";
   for (const char c : std::filesystem::absolute(path).string()) {
     switch (c) {
@@ -40,7 +46,7 @@ std::string file_uri(const std::string& path) {
   return uri;
 }
 
-std::string element(const char* name, const std::string& path) {
+std::string element(const char* name, const std::filesystem::path& path) {
   return std::string("<") + name + ">" + file_uri(path) + "</" + name + ">";
 }
 
@@ -79,7 +85,7 @@ namespace {
 using X509Ptr = std::unique_ptr<X509, decltype(&X509_free)>;
 using KeyPtr = std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)>;
 
-X509Ptr read_certificate(const std::string& path) {
+X509Ptr read_certificate(const std::filesystem::path& path) {
   const std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "r"),
                                                            &std::fclose);
   return {file ? PEM_read_X509(file.get(), nullptr, nullptr, nullptr) : nullptr, &X509_free};
@@ -87,14 +93,14 @@ X509Ptr read_certificate(const std::string& path) {
 
 using CrlPtr = std::unique_ptr<X509_CRL, decltype(&X509_CRL_free)>;
 
-CrlPtr read_crl(const std::string& path) {
+CrlPtr read_crl(const std::filesystem::path& path) {
   const std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "r"),
                                                            &std::fclose);
   return {file ? PEM_read_X509_CRL(file.get(), nullptr, nullptr, nullptr) : nullptr,
           &X509_CRL_free};
 }
 
-KeyPtr read_key(const std::string& path) {
+KeyPtr read_key(const std::filesystem::path& path) {
   const std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "r"),
                                                            &std::fclose);
   return {file ? PEM_read_PrivateKey(file.get(), nullptr, nullptr, nullptr) : nullptr,
@@ -133,28 +139,29 @@ std::string identity_problem(const SecurityFiles& files) {
   } const clear_errors;
   const X509Ptr certificate = read_certificate(files.identity_certificate);
   if (!certificate) {
-    return "identity_certificate " + files.identity_certificate + " is no PEM certificate";
+    return "identity_certificate " + files.identity_certificate.string() + " is no PEM certificate";
   }
   const X509Ptr ca = read_certificate(files.identity_ca);
   if (!ca) {
-    return "identity_ca " + files.identity_ca + " is no PEM certificate";
+    return "identity_ca " + files.identity_ca.string() + " is no PEM certificate";
   }
   const KeyPtr key = read_key(files.private_key);
   if (!key) {
-    return "private_key " + files.private_key + " is no unencrypted PEM private key";
+    return "private_key " + files.private_key.string() + " is no unencrypted PEM private key";
   }
   if (X509_check_private_key(certificate.get(), key.get()) != 1) {
-    return "private_key " + files.private_key + " is not the key of identity_certificate " +
-           files.identity_certificate;
+    return "private_key " + files.private_key.string() +
+           " is not the key of identity_certificate " + files.identity_certificate.string();
   }
   const CrlPtr crl = files.crl.empty() ? CrlPtr(nullptr, &X509_CRL_free) : read_crl(files.crl);
   if (!files.crl.empty() && !crl) {
-    return "crl " + files.crl + " is no PEM revocation list";
+    return "crl " + files.crl.string() + " is no PEM revocation list";
   }
   if (const std::string problem = verification_problem(ca.get(), certificate.get(), crl.get());
       !problem.empty()) {
-    return "identity_certificate " + files.identity_certificate + " does not verify against " +
-           "identity_ca " + files.identity_ca + ": " + problem;
+    return "identity_certificate " + files.identity_certificate.string() +
+           " does not verify against " + "identity_ca " + files.identity_ca.string() + ": " +
+           problem;
   }
   return {};
 }

@@ -5,26 +5,22 @@
 // cryptography (AES-GCM). The settings become a Cyclone XML fragment that is appended to a
 // program's DDS configuration, so every other setting (interfaces, peers) stays where it is.
 // docs/SECURITY.md says what is protected and how to make the files.
+#include <filesystem>
 #include <string>
+
+#include "config/dds_security_files.hpp"
 
 namespace needlesteer::ipc {
 
-/// The files of one participant's identity and of the domain's policy (paths; relative ones
-/// from the working directory). All empty: no security.
-struct SecurityFiles {
-  std::string identity_ca;           ///< PEM certificate of the CA that signs every identity
-  std::string identity_certificate;  ///< PEM certificate of this participant, signed by it
-  std::string private_key;           ///< PEM private key of that certificate (unencrypted)
-  std::string permissions_ca;        ///< PEM certificate of the CA that signs both documents
-  std::string governance;            ///< S/MIME-signed governance document (.p7s)
-  std::string permissions;           ///< S/MIME-signed permissions document (.p7s)
-  /// Optional ("": none): the identity CA's PEM revocation list; a peer whose certificate is in
-  /// it fails the handshake.
-  std::string crl;
+/// The files of one participant's identity and of the domain's policy (relative paths from the
+/// working directory). All empty: no security.
+using SecurityFiles = config::DdsSecurityFiles;
 
-  /// Whether any of the six files is given (crl alone is not security).
-  [[nodiscard]] bool enabled() const;
-};
+/// The files of identity `name` in a folder laid out as scripts/make-test-pki writes one: ca.pem
+/// (the identity CA and the permissions CA), NAME.pem and NAME_key.pem, governance.p7s,
+/// permissions.p7s, and crl.pem when the folder has one. Whether the others exist is the caller's
+/// to check.
+SecurityFiles pki_folder_files(const std::filesystem::path& folder, const std::string& name);
 
 /// The Cyclone configuration fragment (Domain/Security with the three plugins, file: URIs of the
 /// absolute paths) for files.enabled(); "" otherwise.

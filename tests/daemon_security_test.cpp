@@ -43,14 +43,12 @@ const std::vector<std::string> kShort = {
     "gel.target_nodes=300", "compliance.refresh_every_steps=1", "run.rate_Hz=10",
     "trajectory.points_m=[[0.04, 0.03, 0.10], [0.04, 0.03, 0.06]]"};
 
+// The PKI's identity `name`, as needlectl --security PKI --identity NAME takes it, but without the
+// revocation list: a client of the test checks no peer against it.
 ipc::SecurityFiles identity(const std::filesystem::path& pki, const std::string& name) {
-  return {.identity_ca = (pki / "ca.pem").string(),
-          .identity_certificate = (pki / (name + ".pem")).string(),
-          .private_key = (pki / (name + "_key.pem")).string(),
-          .permissions_ca = (pki / "ca.pem").string(),
-          .governance = (pki / "governance.p7s").string(),
-          .permissions = (pki / "permissions.p7s").string(),
-          .crl = {}};  // a client of the test checks no peer against the list
+  ipc::SecurityFiles files = ipc::pki_folder_files(pki, name);
+  files.crl.clear();
+  return files;
 }
 
 // The test's own participants: loopback, the daemon's domain, with `security` (none: empty).
@@ -283,9 +281,9 @@ ipc::SecurityFiles forged_permissions(const TemporaryFolder& folder, const std::
                       " -inkey " + (kOtherPki / "ca_key.pem").string())
               .status == 0);
   ipc::SecurityFiles files = identity(kPki, name);
-  files.permissions_ca = (kOtherPki / "ca.pem").string();
-  files.governance = (kOtherPki / "governance.p7s").string();
-  files.permissions = signed_forged.string();
+  files.permissions_ca = kOtherPki / "ca.pem";
+  files.governance = kOtherPki / "governance.p7s";
+  files.permissions = signed_forged;
   return files;
 }
 
@@ -439,6 +437,6 @@ TEST_CASE("DDS Security settings compose with a configuration as one more fragme
                                        (kPki / "client.pem").string() + "</IdentityCertificate>"));
   CHECK(ipc::identity_problem(identity(kPki, "client")).empty());
   ipc::SecurityFiles swapped = identity(kPki, "client");
-  swapped.private_key = (kPki / "observer_key.pem").string();
+  swapped.private_key = kPki / "observer_key.pem";
   CHECK_THAT(ipc::identity_problem(swapped), Catch::Matchers::Contains("is not the key of"));
 }
