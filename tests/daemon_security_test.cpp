@@ -14,33 +14,34 @@
 #include <sstream>
 #include <thread>
 
-#include "daemon_process.hpp"
 #include "dds_test_domain.hpp"
 #include "ipc/dds_error.hpp"
 #include "ipc/dds_security.hpp"
 #include "ipc/endpoint.hpp"
 #include "run_program.hpp"
+#include "running_daemon.hpp"
 #include "scenario_file.hpp"
 
 using namespace needlesteer;
 using namespace std::chrono_literals;
-using needlesteer::testing::ChildProcess;
-using needlesteer::testing::NotifySocket;
+using needlesteer::testing::kCtl;
 using needlesteer::testing::run_program;
+using needlesteer::testing::RunningDaemon;
 using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-const std::string kDaemon = NEEDLESTEERD;
-const std::string kCtl = NEEDLECTL;
 const std::filesystem::path kPki = TEST_PKI;             // the daemon's and its clients' CA
 const std::filesystem::path kOtherPki = TEST_PKI_OTHER;  // another CA, same names and layout
-// A coarse gel and the lock-step compliance (refreshed in the control thread every step, no
-// timing dependence): a run is a function of the setpoints its cycles see. A straight 40 mm path
-// at 10 Hz leaves each cycle time to receive its setpoint after the last cycle's command on a
-// loaded machine (at 20 Hz, steps of up to 56 ms made a few cycles miss theirs).
+// The test PKI's [daemon.security] layer, with the daemon's identity.
+const std::filesystem::path kSecured = kPki / "daemon.toml";
+// On the running daemon's coarse gel, the lock-step compliance (refreshed in the control thread
+// every step, no timing dependence): a run is a function of the setpoints its cycles see. A
+// straight 40 mm path at 10 Hz leaves each cycle time to receive its setpoint after the last
+// cycle's command on a loaded machine (at 20 Hz, steps of up to 56 ms made a few cycles miss
+// theirs).
 const std::vector<std::string> kShort = {
-    "gel.target_nodes=300", "compliance.refresh_every_steps=1", "run.rate_Hz=10",
+    "compliance.refresh_every_steps=1", "run.rate_Hz=10",
     "trajectory.points_m=[[0.04, 0.03, 0.10], [0.04, 0.03, 0.06]]"};
 
 // The PKI's identity `name`, as needlectl --security PKI --identity NAME takes it, but without the
@@ -53,49 +54,10 @@ ipc::SecurityFiles identity(const std::filesystem::path& pki, const std::string&
 
 // The test's own participants: loopback, the daemon's domain, with `security` (none: empty).
 ipc::DdsSettings settings(std::uint32_t domain, const ipc::SecurityFiles& security = {}) {
-  ipc::DdsSettings s = testing::test_dds_settings();
-  s.domain_id = domain;
+  ipc::DdsSettings s = testing::client_settings(domain);
   s.config = ipc::with_security(s.config, security);
   return s;
 }
-
-struct Daemon {
-  // secured: the test PKI's daemon.toml ([daemon.security] with the daemon's identity).
-  Daemon(const TemporaryFolder& folder, bool secured, const std::vector<std::string>& sets = {})
-      : domain(testing::test_dds_settings().domain_id),
-        notify(folder.path() / "notify.sock"),
-        log(folder.path() / "needlesteerd.log"),
-        process(arguments(secured, sets, domain), {{"NOTIFY_SOCKET", notify.path().string()}},
-                log) {}
-
-  static std::vector<std::string> arguments(bool secured, const std::vector<std::string>& sets,
-                                            std::uint32_t domain) {
-    std::vector<std::string> argv{kDaemon};
-    if (secured) {
-      argv.push_back((kPki / "daemon.toml").string());
-    }
-    argv.insert(argv.end(), {"--set", "daemon.dds_domain=" + std::to_string(domain)});
-    for (const std::string& set : kShort) {
-      argv.insert(argv.end(), {"--set", set});
-    }
-    for (const std::string& set : sets) {
-      argv.insert(argv.end(), {"--set", set});
-    }
-    return argv;
-  }
-
-  [[nodiscard]] bool ready() {
-    return notify.wait_for("READY=1", NotifySocket::Clock::time_point::min(), 60s);
-  }
-  [[nodiscard]] std::string ctl(const std::string& arguments) const {
-    return kCtl + " --domain " + std::to_string(domain) + " " + arguments;
-  }
-
-  std::uint32_t domain;
-  NotifySocket notify;
-  std::filesystem::path log;
-  ChildProcess process;
-};
 
 bool stepping(std::uint8_t state) { return state == 2 || state == 3; }  // APPROACH, INSERTING
 
@@ -170,8 +132,8 @@ class LockStepDriver {
 
 LockStepRun lock_step_insertion(bool secured) {
   const TemporaryFolder folder;
-  Daemon daemon(folder, secured);
-  REQUIRE(daemon.ready());
+  RunningDaemon daemon(folder, kShort, secured ? kSecured : std::filesystem::path());
+  REQUIRE(daemon.wait_for("READY=1", 60s));
   LockStepRun run = LockStepDriver(settings(daemon.domain, secured ? identity(kPki, "client")
                                                                    : ipc::SecurityFiles{}))
                         .run(0.005);  // 200 steps of 0.2 mm: 20 s
@@ -294,8 +256,8 @@ TEST_CASE(
     "a revoked certificate reach nothing",
     "[daemon][dds][security]") {
   const TemporaryFolder folder;
-  Daemon daemon(folder, true);
-  REQUIRE(daemon.ready());
+  RunningDaemon daemon(folder, kShort, kSecured);
+  REQUIRE(daemon.wait_for("READY=1", 60s));
   CHECK_FALSE(intrude(daemon.domain, {}, 4242, 1500ms));
   CHECK_FALSE(intrude(daemon.domain, identity(kOtherPki, "client"), 4343, 1500ms));
   // A client the CA signed and the permissions still grant, but whose certificate is in the
@@ -325,8 +287,8 @@ TEST_CASE(
     "cannot write the inputs",
     "[daemon][dds][security]") {
   const TemporaryFolder folder;
-  Daemon daemon(folder, true);
-  REQUIRE(daemon.ready());
+  RunningDaemon daemon(folder, kShort, kSecured);
+  REQUIRE(daemon.wait_for("READY=1", 60s));
   {
     const ipc::Participant observer(settings(daemon.domain, identity(kPki, "observer")));
     CHECK_THROWS_AS(ipc::Writer<ipc::Setpoint>(observer), ipc::DdsError);
@@ -355,14 +317,14 @@ TEST_CASE(
 
 namespace {
 
-// needlesteerd on the test PKI's daemon.toml with `sets`: its exit status and stderr (a
-// configuration error ends it before it serves; one that serves is stopped after 30 s: 124).
+// needlesteerd with the running daemon's arguments, on the test PKI's daemon.toml with `sets`
+// (words of a shell): its exit status and stderr (a configuration error ends it before it serves;
+// one that serves is stopped after 30 s: 124).
 testing::ProgramResult secured_daemon(const std::vector<std::string>& sets) {
-  std::string command = "timeout 30 " + kDaemon + " " + (kPki / "daemon.toml").string() +
-                        " --set gel.target_nodes=300 --set daemon.dds_domain=" +
-                        std::to_string(testing::test_dds_settings().domain_id);
-  for (const std::string& set : sets) {
-    command += " --set " + set;
+  std::string command = "timeout 30";
+  for (const std::string& word :
+       RunningDaemon::arguments(kSecured, sets, testing::test_dds_settings().domain_id)) {
+    command += " " + word;
   }
   return run_program(command + " < /dev/null");
 }

@@ -1,7 +1,7 @@
 #pragma once
 // needlesteerd run by an end-to-end test: a child process on loopback DDS in a domain of the
 // test's own (tests/dds_test_domain.hpp), on a coarse gel, with a notification socket for what it
-// tells systemd; and the settings of a client of it.
+// tells systemd, with DDS Security or without; and the settings of a client of it.
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -32,20 +32,29 @@ inline std::filesystem::path write_file(const TemporaryFolder& folder, const std
 }
 
 struct RunningDaemon {
+  /// needlesteerd on the test's domain and coarse gel, then `sets` (--set KEY=VALUE each); config:
+  /// a scenario or layer file read first ("": none), such as the test PKI's daemon.toml for a
+  /// daemon with DDS Security. It tells systemd's watchdog every 100 ms (WATCHDOG_USEC 400 ms).
   RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
-                const std::string& watchdog_usec = "400000")
+                const std::filesystem::path& config = {})
       : domain(testing::test_dds_settings().domain_id),
         notify(folder.path() / "notify.sock"),
-        process(arguments(sets, domain),
+        log(folder.path() / "needlesteerd.log"),
+        process(arguments(config, sets, domain),
                 {{"NOTIFY_SOCKET", notify.path().string()},
-                 {"WATCHDOG_USEC", watchdog_usec},
+                 {"WATCHDOG_USEC", "400000"},
                  {"WATCHDOG_PID", "self"}},
-                folder.path() / "needlesteerd.log") {}
+                log) {}
 
-  static std::vector<std::string> arguments(const std::vector<std::string>& sets,
+  static std::vector<std::string> arguments(const std::filesystem::path& config,
+                                            const std::vector<std::string>& sets,
                                             std::uint32_t domain) {
-    std::vector<std::string> argv{kDaemon, "--set", kNodes, "--set",
-                                  "daemon.dds_domain=" + std::to_string(domain)};
+    std::vector<std::string> argv{kDaemon};
+    if (!config.empty()) {
+      argv.push_back(config.string());
+    }
+    argv.insert(argv.end(),
+                {"--set", kNodes, "--set", "daemon.dds_domain=" + std::to_string(domain)});
     for (const std::string& set : sets) {
       argv.insert(argv.end(), {"--set", set});
     }
@@ -71,6 +80,7 @@ struct RunningDaemon {
 
   std::uint32_t domain;
   NotifySocket notify;
+  std::filesystem::path log;  ///< its stdout and stderr
   ChildProcess process;
 };
 
