@@ -7,8 +7,8 @@
 set -euo pipefail
 build=$(cd "$1" && pwd) source=$(cd "$2" && pwd)
 stage=$(mktemp -d)
-pid=""
-trap '[[ -n $pid ]] && kill "$pid" 2>/dev/null; rm -rf "$stage"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/daemon_helper.sh"
+trap 'stop_daemon || true; rm -rf "$stage"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$stage/usr" > "$stage/install.log" || { cat "$stage/install.log"; fail "cmake --install"; }
@@ -33,13 +33,9 @@ shown=$("$stage/consumer/consumer")
 
 domain=$((150 + $$ % 40))
 cd /
-"$stage/usr/bin/needlesteerd" --set gel.target_nodes=300 --set daemon.dds_domain=$domain > "$stage/daemon.log" 2>&1 &
-pid=$!
-for _ in $(seq 600); do
-  grep -q "needlesteerd ready" "$stage/daemon.log" && break
-  kill -0 "$pid" 2>/dev/null || { cat "$stage/daemon.log"; fail "the installed needlesteerd stopped"; }
-  sleep 0.1
-done
+start_daemon "$stage/usr/bin/needlesteerd" "$stage/daemon.log" --set gel.target_nodes=300 \
+  --set daemon.dds_domain=$domain
 status=$("$stage/usr/bin/needlectl" --domain $domain status) || fail "installed needlectl: $status"
 [[ $status == "state READY"* ]] || fail "the installed daemon's status: $status"
+stop_daemon || { cat "$stage/daemon.log"; fail "the installed needlesteerd did not stop cleanly"; }
 echo "installed into a staging root: the consumer printed \"$shown\"; needlesteerd READY"
