@@ -16,6 +16,7 @@
 
 using Catch::Matchers::WithinAbs;
 using needlesteer::testing::CsvTable;
+using needlesteer::testing::kShortRun;
 using needlesteer::testing::kTool;
 using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
@@ -23,8 +24,6 @@ using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-const std::string kShortWithPlant =
-    " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
 // A noisy, late tracker that drops readings: everything the seed decides.
 const std::string kNoisyPlant =
     " --plant-set plant.tip_tracker.noise_rms_m=0.0003 --plant-set "
@@ -58,7 +57,7 @@ std::vector<std::vector<std::string>> untimed_trace(const TemporaryFolder& out) 
 
 nlohmann::json run_with_plant(const TemporaryFolder& out, const std::string& arguments) {
   const auto result =
-      run_program(kTool + " run" + kShortWithPlant + arguments + " --out " + out.path().string());
+      run_program(kTool + " run" + kShortRun + arguments + " --out " + out.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);
   return nlohmann::json::parse(read_whole_file(out.path() / "summary.json"));

@@ -12,6 +12,7 @@
 #include "scenario_file.hpp"
 
 using needlesteer::testing::CsvTable;
+using needlesteer::testing::kShortRun;
 using needlesteer::testing::kTool;
 using needlesteer::testing::read_csv;
 using needlesteer::testing::run_program;
@@ -19,12 +20,8 @@ using needlesteer::testing::TemporaryFolder;
 
 namespace {
 
-// 6 s to c = 0.3 (23 mm of path), then 0.5 s more: 260 steps.
-const std::string kShort =
-    " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
-
 nlohmann::json run_controller(const TemporaryFolder& out, const std::string& controller) {
-  const auto result = run_program(kTool + " run" + kShort + " --controller " + controller +
+  const auto result = run_program(kTool + " run" + kShortRun + " --controller " + controller +
                                   " --out " + out.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);
@@ -121,7 +118,7 @@ TEST_CASE("The inverse controller keeps the needle's bending stress under its bo
   // of it (measured 60.4 MPa), and the puncture step itself reached 62.9 MPa.
   const TemporaryFolder out;
   const auto result =
-      run_program(kTool + " run" + kShort + " --set controller.max_needle_stress_ratio=0.06" +
+      run_program(kTool + " run" + kShortRun + " --set controller.max_needle_stress_ratio=0.06" +
                   " --controller inverse --out " + out.path().string());
   INFO(result.err);
   REQUIRE(result.status == 0);

@@ -15,6 +15,10 @@ namespace needlesteer::testing {
 #ifdef NEEDLESTEER_TOOL
 // The needlesteer command-line tool built with the tests (its path is set by tests/CMakeLists.txt).
 inline const std::string kTool = NEEDLESTEER_TOOL;
+// A short `needlesteer run` on a 600-node gel: c to 0.3 in 6 s (23 mm of the default path), then
+// 0.5 s more (260 steps).
+inline const std::string kShortRun =
+    " --set gel.target_nodes=600 --set 'run.setpoint_schedule=[[0.0, 0.0], [6.0, 0.3]]'";
 #endif
 
 struct ProgramResult {
