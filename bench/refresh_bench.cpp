@@ -1,7 +1,7 @@
 // The compliance worker's refresh two ways, on the states of a real insertion (the default
 // scenario's straight push, sync steps): refactorising the gel's tangent, as the worker does,
-// against the conjugate gradient preconditioned with the factor of an older state (issue 21:
-// "refactorisation only where it pays"), for the linearisation's columns G_p = K^-1 B_p^T.
+// against the conjugate gradient preconditioned with the factor of an older state (so as to
+// refactorise only where it pays), for the linearisation's columns G_p = K^-1 B_p^T.
 // The older states are those with 5, 20 and 40 mm of the needle in the gel; the newer ones 1, 8
 // and 16 steps later (the tip 0.1 to 2 mm further: compliance.hold_distance_m keeps it within
 // 2 mm). Both sides after the assembly of K_v, which both need.

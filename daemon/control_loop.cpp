@@ -19,6 +19,18 @@ std::int64_t period_ns(double rate_Hz) {
 
 }  // namespace
 
+LoopSettings loop_settings(const config::Scenario& scenario) {
+  return {.rate_Hz = scenario.run.rate_Hz,
+          .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s,
+          .joint_state_max_age_s = scenario.daemon.joint_state_max_age_s,
+          .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
+          .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
+          .approach_speed_fraction = scenario.daemon.approach_speed_fraction,
+          .done_tolerance_m = scenario.daemon.done_tolerance_m,
+          .status_every_cycles = std::max(
+              1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
+}
+
 ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
                          ControlInputs& inputs, ControlOutputs& outputs, SessionExchange* exchange)
     : guard_(session.model().chain.limits(), 1.0 / settings.rate_Hz, session.q_rad()),

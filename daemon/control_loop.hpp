@@ -34,18 +34,24 @@ using runtime::CycleResult;
 using runtime::InsertionSession;
 using runtime::monotonic_ns;
 
+/// The loop's settings, from the scenario (loop_settings): its [daemon] keys, whose meaning and
+/// defaults are the scenario's (docs/configuration.md).
 struct LoopSettings {
-  double rate_Hz = 40.0;
-  double setpoint_max_age_s = 1.0;
-  double joint_state_max_age_s = 0.1;
-  double max_joint_deviation_rad = 0.05;
-  int max_consecutive_overruns = 0;       ///< FAULT after so many overruns in a row; 0: never
-  double approach_speed_fraction = 0.25;  ///< of the joint limits, to a new start pose
-  double done_tolerance_m = 0.005;        ///< DONE within this of the path's end, else FAULT
-  /// The status (its percentiles sort 512 values each) is made every so many cycles, and at once
+  double rate_Hz = 0.0;
+  double setpoint_max_age_s = 0.0;
+  double joint_state_max_age_s = 0.0;
+  double max_joint_deviation_rad = 0.0;
+  int max_consecutive_overruns = 0;      ///< FAULT after so many overruns in a row; 0: never
+  double approach_speed_fraction = 0.0;  ///< of the joint limits, to a new start pose
+  double done_tolerance_m = 0.0;         ///< DONE within this of the path's end, else FAULT
+  /// The status (its percentiles take 512 values each) is made every so many cycles, and at once
   /// when the state changes.
   int status_every_cycles = 1;
 };
+
+/// needlesteerd's loop settings: run.rate_Hz and [daemon]'s; the status made at twice
+/// daemon.status_rate_Hz, so that the one published is at most half its period old.
+[[nodiscard]] LoopSettings loop_settings(const config::Scenario& scenario);
 
 class ControlLoop {
  public:

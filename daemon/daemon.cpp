@@ -31,19 +31,6 @@ void block_stop_signals() {
 
 namespace {
 
-LoopSettings loop_settings(const config::Scenario& scenario) {
-  return {.rate_Hz = scenario.run.rate_Hz,
-          .setpoint_max_age_s = scenario.daemon.setpoint_max_age_s,
-          .joint_state_max_age_s = scenario.daemon.joint_state_max_age_s,
-          .max_joint_deviation_rad = scenario.daemon.max_joint_deviation_rad,
-          .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
-          .approach_speed_fraction = scenario.daemon.approach_speed_fraction,
-          .done_tolerance_m = scenario.daemon.done_tolerance_m,
-          // Twice the status rate: the status published is at most half its period old.
-          .status_every_cycles = std::max(
-              1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
-}
-
 // Waits up to `timeout` for SIGTERM or SIGINT (blocked, so they queue): true when one came.
 bool stop_signal_within(std::chrono::milliseconds timeout) {
   sigset_t set;

@@ -1,7 +1,7 @@
 #pragma once
 // The last N durations of something the control loop measures every cycle (step times, wake-up
 // latencies), and their percentiles for the status (runtime/percentiles.hpp's rule). A fixed
-// ring: adding and the percentiles never allocate (the percentiles sort a copy on the stack).
+// ring: adding and the percentiles never allocate (the percentiles select in a copy on the stack).
 // Real-time safe.
 #include <algorithm>
 #include <array>

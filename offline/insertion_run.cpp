@@ -23,6 +23,7 @@
 #include "offline/scene.hpp"
 #include "offline/vtk_writer.hpp"
 #include "runtime/insertion_session.hpp"
+#include "runtime/progress_limiter.hpp"
 
 namespace needlesteer::offline {
 
@@ -148,7 +149,7 @@ struct Run {
 
   explicit Run(const RunRequest& r)
       : request(r),
-        session(r.scenario, r.controller),
+        session(r.scenario, r.controller, nullptr, r.seam),
         push(r.controller == runtime::Controller::replay && !r.joints
                  ? std::optional<robot::JointTrajectory>(
                        config::straight_push(r.scenario, session.start()))
@@ -161,17 +162,24 @@ struct Run {
     }
   }
 
+  // The setpoint is the scenario's schedule at the run's time, as a client would publish it; the c
+  // the step follows is the progress limiter's, as in needlesteerd: the setpoint's changes limited
+  // to run.max_progress_rate_per_s and scaled by the session's progress factor.
+  runtime::ProgressLimiter progress{request.scenario.run};
   // The cycles' worth of progress made: one a cycle, less while the compliance worker is behind
-  // (the session's progress factor); the setpoint and a replay's joints follow this clock.
+  // (the progress factor). The run's length, and a replay's clock: its motion waits with the
+  // worker as c does.
   double progressed = 0.0;
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
     record.t_s = k / request.scenario.run.rate_Hz;
-    progressed += session.progress_factor();
+    const double factor = session.progress_factor();
+    progressed += factor;
     const double progress_t_s = progressed / request.scenario.run.rate_Hz;
-    const double c = config::setpoint_at(request.scenario.run, progress_t_s);
+    const double c =
+        progress.follow(config::setpoint_at(request.scenario.run, record.t_s), record.t_s, factor);
     if (plant) {
       plant->feed(record.t_s, session);
     }

@@ -15,6 +15,7 @@
 #include "offline/insertion_trace.hpp"
 #include "robot/joint_trajectory.hpp"
 #include "runtime/insertion_session.hpp"
+#include "runtime/session_seam.hpp"
 
 namespace needlesteer::offline {
 
@@ -35,6 +36,8 @@ struct RunRequest {
   int max_steps = 0;  ///< stop after this many cycles (0: the whole insertion)
   /// Called with each step's record, after the files have it (the Python module's trace).
   std::function<void(const StepRecord&)> on_step;
+  /// A test's faults in the session (runtime/session_seam.hpp); null otherwise.
+  runtime::SessionSeam* seam = nullptr;
 };
 
 struct RunResult {

@@ -10,6 +10,8 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "runtime/percentiles.hpp"
+
 namespace needlesteer::offline {
 
 const char* phase_name(fem::ContactPhase phase) {
@@ -132,18 +134,6 @@ void RunStatistics::add(const StepRecord& record) {
 
 namespace {
 
-// The q-quantile (nearest rank) of values.
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  const auto rank =
-      static_cast<std::size_t>(std::lround(q * static_cast<double>(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank),
-                   values.end());
-  return values[rank];
-}
-
 std::vector<double> phase_values(const std::vector<fem::PhaseTimes>& times,
                                  const std::function<double(const fem::PhaseTimes&)>& pick) {
   std::vector<double> values;
@@ -156,7 +146,7 @@ std::vector<double> phase_values(const std::vector<fem::PhaseTimes>& times,
 
 double phase_median(const std::vector<fem::PhaseTimes>& times,
                     const std::function<double(const fem::PhaseTimes&)>& pick) {
-  return quantile(phase_values(times, pick), 0.5);
+  return runtime::quantile(phase_values(times, pick), 0.5);
 }
 
 double mean(const std::vector<double>& values) {
@@ -207,20 +197,20 @@ nlohmann::json RunStatistics::to_json() const {
           {"steps", steps_},
           {"held_steps", held_steps_},
           {"worker_held_steps", worker_held_steps_},
-          {"worker_refresh_ms_median", quantile(worker_refresh_ms_, 0.5)},
-          {"linearisation_age_steps_median", quantile(age_steps_, 0.5)},
+          {"worker_refresh_ms_median", runtime::quantile(worker_refresh_ms_, 0.5)},
+          {"linearisation_age_steps_median", runtime::quantile(age_steps_, 0.5)},
           {"linearisation_age_steps_max", largest(age_steps_)},
           {"nlcp_iterations_max", nlcp_iterations_max_},
           {"nlcp_violation_max_m", nlcp_violation_max_m_},
           {"nlcp_unconverged_steps", nlcp_unconverged_},
-          {"step_time_ms_median", quantile(totals, 0.5)},
+          {"step_time_ms_median", runtime::quantile(totals, 0.5)},
           {"step_time_ms_mean", mean(totals)},
           {"phase_time_ms_mean",
            {{"FM", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.fm_ms; })},
             {"CD", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.cd_ms; })},
             {"CC", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.cc_ms; })},
             {"SC", phase_mean(times_, [](const fem::PhaseTimes& t) { return t.sc_ms; })}}},
-          {"step_time_ms_p99", quantile(totals, 0.99)},
+          {"step_time_ms_p99", runtime::quantile(totals, 0.99)},
           {"phase_time_ms_median",
            {{"FM", phase_median(times_, [](const fem::PhaseTimes& t) { return t.fm_ms; })},
             {"CD", phase_median(times_, [](const fem::PhaseTimes& t) { return t.cd_ms; })},

@@ -39,14 +39,18 @@ struct Percentiles {
   double max = 0.0;
 };
 
-/// The median, the 99th percentile and the largest of values, which it sorts; zeros when none.
+/// The median, the 99th percentile and the largest of values, which it reorders: two selections
+/// and a scan, O(n) (the status makes them of 2 x 512 values every few cycles: no full sort);
+/// zeros when none.
 inline Percentiles percentiles_in_place(std::span<double> values) {
   if (values.empty()) {
     return {};
   }
-  std::sort(values.begin(), values.end());
-  return {values[quantile_rank(values.size(), 0.5)], values[quantile_rank(values.size(), 0.99)],
-          values.back()};
+  const auto p99 = values.begin() + static_cast<std::ptrdiff_t>(quantile_rank(values.size(), 0.99));
+  std::nth_element(values.begin(), p99, values.end());  // what precedes p99 is no larger
+  const auto p50 = values.begin() + static_cast<std::ptrdiff_t>(quantile_rank(values.size(), 0.5));
+  std::nth_element(values.begin(), p50, p99);
+  return {*p50, *p99, *std::max_element(p99, values.end())};
 }
 
 }  // namespace needlesteer::runtime

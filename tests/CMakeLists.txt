@@ -43,8 +43,9 @@ target_compile_definitions(cli_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 add_dependencies(cli_tests needlesteer)
 
 needlesteer_test(offline_tests
-  SOURCES offline_test.cpp
+  SOURCES offline_test.cpp offline_worker_test.cpp
   LIBS needlesteer_offline)
+target_compile_definitions(offline_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(mesh_tests
   SOURCES mesh_test.cpp
@@ -180,7 +181,7 @@ add_test(NAME "python: the example script plots a run"
 set_tests_properties("python: the example script plots a run" PROPERTIES
                      ENVIRONMENT PYTHONPATH=$<TARGET_FILE_DIR:needlesteer_python>)
 
-# Steering in every direction (issue 20): the default path turned about its insertion axis,
+# Steering in every direction: the default path turned about its insertion axis,
 # mirrored and with the gel yawed (600 nodes, the first half of the path), each within twice the
 # unturned path's mean and max error and clear of its obstacle (tools/eval/directions.py --check).
 add_test(NAME "steering: the path turned, mirrored and with the gel yawed is followed as the path"

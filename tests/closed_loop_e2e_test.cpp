@@ -148,10 +148,9 @@ TEST_CASE("needlesteerd closed on the tip of a plant whose gel is 30 % softer: D
   CHECK(run.plant["plant_obstacle_hits"] == 0);
   CHECK(run.plant["cycles_counted"].get<int>() > 200);
   CHECK(run.daemon["measurements_accepted"].get<int>() > 200);
-  // Closed on the tip, the true error stays near what the model believes (open loop, the two part:
-  // at 1500 nodes the true error is 7.8 mm on average where the model has 0.07 mm, issue 19):
-  // within 1 mm of it on average. Measured here under load: 1.49 mm true against 1.34 believed,
-  // and 2.54 against 2.66 in a run with 170 overruns in 446 cycles.
+  // Closed on the tip, the true error stays near what the model believes (open loop the two part:
+  // docs/EVALUATION.md "Closed loop"): within 1 mm of it on average, which holds with overruns
+  // (a loaded machine) as without.
   CHECK(run.plant["plant_target_error_mean_mm"].get<double>() <
         run.daemon["target_error_mean_mm"].get<double>() + 1.0);
   CHECK(run.plant["plant_final_target_error_mm"].get<double>() < 5.0);

@@ -1,4 +1,4 @@
-// The closed loop offline (issue 19): `needlesteer run --plant` lock-step against a plant that is
+// The closed loop offline: `needlesteer run --plant` lock-step against a plant that is
 // not the model, on a short insertion (the first 30 % of the default path, 600-node gel): the
 // seeded run reproduces to the last digit, the plant's true errors are in the summary, and the
 // loop closed on the tracked tip beats the open loop on a gel 30 % softer than the model.
@@ -101,8 +101,8 @@ TEST_CASE("needlesteer run --plant: closed on tip and markers, a misplaced gel i
           "[closed_loop]") {
   // The gel 2 mm off (+x) where the model believes it: open loop the tip goes where the model's
   // path is (2.1 mm mean at this size); the markers, read before the needle touches the gel,
-  // register its pose (2.000 mm), and the insertion is then the matched plant's (0.13 mm mean,
-  // 0.21 here: the start pose aims at the believed entry).
+  // register its pose (2.000 mm), and the insertion is then nearly the matched plant's (the start
+  // pose aims at the believed entry, so a little worse).
   const std::string misplaced = " --plant-set 'gel.position_m=[0.262, -0.03, 0.0]'";
   const TemporaryFolder open;
   const TemporaryFolder closed;

@@ -34,17 +34,13 @@ struct LoopFixture {
   double setpoint_per_cycle = 0.0;
   bool has_setpoint = false;
 
-  /// settings: the loop's, at the scenario's rate.
-  explicit LoopFixture(const config::Scenario& scenario, daemon::LoopSettings settings = {})
-      : exchange(std::make_unique<runtime::InsertionSession>(scenario)),
-        loop(exchange.first(), at_rate(settings, scenario), inputs, outputs, &exchange),
+  /// The loop's settings are the scenario's (daemon::loop_settings); seam: faults injected into
+  /// the session (tests/fault_injection.hpp), which must outlive the fixture.
+  explicit LoopFixture(const config::Scenario& scenario, runtime::SessionSeam* seam = nullptr)
+      : exchange(std::make_unique<runtime::InsertionSession>(scenario, runtime::Controller::inverse,
+                                                             nullptr, seam)),
+        loop(exchange.first(), daemon::loop_settings(scenario), inputs, outputs, &exchange),
         period_s(1.0 / scenario.run.rate_Hz) {}
-
-  static daemon::LoopSettings at_rate(daemon::LoopSettings settings,
-                                      const config::Scenario& scenario) {
-    settings.rate_Hz = scenario.run.rate_Hz;
-    return settings;
-  }
 
   /// From now on, c is published before every cycle (a client that publishes every period).
   void send_setpoint(double c) {

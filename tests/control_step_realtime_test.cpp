@@ -45,17 +45,25 @@ class WorkerCatchUp {
   std::uint32_t held_cycles_ = 0;
 };
 
+// The scenario's loop settings with a status every cycle, so that every cycle runs its encoding.
+daemon::LoopSettings every_cycle_status(const config::Scenario& scenario) {
+  daemon::LoopSettings settings = daemon::loop_settings(scenario);
+  settings.status_every_cycles = 1;
+  return settings;
+}
+
 }  // namespace
 
 TEST_CASE("A control cycle allocates nothing after the first, through puncture and new anchors",
           "[realtime]") {
   const config::Scenario scenario = config::load_scenario(
-      std::nullopt, {"gel.target_nodes=600", "compliance.mode=async",
-                     "compliance.refresh_every_steps=0", "compliance.max_age_s=5"});
+      std::nullopt,
+      {"gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
+       "compliance.max_age_s=5", "daemon.setpoint_max_age_s=5"});
   daemon::InsertionSession session(scenario);
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
-  daemon::ControlLoop loop(session, {.rate_Hz = 40.0, .setpoint_max_age_s = 5.0}, inputs, outputs);
+  daemon::ControlLoop loop(session, every_cycle_status(scenario), inputs, outputs);
   inputs.actions.push(ipc::Action::start);
   std::size_t after_first = 0;
   std::size_t pool_entries = 0;
@@ -96,7 +104,9 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
       "compliance.max_age_s=5", "feedback.mode=tip_and_markers"};
   // The controller registers the gel's pose and estimates its stiffness as well.
   std::vector<std::string> controller_overrides = overrides;
-  controller_overrides.emplace_back("feedback.stiffness_adaptation_rate=0.05");
+  controller_overrides.insert(
+      controller_overrides.end(),
+      {"feedback.stiffness_adaptation_rate=0.05", "daemon.setpoint_max_age_s=5"});
   const config::Scenario scenario = config::load_scenario(std::nullopt, controller_overrides);
   daemon::InsertionSession session(scenario);
   // The measurements come from a plant of the same scenario but its gel 1 mm off, on the wall
@@ -108,7 +118,7 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
   plant::Plant plant(config::load_scenario(std::nullopt, plant_overrides), &session.start());
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
-  daemon::ControlLoop loop(session, {.rate_Hz = 40.0, .setpoint_max_age_s = 5.0}, inputs, outputs);
+  daemon::ControlLoop loop(session, every_cycle_status(scenario), inputs, outputs);
   inputs.actions.push(ipc::Action::start);
   // The plant reaches each command a period after the cycle that sent it (as the daemon's model
   // has it), and is read then, before the next cycle.

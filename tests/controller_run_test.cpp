@@ -87,8 +87,8 @@ TEST_CASE("The inverse controller follows the path, and far better than the rigi
   CHECK(inverse["completed"] == true);
   CHECK(inverse["reached_target"] == true);
   CHECK(inverse["obstacle_hits"] == 0);
-  // Measured 0.126 / 0.464 mm (target) and 0.124 / 0.459 mm (path), final 0.009 mm; the
-  // thresholds are issue 5's targets for the whole insertion.
+  // The thresholds: the paper's accuracy (0.5 / 1.8 mm mean / max over its whole insertion),
+  // halved.
   CHECK(inverse["target_error_mean_mm"].get<double>() < 0.25);
   CHECK(inverse["target_error_max_mm"].get<double>() < 0.9);
   CHECK(inverse["path_error_mean_mm"].get<double>() < 0.25);
@@ -169,32 +169,4 @@ TEST_CASE("On the S-curve limit the pursuit rows anticipate the bends the needle
       run_scenario(chase_out, "s_curve_limit.toml", " --set controller.pursuit_m=0");
   CHECK(chase["target_error_max_mm"].get<double>() >
         2.0 * pursuit["target_error_max_mm"].get<double>());
-}
-
-// Issue 21: a slow worker slows the insertion instead of ending it. The worker throttled to about
-// 0.17 s a refresh (7 periods) on a paced run, as needlesteerd cycles: the progress slows, holds
-// when the tip is compliance.hold_distance_m from the linearised state, resumes by itself, and the
-// run ends at the path's end as accurately as the sync run (0.065 / 0.46 mm at 600 nodes).
-TEST_CASE(
-    "needlesteer run: a slow compliance worker slows the insertion, which holds, resumes "
-    "and completes",
-    "[cli][async]") {
-  const TemporaryFolder out;
-  const nlohmann::json s =
-      run_scenario(out, "simple.toml",
-                   " --set compliance.mode=async --set compliance.test_worker_delay_s=0.15"
-                   " --set compliance.hold_distance_m=0.001 --paced");
-  INFO(s.dump(2));
-  check_completed_clear_within(s, 0.1, 0.6);
-  CHECK(s["reached_target"] == true);
-  CHECK(s["worker_held_steps"].get<int>() > 10);               // held
-  CHECK(s["steps"].get<int>() > 1.2 * 820);                    // slowed: the path takes 820 cycles
-  CHECK(s["worker_refresh_ms_median"].get<double>() > 150.0);  // the throttle's
-  const CsvTable trace = read_csv(out.path() / "trace.csv");
-  const std::size_t held = trace.column("held");
-  int resumed = 0;  // held cycles followed by a step
-  for (std::size_t row = 1; row < trace.rows.size(); ++row) {
-    resumed += trace.rows[row - 1][held] == "1" && trace.rows[row][held] == "0" ? 1 : 0;
-  }
-  CHECK(resumed >= 3);
 }

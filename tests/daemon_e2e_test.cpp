@@ -207,8 +207,8 @@ TEST_CASE("needlesteerd: slow steps are overruns, cycles are skipped, then FAULT
           "[daemon][deadline]") {
   const TemporaryFolder folder;
   // Each step takes 60 ms more than it would (about 80 ms in all against the 25 ms period).
-  RunningDaemon daemon(folder,
-                       {"daemon.test_step_delay_s=0.06", "daemon.max_consecutive_overruns=5"});
+  RunningDaemon daemon(folder, {"daemon.max_consecutive_overruns=5"}, {},
+                       testing::kFaultInjectingDaemon, {"--inject-step-delay", "0.06"});
   REQUIRE(daemon.wait_for("READY=1", 60s));
   const FaultedRun run = start_until_fault(daemon);
   CHECK(run.last.state == 6);  // FAULT
@@ -224,7 +224,7 @@ TEST_CASE(
     "command held, the daemon alive",
     "[daemon][fault]") {
   const TemporaryFolder folder;
-  RunningDaemon daemon(folder, {"daemon.test_fault=worker_throws"});
+  RunningDaemon daemon(folder, {}, {}, testing::kFaultInjectingDaemon, {"--inject-worker-throws"});
   REQUIRE(daemon.wait_for("READY=1", 60s));
   const FaultedRun run = start_until_fault(daemon);
   CHECK(run.last.state == 6);  // FAULT
@@ -264,7 +264,8 @@ TEST_CASE(
 
 TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled", "[daemon][watchdog]") {
   const TemporaryFolder folder;
-  RunningDaemon daemon(folder, {"daemon.test_step_delay_s=3", "daemon.setpoint_max_age_s=60"});
+  RunningDaemon daemon(folder, {"daemon.setpoint_max_age_s=60"}, {}, testing::kFaultInjectingDaemon,
+                       {"--inject-step-delay", "3"});
   REQUIRE(daemon.wait_for("READY=1", 60s));
   CHECK(daemon.watchdogs_within(1000ms) >= 5);
   REQUIRE(run_program(daemon.ctl("setpoint 0.01")).status == 0);

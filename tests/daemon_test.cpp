@@ -190,4 +190,13 @@ TEST_CASE("Percentiles: the value at rank floor(q (n - 1)), one that was measure
   CHECK(p.p50 == 0.2);
   CHECK(p.p99 == 0.2);  // rank floor(1.98) = 1
   CHECK(p.max == 0.3);
+  // The selections give what a full sort would, whatever the order.
+  std::vector<double> many(512);
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    many[i] = static_cast<double>((i * 389) % 512);  // a permutation of 0 .. 511
+  }
+  const needlesteer::runtime::Percentiles q = needlesteer::runtime::percentiles_in_place(many);
+  CHECK(q.p50 == 255.0);  // rank floor(0.5 * 511)
+  CHECK(q.p99 == 505.0);  // rank floor(0.99 * 511)
+  CHECK(q.max == 511.0);
 }

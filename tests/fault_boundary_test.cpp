@@ -16,6 +16,7 @@
 #include "control_loop_fixture.hpp"
 #include "daemon/control_loop.hpp"
 #include "daemon/session_loader.hpp"
+#include "fault_injection.hpp"
 
 using namespace needlesteer;
 using Catch::Matchers::Contains;
@@ -30,14 +31,16 @@ constexpr double kSetpointPerCycle = 0.0025;
 }  // namespace
 
 TEST_CASE("A step that throws is a FAULT with its reason, and the command holds", "[fault]") {
-  LoopFixture run(testing::small_scenario({"daemon.test_fault=step_throws"}));
+  testing::FaultInjection faults;
+  faults.step_throws = true;
+  LoopFixture run(testing::small_scenario(), &faults);
   run.ramp_setpoint(kSetpointPerCycle);
   run.inputs.actions.push(ipc::Action::start);
   run.cycle();
   CHECK(run.state() == daemon::State::fault);
   CHECK(run.status.state == static_cast<std::uint8_t>(ipc::State::fault));
   CHECK_THAT(std::string(run.status.fault_reason),
-             Contains("the control step failed: injected fault (daemon.test_fault = step_throws)"));
+             Contains("the control step failed: injected fault (step_throws)"));
   const robot::JointVector start = run.exchange.first().start().ik.q_rad;
   CHECK(run.commanded() == start);
   for (int i = 0; i < 5; ++i) {  // and holds there, at zero speed
@@ -49,9 +52,12 @@ TEST_CASE("A step that throws is a FAULT with its reason, and the command holds"
 
 TEST_CASE("A compliance worker that throws is a FAULT with its reason, the command held",
           "[fault]") {
+  testing::FaultInjection faults;
+  faults.worker_throws = true;
   LoopFixture run(
-      testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=0",
-                               "compliance.max_age_s=5", "daemon.test_fault=worker_throws"}));
+      testing::small_scenario(
+          {"compliance.mode=async", "compliance.refresh_every_steps=0", "compliance.max_age_s=5"}),
+      &faults);
   const runtime::InsertionSession& session = run.exchange.first();
   run.ramp_setpoint(kSetpointPerCycle);
   run.inputs.actions.push(ipc::Action::start);
@@ -63,8 +69,7 @@ TEST_CASE("A compliance worker that throws is a FAULT with its reason, the comma
   }
   REQUIRE(run.state() == daemon::State::fault);
   CHECK_THAT(std::string(run.status.fault_reason),
-             Contains("the compliance worker failed: injected fault (daemon.test_fault = "
-                      "worker_throws)"));
+             Contains("the compliance worker failed: injected fault (worker_throws)"));
   CHECK(session.data().steps >= 1);  // it failed on a committed step's request
   const robot::JointVector held = run.commanded();
   CHECK(held == last_stepped);
@@ -74,9 +79,11 @@ TEST_CASE("A compliance worker that throws is a FAULT with its reason, the comma
 
 TEST_CASE("A NaN in the Jacobian is a FAULT with its reason, and its fault path allocates nothing",
           "[fault][realtime]") {
+  testing::FaultInjection faults;
+  faults.jacobian_nan = true;
   LoopFixture run(
-      testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=1",
-                               "daemon.test_fault=jacobian_nan"}));
+      testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=1"}),
+      &faults);
   run.ramp_setpoint(kSetpointPerCycle);
   run.inputs.actions.push(ipc::Action::start);
   run.cycle();  // two steps as usual (the first allocates), then the NaN

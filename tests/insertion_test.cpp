@@ -1,4 +1,4 @@
-// The forward insertion simulation (issue 4): chi alone, the puncture switch, sliding anchors,
+// The forward insertion simulation: chi alone, the puncture switch, sliding anchors,
 // and the convergence of the repeated linearised step to the fully converged equilibrium.
 #include <algorithm>
 #include <cmath>

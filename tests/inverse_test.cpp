@@ -1,4 +1,4 @@
-// The inverse controller's parts (issue 5): the objective's angle rows and blend against hand
+// The inverse controller's parts: the objective's angle rows and blend against hand
 // computations, the finite-difference Jacobian of the tip rows against the robot's analytic
 // Jacobian (rigid needle and gel), and the limited joint step.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Registration of the model to measurements (issue 19): the registration rows against a cantilever
+// Registration of the model to measurements: the registration rows against a cantilever
 // computed by hand, the held registration forces of the inverse step's other solves, and the
 // tracked point's Kalman gain, its latency compensation and its refusals.
 #include <cmath>

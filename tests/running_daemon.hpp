@@ -19,6 +19,10 @@
 namespace needlesteer::testing {
 
 inline const std::string kDaemon = NEEDLESTEERD;
+#ifdef FAULT_INJECTING_DAEMON
+/// needlesteerd with the --inject-* options (tests/fault_injecting_daemon.cpp).
+inline const std::string kFaultInjectingDaemon = FAULT_INJECTING_DAEMON;
+#endif
 inline const std::string kCtl = NEEDLECTL;
 // A coarse gel keeps the tests short: the model builds in a second, and the offline sync run the
 // daemon is compared with takes seconds.
@@ -35,12 +39,14 @@ struct RunningDaemon {
   /// needlesteerd on the test's domain and coarse gel, then `sets` (--set KEY=VALUE each); config:
   /// a scenario or layer file read first ("": none), such as the test PKI's daemon.toml for a
   /// daemon with DDS Security. It tells systemd's watchdog every 100 ms (WATCHDOG_USEC 400 ms).
+  /// program: needlesteerd, or the fault-injecting one with its options in `options`.
   RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
-                const std::filesystem::path& config = {})
+                const std::filesystem::path& config = {}, const std::string& program = kDaemon,
+                const std::vector<std::string>& options = {})
       : domain(testing::test_dds_settings().domain_id),
         notify(folder.path() / "notify.sock"),
         log(folder.path() / "needlesteerd.log"),
-        process(arguments(config, sets, domain),
+        process(arguments(config, sets, domain, program, options),
                 {{"NOTIFY_SOCKET", notify.path().string()},
                  {"WATCHDOG_USEC", "400000"},
                  {"WATCHDOG_PID", "self"}},
@@ -48,8 +54,11 @@ struct RunningDaemon {
 
   static std::vector<std::string> arguments(const std::filesystem::path& config,
                                             const std::vector<std::string>& sets,
-                                            std::uint32_t domain) {
-    std::vector<std::string> argv{kDaemon};
+                                            std::uint32_t domain,
+                                            const std::string& program = kDaemon,
+                                            const std::vector<std::string>& options = {}) {
+    std::vector<std::string> argv{program};
+    argv.insert(argv.end(), options.begin(), options.end());
     if (!config.empty()) {
       argv.push_back(config.string());
     }

@@ -220,7 +220,8 @@ TEST_CASE("A setpoint jump is limited to the progress rate and counted, DONE at 
 }
 
 TEST_CASE("A tip that settles off the path's end is a FAULT, not DONE", "[safety]") {
-  LoopFixture run(small_scenario({"run.max_progress_rate_per_s=0.5"}), {.done_tolerance_m = 1e-7});
+  LoopFixture run(
+      small_scenario({"run.max_progress_rate_per_s=0.5", "daemon.done_tolerance_m=1e-7"}));
   run.send_setpoint(1.0);
   run.inputs.actions.push(ipc::Action::start);
   for (int cycles = 0; run.state() != daemon::State::fault && cycles < 700; ++cycles) {

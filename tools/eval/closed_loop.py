@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The closed-loop evaluation of docs/EVALUATION.md (issue 19): each scenario against plants that
+"""The closed-loop evaluation of docs/EVALUATION.md: each scenario against plants that
 are not its model (one parameter off, the gel misplaced, a noisy tracker), run open loop
 (feedback.mode = none: joint state only), closed loop on the tracked tip, and on tip and gel
 markers; the plant's true target error (mean / max / final) and obstacle hits per run.

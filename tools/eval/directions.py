@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Steering in every direction (docs/EVALUATION.md, issue 20): one path, turned about its insertion
+"""Steering in every direction (docs/EVALUATION.md): one path, turned about its insertion
 axis, mirrored, and with the whole gel yawed, each run by the inverse controller; the target error
 (mean / max) and obstacle hits of each against the path as given (turned 0 degrees).
 
@@ -10,7 +10,7 @@ the path bends to); the mirror reflects them through the plane across the robot'
 that holds the entry point; a yaw turns the gel, path and all, about the vertical through its entry
 point (the start pose turns with it). Each case is one `needlesteer run`, written to OUT/CASE/.
 
-The target (issue 20): every case within twice the unturned path's mean and max, and no obstacle
+The target: every case within twice the unturned path's mean and max, and no obstacle
 hit. --check makes the program exit with 1 when a case misses it (the test in `make test` runs the
 short battery with it).
 

@@ -33,7 +33,7 @@ struct RunOptions {
   int vtk_every = 10;
 };
 
-// The forward simulation's quantities (issue 4): what a replay shows.
+// The forward simulation's quantities: what a replay shows.
 void print_insertion(const nlohmann::json& s) {
   std::cout << fmt::format(
       "{} controller, {} steps{}; punctured: {}{}; max contact force {:.3f} N; inserted {:.1f} "
@@ -58,7 +58,7 @@ void print_plant_tracking(const nlohmann::json& s) {
       s["measurements_refused"].get<int>());
 }
 
-// How well a controller followed the path (issue 5), after how hard the path is.
+// How well a controller followed the path, after how hard the path is.
 void print_tracking(const nlohmann::json& s) {
   const double curvature = s["path_max_curvature_per_m"].get<double>();
   std::cout << fmt::format(
