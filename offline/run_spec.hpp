@@ -33,6 +33,7 @@ struct PlantSource {
   std::vector<std::string> overrides;
 };
 
+/// What a run runs: its scenario, its controller, a replay's motion, a plant of its own.
 struct RunSpec {
   ScenarioSource scenario;
   runtime::Controller controller = runtime::Controller::inverse;

@@ -108,6 +108,7 @@ struct RunArguments {
   std::optional<std::filesystem::path> out_dir;
 };
 
+// The run the arguments name on scenario; a plant's overrides go over the scenario's own.
 offline::RunSpec run_spec(const Scenario& scenario, const RunArguments& arguments) {
   offline::RunSpec spec{scenario.source, offline::controller_named(arguments.controller),
                         arguments.joints_file, std::nullopt};
@@ -174,7 +175,8 @@ py::list sweep(const Scenario& scenario, const std::string& key, const py::seque
   TraceColumns columns;
   request.on_step = [&columns](const offline::StepRecord& record) { columns.add(record); };
   py::list runs;
-  request.on_run = [&](const std::string& /*toml*/, const offline::RunResult& result) {
+  request.on_run = [&columns, &runs, &values](const std::string& /*toml*/,
+                                              const offline::RunResult& result) {
     const py::gil_scoped_acquire locked;
     py::dict one = run_dict(result, columns);
     one["value"] = values[runs.size()];
