@@ -18,6 +18,14 @@ inline config::Scenario small_scenario(std::vector<std::string> overrides = {}) 
   return config::load_scenario(std::nullopt, overrides);
 }
 
+/// The scenario's loop settings (daemon::loop_settings) with a status every cycle, so that a test
+/// sees each cycle's and every cycle runs the status's encoding.
+inline daemon::LoopSettings every_cycle_status(const config::Scenario& scenario) {
+  daemon::LoopSettings settings = daemon::loop_settings(scenario);
+  settings.status_every_cycles = 1;
+  return settings;
+}
+
 // In the order of construction (the loop runs the exchange's session), not the tightest packing.
 // NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding)
 struct LoopFixture {
@@ -34,12 +42,13 @@ struct LoopFixture {
   double setpoint_per_cycle = 0.0;
   bool has_setpoint = false;
 
-  /// The loop's settings are the scenario's (daemon::loop_settings); seam: faults injected into
-  /// the session (tests/fault_injection.hpp), which must outlive the fixture.
+  /// The loop's settings are the scenario's, with a status every cycle (every_cycle_status);
+  /// seam: faults injected into the session (tests/fault_injection.hpp), which must outlive the
+  /// fixture.
   explicit LoopFixture(const config::Scenario& scenario, runtime::SessionSeam* seam = nullptr)
       : exchange(std::make_unique<runtime::InsertionSession>(scenario, runtime::Controller::inverse,
                                                              nullptr, seam)),
-        loop(exchange.first(), daemon::loop_settings(scenario), inputs, outputs, &exchange),
+        loop(exchange.first(), every_cycle_status(scenario), inputs, outputs, &exchange),
         period_s(1.0 / scenario.run.rate_Hz) {}
 
   /// From now on, c is published before every cycle (a client that publishes every period).

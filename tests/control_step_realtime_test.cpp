@@ -14,6 +14,7 @@
 
 #include "allocation_counter.hpp"
 #include "config/scenario_loader.hpp"
+#include "control_loop_fixture.hpp"
 #include "daemon/control_loop.hpp"
 #include "ipc/stamp.hpp"
 #include "plant/plant.hpp"
@@ -45,13 +46,6 @@ class WorkerCatchUp {
   std::uint32_t held_cycles_ = 0;
 };
 
-// The scenario's loop settings with a status every cycle, so that every cycle runs its encoding.
-daemon::LoopSettings every_cycle_status(const config::Scenario& scenario) {
-  daemon::LoopSettings settings = daemon::loop_settings(scenario);
-  settings.status_every_cycles = 1;
-  return settings;
-}
-
 }  // namespace
 
 TEST_CASE("A control cycle allocates nothing after the first, through puncture and new anchors",
@@ -63,7 +57,7 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   daemon::InsertionSession session(scenario);
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
-  daemon::ControlLoop loop(session, every_cycle_status(scenario), inputs, outputs);
+  daemon::ControlLoop loop(session, testing::every_cycle_status(scenario), inputs, outputs);
   inputs.actions.push(ipc::Action::start);
   std::size_t after_first = 0;
   std::size_t pool_entries = 0;
@@ -118,7 +112,7 @@ TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates 
   plant::Plant plant(config::load_scenario(std::nullopt, plant_overrides), &session.start());
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
-  daemon::ControlLoop loop(session, every_cycle_status(scenario), inputs, outputs);
+  daemon::ControlLoop loop(session, testing::every_cycle_status(scenario), inputs, outputs);
   inputs.actions.push(ipc::Action::start);
   // The plant reaches each command a period after the cycle that sent it (as the daemon's model
   // has it), and is read then, before the next cycle.

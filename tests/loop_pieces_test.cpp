@@ -81,7 +81,7 @@ TEST_CASE("CommandHistory: the command a measurement answers while remembered", 
   CHECK(history.answered(101, fallback)[0] == -1.0);
 }
 
-TEST_CASE("OverrunWatch: FAULT after so many overruns in a row; 0 never", "[daemon]") {
+TEST_CASE("OverrunWatch: FAULT after so many overruns in a row, never with 0", "[daemon]") {
   OverrunWatch watch(3);
   CHECK_FALSE(watch.exceeded(1));
   CHECK_FALSE(watch.exceeded(2));
@@ -129,7 +129,7 @@ TEST_CASE("MeasuredRobot: an insertion is measured when a driver is there at its
   CHECK(read(true) == MeasuredRobot::Reading::fault);
 }
 
-TEST_CASE("EndCheck: DONE only within the tolerance; a tip that settled off is a FAULT",
+TEST_CASE("EndCheck: DONE only within the tolerance, and a tip that settled off is a FAULT",
           "[daemon]") {
   EndCheck end(0.005, 40.0);
   needlesteer::runtime::CycleResult result;

@@ -42,7 +42,7 @@ TEST_CASE("ProgressLimiter: a jump ramps at the rate over the elapsed time, and 
   CHECK(progress.limited_cycles() == 3);
 }
 
-TEST_CASE("ProgressLimiter: the progress factor scales the change; 0 holds", "[runtime]") {
+TEST_CASE("ProgressLimiter: the progress factor scales the change, and 0 holds", "[runtime]") {
   ProgressLimiter progress = limiter();
   CHECK(progress.follow(0.002, 1.0, 0.5) == Approx(0.001).margin(1e-15));
   CHECK(progress.follow(1.0, 1.025, 0.5) == Approx(0.001 + 0.5 * 0.0025).margin(1e-15));
@@ -50,7 +50,7 @@ TEST_CASE("ProgressLimiter: the progress factor scales the change; 0 holds", "[r
   CHECK(progress.follow(1.0, 1.05, 0.0) == held);
 }
 
-TEST_CASE("ProgressLimiter: time held is no licence to jump; a restart is c = 0", "[runtime]") {
+TEST_CASE("ProgressLimiter: time held is no licence to jump, and a restart is c = 0", "[runtime]") {
   ProgressLimiter progress = limiter();
   progress.follow(0.0025, 1.0, 1.0);
   progress.hold();  // 60 s of HOLD, then a setpoint far ahead: one period's change only
