@@ -8,13 +8,11 @@ namespace needlesteer::daemon {
 
 namespace {
 
-constexpr std::int64_t kSecond_ns = 1'000'000'000;
-
 const fem::FaultText kOverrunFault(
     "the control step overran its period max_consecutive_overruns times in a row");
 
 std::int64_t period_ns(double rate_Hz) {
-  return static_cast<std::int64_t>(static_cast<double>(kSecond_ns) / rate_Hz);
+  return static_cast<std::int64_t>(1e9 / rate_Hz);
 }
 
 }  // namespace
