@@ -3,7 +3,7 @@
 # target of the project links a library of a layer above its own or of a peer: the build refuses
 # what the design forbids at configure time, naming the target, the library and their layers.
 # Block format: one layer a line, the highest first; folders on one line are peers; "#" starts a
-# comment. A folder's layer holds its subfolders too (tools/cli is in tools), the longest listed
+# comment. A folder's layer holds its subfolders too (tools/needlectl is in tools), the longest listed
 # prefix deciding (fem/sim is its own layer, not fem's).
 set(NEEDLESTEER_LAYERS_FILE ${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md)
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
