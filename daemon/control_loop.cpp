@@ -11,9 +11,7 @@ namespace {
 const fem::FaultText kOverrunFault(
     "the control step overran its period max_consecutive_overruns times in a row");
 
-std::int64_t period_ns(double rate_Hz) {
-  return static_cast<std::int64_t>(1e9 / rate_Hz);
-}
+std::int64_t period_ns(double rate_Hz) { return static_cast<std::int64_t>(1e9 / rate_Hz); }
 
 }  // namespace
 
