@@ -24,32 +24,17 @@ void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
   daemon.done_tolerance_m = table.number("done_tolerance_m", Range::left_closed(0.0, 0.1));
 }
 
-// One file of [daemon.security]: "" or an existing file, relative to the scenario's folder.
-std::filesystem::path read_security_file(TableReader& table, std::string_view key,
-                                         const std::filesystem::path& base_dir) {
-  const std::string name = table.text(key);
-  if (name.empty()) {
-    return {};
-  }
-  std::filesystem::path file = base_dir / name;
-  if (!std::filesystem::is_regular_file(file)) {
-    table.fail(key, "no such file: " + file.string() +
-                        " (relative names are resolved from the scenario's folder)");
-  }
-  return file;
-}
-
 // All six files or none (none: no DDS Security).
 DdsSecurityFiles read_security(TableReader table, const std::filesystem::path& base_dir) {
   DdsSecurityFiles security;
   for (const auto& [key, path] : kDdsSecurityFiles) {
-    security.*path = read_security_file(table, key, base_dir);
+    security.*path = table.existing_file(key, base_dir);
   }
   if (const std::string_view missing = first_missing(security); !missing.empty()) {
     table.fail(missing,
                "DDS Security needs all six files of daemon.security, or none (no security)");
   }
-  security.crl = read_security_file(table, "crl", base_dir);
+  security.crl = table.existing_file("crl", base_dir);
   if (!security.enabled() && !security.crl.empty()) {
     table.fail("crl", "a revocation list needs the six files of daemon.security");
   }
@@ -125,14 +110,7 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.lock_memory = table.boolean("lock_memory");
   daemon.dds_domain = table.integer("dds_domain", Range::closed(0, 232));
   read_dds_domain_variable(table, daemon);
-  const std::string dds_config = table.text("dds_config");
-  if (!dds_config.empty()) {
-    daemon.dds_config_file = base_dir / dds_config;
-    if (!std::filesystem::is_regular_file(daemon.dds_config_file)) {
-      table.fail("dds_config", "no such file: " + daemon.dds_config_file.string() +
-                                   " (relative names are resolved from the scenario's folder)");
-    }
-  }
+  daemon.dds_config_file = table.existing_file("dds_config", base_dir);
   read_dds_interface(table, daemon);
   read_daemon_safety(table, daemon);
   daemon.security = read_security(table.table("security"), base_dir);

@@ -76,14 +76,7 @@ FixedRegion read_fixed_region(TableReader table) {
 
 GelConfig read_gel(TableReader table, const std::filesystem::path& base_dir) {
   GelConfig gel;
-  const std::string mesh_file = table.text("mesh_file");
-  if (!mesh_file.empty()) {
-    gel.mesh_file = base_dir / mesh_file;
-    if (!std::filesystem::is_regular_file(gel.mesh_file)) {
-      table.fail("mesh_file", "no such file: " + gel.mesh_file.string() +
-                                  " (relative names are resolved from the scenario's folder)");
-    }
-  }
+  gel.mesh_file = table.existing_file("mesh_file", base_dir);
   gel.size_m = table.vector3("size_m", Range::left_open(0.0, 2.0));
   gel.X_WG = read_pose(table, "position_m", "rpy_deg");
   gel.target_nodes = table.integer("target_nodes", Range::closed(100, 200000));

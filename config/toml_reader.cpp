@@ -93,6 +93,20 @@ const toml::node& TableReader::require(std::string_view key) {
   return *node;
 }
 
+std::filesystem::path TableReader::existing_file(std::string_view key,
+                                                 const std::filesystem::path& base_dir) {
+  const std::string name = text(key);
+  if (name.empty()) {
+    return {};
+  }
+  std::filesystem::path file = base_dir / name;
+  if (!std::filesystem::is_regular_file(file)) {
+    fail(key, "no such file: " + file.string() +
+                  " (relative names are resolved from the scenario's folder)");
+  }
+  return file;
+}
+
 void TableReader::moved(std::string_view key, std::string_view new_key_path) {
   if (table_->contains(key)) {
     fail(key, "this key moved: set " + std::string(new_key_path) + " instead");

@@ -3,6 +3,7 @@
 // then rejects any other key with the list of allowed ones, so the allowed list is exactly what
 // the reading code reads. Every error is a ConfigError naming file:line (or the --set argument),
 // the full key, the value and what is allowed.
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -54,6 +55,9 @@ class TableReader {
   /// An array of tables (an array of inline tables or [[key]] sections); may be empty.
   std::vector<TableReader> tables(std::string_view key);
 
+  /// A file name: "" (none, an empty path) or an existing file, relative to base_dir (the
+  /// scenario's folder).
+  std::filesystem::path existing_file(std::string_view key, const std::filesystem::path& base_dir);
   /// A key that moved elsewhere is refused naming its new place (not as an unknown key).
   void moved(std::string_view key, std::string_view new_key_path);
   /// Rejects keys that no accessor read. Call after reading everything.
