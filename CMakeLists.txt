@@ -55,21 +55,23 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
+# The fuzz build stops after the libraries its targets link: the readers (config/, fem/mesh)
+# and the DDS samples' checks (ipc/).
 add_subdirectory(robot)
-
 add_subdirectory(config)
 add_subdirectory(fem)
-add_subdirectory(runtime)
-add_subdirectory(plant)
-add_subdirectory(app)
-add_subdirectory(offline)
 find_package(CycloneDDS 0.10 REQUIRED)
 add_subdirectory(idl)
-add_subdirectory(ipc)  # in the fuzz build too: its sample checks are a target's
+add_subdirectory(ipc)
 if(NEEDLESTEER_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+
+add_subdirectory(runtime)
+add_subdirectory(plant)
+add_subdirectory(app)
+add_subdirectory(offline)
 
 add_subdirectory(daemon)
 add_subdirectory(tools)

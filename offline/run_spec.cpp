@@ -3,8 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
+#include "config/joints_csv.hpp"
 #include "config/scenario_loader.hpp"
-#include "offline/joints_csv.hpp"
 
 namespace needlesteer::offline {
 
@@ -20,10 +20,10 @@ std::optional<robot::JointTrajectory> replay_joints(runtime::Controller controll
   }
   const robot::JointLimits& limits = scenario.robot.chain.limits();
   if (!joints_file.empty()) {
-    return read_joints_csv(joints_file, limits);
+    return config::read_joints_csv(joints_file, limits);
   }
   if (!scenario.replay.joints_file.empty()) {
-    return read_joints_csv(scenario.replay.joints_file, limits);
+    return config::read_joints_csv(scenario.replay.joints_file, limits);
   }
   return std::nullopt;  // the scenario's straight push
 }

@@ -1,5 +1,12 @@
 include(Catch)
 
+# Catch2's main and its whole implementation (CATCH_CONFIG_MAIN), compiled once for every test
+# program: in each program's own unity batch it was the costliest part of the build (16 s at -O2
+# per program, measured) and of the lint's units.
+add_library(needlesteer_test_main STATIC test_main.cpp)
+target_link_libraries(needlesteer_test_main PUBLIC Catch2::Catch2)
+needlesteer_target_defaults(needlesteer_test_main)
+
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
 # SERIAL: its cases run alone (timing-sensitive: a control loop against the wall clock).
 # FIXTURE <name>: its cases need that ctest fixture (a test that makes their files) to run first.
@@ -7,8 +14,8 @@ include(Catch)
 # and the pieces would pass having run nothing).
 function(needlesteer_test name)
   cmake_parse_arguments(ARG "SERIAL" "FIXTURE" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} test_main.cpp ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE needlesteer_test_main ${ARG_LIBS})
   needlesteer_target_defaults(${name})
   set(properties "")
   if(ARG_SERIAL)
@@ -95,8 +102,8 @@ target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_S
 
 # The interface filter (ipc/interface_filter) in a network namespace of its own, linked to a peer
 # namespace (tests/in_netns.sh; root only, skipped otherwise).
-add_executable(netns_tests test_main.cpp interface_filter_test.cpp)
-target_link_libraries(netns_tests PRIVATE Catch2::Catch2 needlesteer_ipc)
+add_executable(netns_tests interface_filter_test.cpp)
+target_link_libraries(netns_tests PRIVATE needlesteer_test_main needlesteer_ipc)
 needlesteer_target_defaults(netns_tests)
 set_property(TARGET netns_tests PROPERTY CROSSCOMPILING_EMULATOR
              ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh)

@@ -53,5 +53,5 @@ endfunction()
 
 needlesteer_fuzz_target(gmsh_reader SOURCES gmsh_reader_fuzz.cpp LIBS needlesteer_mesh)
 needlesteer_fuzz_target(scenario_loader SOURCES scenario_loader_fuzz.cpp LIBS needlesteer_config)
-needlesteer_fuzz_target(joints_csv SOURCES joints_csv_fuzz.cpp LIBS needlesteer_offline)
+needlesteer_fuzz_target(joints_csv SOURCES joints_csv_fuzz.cpp LIBS needlesteer_config)
 needlesteer_fuzz_target(dds_samples SOURCES dds_samples_fuzz.cpp LIBS needlesteer_ipc)

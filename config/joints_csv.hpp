@@ -11,9 +11,9 @@
 #include "robot/joint_limits.hpp"
 #include "robot/joint_trajectory.hpp"
 
-namespace needlesteer::offline {
+namespace needlesteer::config {
 
-/// Parses CSV text; errors (config::ConfigError) name `source`, the line, the column, the value
+/// Parses CSV text; errors (ConfigError) name `source`, the line, the column, the value
 /// and what is allowed.
 robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string& source,
                                         const robot::JointLimits& limits);
@@ -22,4 +22,4 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
 robot::JointTrajectory read_joints_csv(const std::filesystem::path& file,
                                        const robot::JointLimits& limits);
 
-}  // namespace needlesteer::offline
+}  // namespace needlesteer::config

@@ -1,4 +1,4 @@
-#include "offline/joints_csv.hpp"
+#include "config/joints_csv.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 #include "config/layers.hpp"
 #include "config/range.hpp"
 
-namespace needlesteer::offline {
+namespace needlesteer::config {
 
 namespace {
 
@@ -47,8 +47,8 @@ std::array<std::size_t, 7> required_columns(const std::vector<std::string_view>&
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto found = std::find(header.begin(), header.end(), names[k]);
     if (found == header.end()) {
-      throw config::ConfigError(where + ": missing column \"" + std::string(names[k]) +
-                                "\": the header must name t_s and q1_rad .. q6_rad");
+      throw ConfigError(where + ": missing column \"" + std::string(names[k]) +
+                        "\": the header must name t_s and q1_rad .. q6_rad");
     }
     columns[k] = static_cast<std::size_t>(found - header.begin());
   }
@@ -59,7 +59,7 @@ double parse_field(std::string_view field, const std::string& where) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
   if (error != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
-    throw config::ConfigError(where + " = \"" + std::string(field) + "\": not a finite number");
+    throw ConfigError(where + " = \"" + std::string(field) + "\": not a finite number");
   }
   return value;
 }
@@ -87,7 +87,7 @@ void require_within_limits(const std::array<double, 7>& values, const robot::Joi
   for (int joint = 0; joint < robot::kJointCount; ++joint) {
     const auto k = static_cast<std::size_t>(joint) + 1;  // t_s first
     if (values[k] < limits.lower_rad[joint] || values[k] > limits.upper_rad[joint]) {
-      throw config::ConfigError(where + ": " + limit_message(joint, columns[k], values[k], limits));
+      throw ConfigError(where + ": " + limit_message(joint, columns[k], values[k], limits));
     }
   }
 }
@@ -99,8 +99,8 @@ std::array<double, 7> parse_row(const std::vector<std::string_view>& fields,
   std::array<double, 7> values{};
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (columns[k] >= fields.size()) {
-      throw config::ConfigError(where + ": only " + std::to_string(fields.size()) +
-                                " columns, the header has more");
+      throw ConfigError(where + ": only " + std::to_string(fields.size()) +
+                        " columns, the header has more");
     }
     values[k] =
         parse_field(fields[columns[k]], where + ": column " + std::to_string(columns[k] + 1));
@@ -132,21 +132,21 @@ robot::JointTrajectory parse_joints_csv(std::string_view text, const std::string
     }
     const std::array<double, 7> values = parse_row(fields, *columns, where);
     if (!trajectory.empty() && values[0] <= trajectory.duration_s()) {
-      throw config::ConfigError(where + ": t_s = " + std::string(fields[(*columns)[0]]) +
-                                ": times must increase from row to row");
+      throw ConfigError(where + ": t_s = " + std::string(fields[(*columns)[0]]) +
+                        ": times must increase from row to row");
     }
     require_within_limits(values, limits, *columns, where);
     trajectory.add(values[0], Eigen::Map<const robot::JointVector>(values.data() + 1));
   }
   if (trajectory.size() < 2) {
-    throw config::ConfigError(source + ": needs a header and at least two rows of joints");
+    throw ConfigError(source + ": needs a header and at least two rows of joints");
   }
   return trajectory;
 }
 
 robot::JointTrajectory read_joints_csv(const std::filesystem::path& file,
                                        const robot::JointLimits& limits) {
-  return parse_joints_csv(config::read_text_file(file, "joints file"), file.string(), limits);
+  return parse_joints_csv(read_text_file(file, "joints file"), file.string(), limits);
 }
 
-}  // namespace needlesteer::offline
+}  // namespace needlesteer::config
