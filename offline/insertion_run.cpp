@@ -24,6 +24,7 @@
 #include "offline/vtk_writer.hpp"
 #include "runtime/insertion_session.hpp"
 #include "runtime/progress_limiter.hpp"
+#include "runtime/thread_pools.hpp"
 
 namespace needlesteer::offline {
 
@@ -230,6 +231,10 @@ void complete_summary(const RunRequest& request, const Run& run, RunResult& resu
 }  // namespace
 
 RunResult run_insertion(const RunRequest& request) {
+  // The factorisations' BLAS as wide as compliance.worker_threads says, in sync mode too, where
+  // the step factorises on this thread (wider pools spin: runtime/thread_pools.hpp).
+  const runtime::BlasThreadLimit blas(
+      runtime::worker_pool_threads(request.scenario.compliance.worker_threads));
   Run run(request);
   std::filesystem::create_directories(request.out_dir);
   if (request.vtk) {

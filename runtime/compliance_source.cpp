@@ -71,7 +71,7 @@ void ComplianceSource::stop_worker() {
 }
 
 void ComplianceSource::run_worker() {
-  limit_thread_pools(worker_pool_threads(config_.worker_threads));
+  limit_blas_threads(worker_pool_threads(config_.worker_threads));
   try {
     while (!stop_.load(std::memory_order_relaxed)) {
       if (!requests_->take_new()) {

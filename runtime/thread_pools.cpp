@@ -9,17 +9,18 @@ namespace needlesteer::runtime {
 
 namespace {
 
-// Looked up at run time rather than linked: libgomp comes with CHOLMOD and OpenBLAS is one of the
-// BLAS the system may select (Debian's alternatives), so neither is this library's to name.
-using SetThreads = void (*)(int);
-
-void call_if_present(const char* symbol, int threads) {
+// Looked up at run time rather than linked: OpenBLAS is one of the BLAS the system may select
+// (Debian's alternatives), so it is not this library's to name.
+template <typename Function>
+Function* openblas_function(const char* symbol) {
   // The C interface's only way from a symbol to a function pointer.
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast)
-  const auto set_threads = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, symbol));
-  if (set_threads != nullptr) {
-    set_threads(threads);
-  }
+  return reinterpret_cast<Function*>(dlsym(RTLD_DEFAULT, symbol));
+}
+
+int blas_threads() {
+  auto* get_threads = openblas_function<int()>("openblas_get_num_threads");
+  return get_threads != nullptr ? get_threads() : 0;
 }
 
 }  // namespace
@@ -32,9 +33,21 @@ int worker_pool_threads(int configured) {
   return std::max(1, hardware - 1);
 }
 
-void limit_thread_pools(int threads) {
-  call_if_present("omp_set_num_threads", threads);
-  call_if_present("openblas_set_num_threads", threads);
+void limit_blas_threads(int threads) {
+  auto* set_threads = openblas_function<void(int)>("openblas_set_num_threads");
+  if (set_threads != nullptr) {
+    set_threads(threads);
+  }
+}
+
+BlasThreadLimit::BlasThreadLimit(int threads) : previous_(blas_threads()) {
+  limit_blas_threads(threads);
+}
+
+BlasThreadLimit::~BlasThreadLimit() {
+  if (previous_ > 0) {
+    limit_blas_threads(previous_);
+  }
 }
 
 }  // namespace needlesteer::runtime

@@ -1,20 +1,34 @@
 #pragma once
-// The compliance worker's thread pools: CHOLMOD's OpenMP and the BLAS under it (OpenBLAS's own
-// threads). Their threads spin while they wait for each other, so a pool as wide as the machine
-// stalls whenever one of its threads is descheduled: by the control thread, which needs a core
-// of its own every period, or by any other program. Measured at 600 nodes on 2 cores with two
-// other busy processes: a refresh of 517 ms with pools of 2 threads against 69 ms with 1
-// (docs/PERFORMANCE.md, "The worker's threads").
+// The BLAS's threads under CHOLMOD's factorisations (OpenBLAS's pool, one for the process). Its
+// threads spin while they wait for each other, so a pool as wide as the machine stalls whenever
+// one of its threads is descheduled: by the control thread, which needs a core of its own every
+// period, or by any other program. Measured at 600 nodes on 2 cores with two other busy
+// processes: a refresh of 517 ms with 2 threads against 69 ms with 1 (docs/PERFORMANCE.md, "The
+// worker's threads"). CHOLMOD's own OpenMP regions run serially on every thread that factorises
+// (fem/solve/sparse_cholesky.cpp), so the BLAS's pool is the only one.
 namespace needlesteer::runtime {
 
-/// The pools' width for compliance.worker_threads: that value, or for 0 the hardware threads
+/// The pool's width for compliance.worker_threads: that value, or for 0 the hardware threads
 /// less the control thread's one (at least 1).
 int worker_pool_threads(int configured);
 
-/// Limits the pools this thread enters (OpenMP's, for this thread only) and the BLAS's (for the
-/// process: the control thread calls none, ARCHITECTURE.md section 3) to `threads` each. Either
-/// library absent from the process (another BLAS chosen by the system's alternatives) is left as
-/// it is.
-void limit_thread_pools(int threads);
+/// Limits the BLAS's pool (for the process) to `threads`. A BLAS other than OpenBLAS (another
+/// chosen by the system's alternatives) is left as it is.
+void limit_blas_threads(int threads);
+
+/// The BLAS's pool limited to `threads` while this lives, and its width before restored after:
+/// an offline run in a caller's process (the Python module's) leaves the caller's BLAS as it was.
+class BlasThreadLimit {
+ public:
+  explicit BlasThreadLimit(int threads);
+  ~BlasThreadLimit();
+  BlasThreadLimit(const BlasThreadLimit&) = delete;
+  BlasThreadLimit& operator=(const BlasThreadLimit&) = delete;
+  BlasThreadLimit(BlasThreadLimit&&) = delete;
+  BlasThreadLimit& operator=(BlasThreadLimit&&) = delete;
+
+ private:
+  int previous_ = 0;  ///< 0: no OpenBLAS in the process, nothing to restore
+};
 
 }  // namespace needlesteer::runtime

@@ -1,6 +1,10 @@
 // Linear solvers: CHOLMOD against Eigen's dense Cholesky, refactorisation, multi-RHS, failure
 // reporting; preconditioned CG with a Jacobi and with an older-factorisation preconditioner.
+#include <filesystem>
+#include <iterator>
 #include <random>
+#include <thread>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -167,4 +171,45 @@ TEST_CASE(
   const CgResult result = conjugate_gradient(indefinite, B, X, jacobi, 1e-10, 1000, workspace);
   CHECK(result.indefinite);
   CHECK_FALSE(result.converged);
+}
+
+namespace {
+
+// The threads of this process now (a thread that has exited is gone from the list).
+std::size_t process_threads() {
+  return static_cast<std::size_t>(
+      std::distance(std::filesystem::directory_iterator("/proc/self/task"),
+                    std::filesystem::directory_iterator{}));
+}
+
+// Threads in the process before and right after a factorisation of A on a thread of its own
+// (OpenMP's pools belong to the thread that opens the region and outlive it until that thread
+// ends).
+std::pair<std::size_t, std::size_t> threads_around_factorisation(const SymmetricLower& A) {
+  std::pair<std::size_t, std::size_t> counts;
+  bool ok = false;
+  std::thread factorising([&] {
+    counts.first = process_threads();
+    SparseCholesky cholesky;
+    cholesky.analyze(A);
+    ok = cholesky.factorize(A).ok;
+    counts.second = process_threads();
+  });
+  factorising.join();
+  REQUIRE(ok);
+  return counts;
+}
+
+}  // namespace
+
+TEST_CASE("A factorisation starts no OpenMP threads: CHOLMOD's regions run serially", "[solve]") {
+  // Supernodes wide enough that every OpenMP region of CHOLMOD's supernodal factorisation is
+  // taken (each has a size threshold, of 64 to 1024 entries); CHOLMOD asks for 4 threads there
+  // whatever omp_set_num_threads says (fem/solve/sparse_cholesky.cpp), which would leave 3 more
+  // threads in the process. The first run on its own thread lets the BLAS start any pool it
+  // starts on first use; the second, on a new thread, is the one counted.
+  const SymmetricLower A = laplacian(16, 0.1);
+  threads_around_factorisation(A);
+  const auto [before, after] = threads_around_factorisation(A);
+  CHECK(after == before);
 }

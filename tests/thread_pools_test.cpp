@@ -1,6 +1,6 @@
-// The compliance worker's thread pools (runtime/thread_pools.hpp): their width by
-// compliance.worker_threads, and the limit reaching CHOLMOD's OpenMP for the calling thread only
-// and OpenBLAS's, read back through each library's own query.
+// The BLAS's pool under the factorisations (runtime/thread_pools.hpp): its width by
+// compliance.worker_threads, and the limit reaching OpenBLAS, read back through its own query;
+// CHOLMOD's OpenMP regions are tests/solve_test.cpp's.
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -31,22 +31,17 @@ TEST_CASE("Worker threads: the setting, else the hardware threads less the contr
   CHECK(runtime::worker_pool_threads(0) == std::max(1, hardware - 1));
 }
 
-TEST_CASE("Worker threads: the limit reaches OpenMP for that thread only, and the BLAS",
+TEST_CASE("Worker threads: the limit reaches the BLAS, and a scoped one is undone after",
           "[runtime]") {
-  const int omp_here = query("omp_get_max_threads");
   const int blas_before = query("openblas_get_num_threads");
-  int omp_in_worker = 0;
-  int blas_in_worker = 0;
-  std::thread worker([&] {
-    runtime::limit_thread_pools(omp_here + 2);
-    omp_in_worker = query("omp_get_max_threads");
-    runtime::limit_thread_pools(1);
-    blas_in_worker = query("openblas_get_num_threads");
-  });
+  {
+    const runtime::BlasThreadLimit limit(blas_before + 2);
+    CHECK(query("openblas_get_num_threads") == blas_before + 2);
+  }
+  CHECK(query("openblas_get_num_threads") == blas_before);
+  std::thread worker([] { runtime::limit_blas_threads(1); });
   worker.join();
-  CHECK(omp_in_worker == omp_here + 2);
-  CHECK(query("omp_get_max_threads") == omp_here);  // this thread's pool is its own
-  CHECK(blas_in_worker == 1);
-  runtime::limit_thread_pools(blas_before);
+  CHECK(query("openblas_get_num_threads") == 1);  // one pool for the process, not the thread's
+  runtime::limit_blas_threads(blas_before);
   CHECK(query("openblas_get_num_threads") == blas_before);
 }

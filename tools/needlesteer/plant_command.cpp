@@ -13,6 +13,7 @@
 #include "app/scenario_options.hpp"
 #include "config/config_error.hpp"
 #include "ipc/dds_settings.hpp"
+#include "runtime/thread_pools.hpp"
 #include "tools/needlesteer/commands.hpp"
 #include "tools/needlesteer/plant_node.hpp"
 
@@ -58,6 +59,8 @@ void run(const PlantOptions& options) {
   }
   std::ofstream summary = open_summary(options.summary_file);
   stop_on_signals();
+  // The plant's factorisations, beside the daemon's on the same machine (runtime/thread_pools.hpp).
+  runtime::limit_blas_threads(runtime::worker_pool_threads(scenario.compliance.worker_threads));
   PlantNode node(scenario, ipc::dds_settings(scenario.daemon, "needlesteer plant"));
   spdlog::info("plant ready: {} Hz, {} nodes, DDS domain {}; tip tracker {} Hz, markers {} Hz",
                scenario.run.rate_Hz, scenario.gel.target_nodes, scenario.daemon.dds_domain,
