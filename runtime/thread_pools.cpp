@@ -1,25 +1,18 @@
 #include "runtime/thread_pools.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <thread>
+
+#include "fem/solve/loaded_function.hpp"
 
 namespace needlesteer::runtime {
 
 namespace {
 
-// Looked up at run time rather than linked: OpenBLAS is one of the BLAS the system may select
-// (Debian's alternatives), so it is not this library's to name.
-template <typename Function>
-Function* openblas_function(const char* symbol) {
-  // The C interface's only way from a symbol to a function pointer.
-  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast)
-  return reinterpret_cast<Function*>(dlsym(RTLD_DEFAULT, symbol));
-}
-
+// OpenBLAS is one of the BLAS the system may select (Debian's alternatives), so it is looked up,
+// not linked.
 int blas_threads() {
-  auto* get_threads = openblas_function<int()>("openblas_get_num_threads");
+  auto* get_threads = fem::loaded_function<int()>("openblas_get_num_threads");
   return get_threads != nullptr ? get_threads() : 0;
 }
 
@@ -34,7 +27,7 @@ int worker_pool_threads(int configured) {
 }
 
 void limit_blas_threads(int threads) {
-  auto* set_threads = openblas_function<void(int)>("openblas_set_num_threads");
+  auto* set_threads = fem::loaded_function<void(int)>("openblas_set_num_threads");
   if (set_threads != nullptr) {
     set_threads(threads);
   }

@@ -1,10 +1,11 @@
 #include "fem/solve/sparse_cholesky.hpp"
 
 #include <cholmod.h>
-#include <dlfcn.h>
 
 #include <cstring>
 #include <stdexcept>
+
+#include "fem/solve/loaded_function.hpp"
 
 namespace needlesteer::fem {
 
@@ -43,6 +44,7 @@ struct SparseCholesky::Impl {
 };
 
 namespace {
+
 // CHOLMOD's supernodal factorisation opens OpenMP regions (clearing and scattering each
 // supernode) with num_threads(CHOLMOD_OMP_NUM_THREADS), a constant of its build: 4 in SuiteSparse
 // 5, whatever omp_set_num_threads or OMP_NUM_THREADS say. Four threads spinning at each region's
@@ -50,17 +52,13 @@ namespace {
 // measured at 600 nodes on 2 cores, `needlesteer run` took 3.5 s and 6.8 s of CPU with them
 // against 2.0 s and 2.0 s without. A thread's regions run serially once its maximum of active
 // levels is 0, which is per thread (OpenMP's ICVs of a thread that is not in a team), hence
-// once on every thread that factorises. Looked up at run time: libgomp comes with CHOLMOD.
+// once on every thread that factorises.
 void serial_openmp_on_this_thread() {
   thread_local bool done = false;
   if (done) {
     return;
   }
-  using SetLevels = void (*)(int);
-  // The C interface's only way from a symbol to a function pointer.
-  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast)
-  const auto set_levels =
-      reinterpret_cast<SetLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  auto* set_levels = loaded_function<void(int)>("omp_set_max_active_levels");
   if (set_levels != nullptr) {
     set_levels(0);
   }
