@@ -5,8 +5,8 @@
 // The older states are those with 5, 20 and 40 mm of the needle in the gel; the newer ones 1, 8
 // and 16 steps later (the tip 0.1 to 2 mm further: compliance.hold_distance_m keeps it within
 // 2 mm). Both sides after the assembly of K_v, which both need.
-// Run: OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 build/bench/refresh_bench [nodes ...]
-//      (Release build; 600, 1800 and 5000 when none; the worker's pools are one thread here)
+// Run: OPENBLAS_NUM_THREADS=1 build/bench/refresh_bench [nodes ...]
+//      (Release build; 600, 1800 and 5000 when none; the worker's BLAS is one thread here)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>

@@ -105,8 +105,9 @@ struct ComplianceConfig {
   /// Free-running worker: FAULT past this age (s), or past kFaultRefreshes of the worker's own
   /// refresh time when that is longer: the worker stopped, not merely slow.
   double max_age_s = 0.0;
-  /// Free-running worker: how many threads its factorisations use (CHOLMOD's OpenMP, the BLAS);
-  /// 0: the hardware threads less one, the control thread's (runtime/thread_pools.hpp).
+  /// The threads of the factorisations' BLAS: the free-running worker's, an offline run's and
+  /// the plant process's; 0: the hardware threads less one, the control thread's
+  /// (runtime/thread_pools.hpp).
   int worker_threads = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "runtime/thread_pools.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <thread>
 
 #include "fem/solve/loaded_function.hpp"
@@ -33,13 +34,33 @@ void limit_blas_threads(int threads) {
   }
 }
 
-BlasThreadLimit::BlasThreadLimit(int threads) : previous_(blas_threads()) {
+// The limits alive now, and the width before the first of them (0: no OpenBLAS): runs that
+// overlap (two threads of a Python program) restore the caller's width once, after the last.
+struct BlasLimits {
+  std::mutex mutex;
+  int alive = 0;
+  int width_before = 0;
+};
+
+BlasLimits& blas_limits() {
+  static BlasLimits limits;
+  return limits;
+}
+
+BlasThreadLimit::BlasThreadLimit(int threads) {
+  BlasLimits& limits = blas_limits();
+  const std::lock_guard<std::mutex> lock(limits.mutex);
+  if (limits.alive++ == 0) {
+    limits.width_before = blas_threads();
+  }
   limit_blas_threads(threads);
 }
 
 BlasThreadLimit::~BlasThreadLimit() {
-  if (previous_ > 0) {
-    limit_blas_threads(previous_);
+  BlasLimits& limits = blas_limits();
+  const std::lock_guard<std::mutex> lock(limits.mutex);
+  if (--limits.alive == 0 && limits.width_before > 0) {
+    limit_blas_threads(limits.width_before);
   }
 }
 

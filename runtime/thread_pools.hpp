@@ -16,8 +16,9 @@ int worker_pool_threads(int configured);
 /// chosen by the system's alternatives) is left as it is.
 void limit_blas_threads(int threads);
 
-/// The BLAS's pool limited to `threads` while this lives, and its width before restored after:
-/// an offline run in a caller's process (the Python module's) leaves the caller's BLAS as it was.
+/// The BLAS's pool limited to `threads` while this lives, and its width before restored after the
+/// last of those alive at once: an offline run in a caller's process (the Python module's) leaves
+/// the caller's BLAS as it was.
 class BlasThreadLimit {
  public:
   explicit BlasThreadLimit(int threads);
@@ -26,9 +27,6 @@ class BlasThreadLimit {
   BlasThreadLimit& operator=(const BlasThreadLimit&) = delete;
   BlasThreadLimit(BlasThreadLimit&&) = delete;
   BlasThreadLimit& operator=(BlasThreadLimit&&) = delete;
-
- private:
-  int previous_ = 0;  ///< 0: no OpenBLAS in the process, nothing to restore
 };
 
 }  // namespace needlesteer::runtime

@@ -1,5 +1,6 @@
 // Linear solvers: CHOLMOD against Eigen's dense Cholesky, refactorisation, multi-RHS, failure
 // reporting; preconditioned CG with a Jacobi and with an older-factorisation preconditioner.
+#include <chrono>
 #include <filesystem>
 #include <iterator>
 #include <random>
@@ -11,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include "fem/solve/conjugate_gradient.hpp"
+#include "fem/solve/loaded_function.hpp"
 #include "fem/solve/sparse_cholesky.hpp"
 
 using namespace needlesteer::fem;
@@ -184,19 +186,27 @@ std::size_t process_threads() {
 
 // Threads in the process before and right after a factorisation of A on a thread of its own
 // (OpenMP's pools belong to the thread that opens the region and outlive it until that thread
-// ends).
+// ends); that thread's OpenMP nesting limit is as it was after.
 std::pair<std::size_t, std::size_t> threads_around_factorisation(const SymmetricLower& A) {
+  auto* max_levels = loaded_function<int()>("omp_get_max_active_levels");
+  REQUIRE(max_levels != nullptr);  // libgomp is in the process, under CHOLMOD
   std::pair<std::size_t, std::size_t> counts;
   bool ok = false;
+  int levels_before = -1;
+  int levels_after = -1;
   std::thread factorising([&] {
     counts.first = process_threads();
+    levels_before = max_levels();
     SparseCholesky cholesky;
     cholesky.analyze(A);
     ok = cholesky.factorize(A).ok;
     counts.second = process_threads();
+    levels_after = max_levels();
   });
   factorising.join();
   REQUIRE(ok);
+  CHECK(levels_before > 0);
+  CHECK(levels_after == levels_before);
   return counts;
 }
 
@@ -207,9 +217,13 @@ TEST_CASE("A factorisation starts no OpenMP threads: CHOLMOD's regions run seria
   // taken (each has a size threshold, of 64 to 1024 entries); CHOLMOD asks for 4 threads there
   // whatever omp_set_num_threads says (fem/solve/sparse_cholesky.cpp), which would leave 3 more
   // threads in the process. The first run on its own thread lets the BLAS start any pool it
-  // starts on first use; the second, on a new thread, is the one counted.
+  // starts on first use; the second, on a new thread once the first's have ended, is counted.
   const SymmetricLower A = laplacian(16, 0.1);
+  const std::size_t at_rest = process_threads();
   threads_around_factorisation(A);
+  for (int wait = 0; wait < 100 && process_threads() > at_rest; ++wait) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   const auto [before, after] = threads_around_factorisation(A);
   CHECK(after == before);
 }

@@ -50,20 +50,41 @@ namespace {
 // 5, whatever omp_set_num_threads or OMP_NUM_THREADS say. Four threads spinning at each region's
 // barrier on fewer cores cost more than the loops (memory-bound; the flops are in the BLAS):
 // measured at 600 nodes on 2 cores, `needlesteer run` took 3.5 s and 6.8 s of CPU with them
-// against 2.0 s and 2.0 s without. A thread's regions run serially once its maximum of active
-// levels is 0, which is per thread (OpenMP's ICVs of a thread that is not in a team), hence
-// once on every thread that factorises.
-void serial_openmp_on_this_thread() {
-  thread_local bool done = false;
-  if (done) {
-    return;
+// against 2.05 s and 2.2 s without (docs/PERFORMANCE.md). A thread's regions run serially while
+// its maximum of active levels is 0 (OpenMP 5: a value of the thread's data environment; per
+// thread in libgomp since GCC 11). Set around each factorisation and restored after, so that the
+// caller's thread (a Python program's, in a sync-mode run) keeps its own OpenMP as it was.
+class SerialOpenMp {
+ public:
+  SerialOpenMp() {
+    if (functions().set != nullptr && functions().get != nullptr) {
+      previous_ = functions().get();
+      if (previous_ != 0) {
+        functions().set(0);
+      }
+    }
   }
-  auto* set_levels = loaded_function<void(int)>("omp_set_max_active_levels");
-  if (set_levels != nullptr) {
-    set_levels(0);
+  ~SerialOpenMp() {
+    if (previous_ > 0) {
+      functions().set(previous_);
+    }
   }
-  done = true;
-}
+  SerialOpenMp(const SerialOpenMp&) = delete;
+  SerialOpenMp& operator=(const SerialOpenMp&) = delete;
+  SerialOpenMp(SerialOpenMp&&) = delete;
+  SerialOpenMp& operator=(SerialOpenMp&&) = delete;
+
+ private:
+  struct Functions {
+    void (*set)(int) = loaded_function<void(int)>("omp_set_max_active_levels");
+    int (*get)() = loaded_function<int()>("omp_get_max_active_levels");
+  };
+  static const Functions& functions() {
+    static const Functions found;  // looked up once, at the first factorisation
+    return found;
+  }
+  int previous_ = 0;  ///< 0: nothing to restore
+};
 
 // A CHOLMOD view of an Eigen lower-triangular CSC matrix (no copy).
 cholmod_sparse view(const SymmetricLower& A) {
@@ -122,9 +143,11 @@ FactorStatus SparseCholesky::factorize(const SymmetricLower& A) {
   if (impl_->L == nullptr || A.rows() != impl_->n) {
     throw std::logic_error("SparseCholesky::factorize: analyze a matrix of this pattern first");
   }
-  serial_openmp_on_this_thread();
   cholmod_sparse a = view(A);
-  cholmod_factorize(&a, impl_->L, &impl_->common);
+  {
+    const SerialOpenMp serial;
+    cholmod_factorize(&a, impl_->L, &impl_->common);
+  }
   FactorStatus status;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF) {
     status.failed_column = static_cast<int>(impl_->L->minor);
