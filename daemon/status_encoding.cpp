@@ -69,6 +69,7 @@ void describe_insertion(const LoopFacts& facts, ipc::Status& status) {
   status.target_error_mean_m = errors.mean_m();
   status.target_error_max_m = errors.max_m();
   status.target_error_final_m = errors.final_m();
+  status.done_tolerance_m = session.scenario().daemon.done_tolerance_m;
   status.progress = facts.progress;
   status.progress_limited_cycles = facts.progress_limited_cycles;
 }

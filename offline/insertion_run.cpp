@@ -171,6 +171,20 @@ struct Run {
   // (the progress factor). The run's length, and a replay's clock: its motion waits with the
   // worker as c does.
   double progressed = 0.0;
+  // The cycles in a row c has been at the schedule's last setpoint: c lags the schedule where the
+  // setpoint changes faster than the limiter lets it, or the controller's pace slows it.
+  int cycles_at_last_setpoint = 0;
+
+  // The run ends after its cycles' worth of progress (steps) and, when it follows the whole path,
+  // once c has been at the schedule's end for the settling time (a replay's motion has its own
+  // length, and a run cut to max_steps ends there).
+  [[nodiscard]] bool finished(int steps) const {
+    const int settle = static_cast<int>(
+        std::ceil(runtime::InsertionSession::kSettle_s * request.scenario.run.rate_Hz - 1e-9));
+    const bool whole_path =
+        request.controller != runtime::Controller::replay && request.max_steps <= 0;
+    return progressed >= steps - 1e-9 && (!whole_path || cycles_at_last_setpoint >= settle);
+  }
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
@@ -181,6 +195,9 @@ struct Run {
     const double progress_t_s = progressed / request.scenario.run.rate_Hz;
     const double c =
         progress.follow(config::setpoint_at(request.scenario.run, record.t_s), record.t_s, factor);
+    const double last_setpoint =
+        config::setpoint_at(request.scenario.run, config::setpoint_end_s(request.scenario.run));
+    cycles_at_last_setpoint = c >= last_setpoint - 1e-12 ? cycles_at_last_setpoint + 1 : 0;
     if (plant) {
       plant->feed(record.t_s, session);
     }
@@ -250,7 +267,7 @@ RunResult run_insertion(const RunRequest& request) {
                run.session.mesh().tet_count(), steps);
   RunResult result;
   Pacer pacer(request.paced ? request.scenario.run.rate_Hz : 0.0);
-  for (int k = 1; run.progressed < steps - 1e-9; ++k) {
+  for (int k = 1; !run.finished(steps); ++k) {
     if (k > kMaxCyclesPerStep * steps) {
       result.fault = fmt::format("the compliance worker held the run for {} cycles", k - steps);
       break;

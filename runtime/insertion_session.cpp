@@ -59,6 +59,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
       result.step = report.step;
       result.constraint_solves = report.constraint_solves;
       result.q_rad = report.q_command;
+      result.pace = report.pace;
       return result.step.ok;
     }
     case Controller::rigid: {
@@ -83,6 +84,7 @@ bool InsertionSession::step(double c, const robot::JointVector& q_replay_rad, Cy
 void InsertionSession::commit(double c, CycleResult& result) {
   compliance_.committed(data_, compliance_clock_s());
   last_step_ = result.step;
+  pace_ = result.pace;
   result.qdot_rad_s = (result.q_rad - q_rad_) * scenario_.run.rate_Hz;
   options_.limits.last_step_rad = result.q_rad - q_rad_;  // the next step's acceleration bound
   q_rad_ = result.q_rad;

@@ -11,6 +11,7 @@
 //            (error_statistics.hpp), the end of the insertion judged (settle_s).
 // cycle() does the three; hold() reports the state without a step. Once built, every call is
 // real-time safe (no allocation, no lock, no logging), reset aside: a reset is a new session.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 
@@ -56,6 +57,9 @@ struct CycleResult {
   /// behind); nullptr: it did not.
   const char* hold_reason = nullptr;
   bool waiting_for_worker = false;  ///< held for the compliance worker (hold_reason says so)
+  /// The controller's pace (fem::JointStep::pace): below 1 when its joint step had to be cut to
+  /// its bounds. 1 for the rigid baseline and replay.
+  double pace = 1.0;
   [[nodiscard]] bool ok() const { return step.ok; }
 };
 
@@ -121,9 +125,11 @@ class InsertionSession {
   /// Why cycle() would wait for the compliance worker now (static text); nullptr when it would
   /// step. Takes the newest linearisation.
   const char* worker_hold_reason() { return compliance_.hold_reason(data_); }
-  /// The share of its nominal rate the insertion's progress may advance at (1 but when the
-  /// compliance worker is behind): the callers scale their progress by it.
-  double progress_factor() { return compliance_.progress_factor(data_); }
+  /// The share of its nominal rate the insertion's progress may advance at: 1 but when the
+  /// compliance worker is behind, or when the last committed step's joints could not move as far
+  /// as the controller wanted (CycleResult::pace), so that the target waits for a tip that lags.
+  /// The callers scale their progress by it.
+  double progress_factor() { return std::min(compliance_.progress_factor(data_), pace_); }
 
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
   /// Where the robot starts (and a reset returns to).
@@ -157,6 +163,7 @@ class InsertionSession {
   MeasurementFeedback feedback_;
   double now_s_ = 0.0;
   int cycles_at_end_ = 0;
+  double pace_ = 1.0;  ///< the last committed step's
   std::uint32_t trajectory_sequence_ = 0;
 };
 

@@ -131,6 +131,24 @@ TEST_CASE("The inverse controller keeps the needle's bending stress under its bo
   CHECK(largest_stress_after_puncture_MPa(out, 3) < 1.06 * bound_MPa);
 }
 
+TEST_CASE("A setpoint faster than the joints can follow slows the insertion, and the tip stays on",
+          "[cli][controller]") {
+  // The whole default path at twice its speed (c at 0.1 /s, run.max_progress_rate_per_s): the
+  // joint step bound (controller.max_joint_step_rad, 0.08 rad/s) cannot translate the needle base
+  // that fast. Taken at the setpoint's pace the tip fell behind, the needle bent to its stress
+  // bound and the run ended 2.06 mm from the target (mean 0.77 mm, 420 steps); slowed to the
+  // joints' pace (fem::JointStep::pace), measured 0.099 / 0.39 mm mean / max, final 0.055 mm, in
+  // 668 steps.
+  const TemporaryFolder out;
+  const nlohmann::json fast =
+      run_scenario(out, "simple.toml", " --set run.setpoint_speed_per_s=0.1");
+  check_completed_clear_within(fast, 0.2, 0.6);
+  CHECK(fast["final_target_error_mm"].get<double>() < 0.15);
+  CHECK(fast["final_c"].get<double>() == 1.0);
+  // It took longer than the setpoint's 10 s (400 steps) and the 0.5 s of settling.
+  CHECK(fast["steps"].get<int>() > 500);
+}
+
 TEST_CASE("On the complex path the inverse controller passes the obstacles the rigid one hits",
           "[cli][controller]") {
   // complex.toml: an S bending at up to 1.4 times the needle's yield curvature, one obstacle on the

@@ -300,7 +300,8 @@ TEST_CASE(
   J(3, 5) = 1.0;
   const Eigen::Vector4d T(0.001, 0.002, 0.004, -0.003);
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   // The minimum-norm solution of J dq = -T.
   const robot::JointVector expected =
       (robot::JointVector() << -0.001, -0.001, -0.001, -0.002, 0.0, 0.003).finished();
@@ -310,12 +311,12 @@ TEST_CASE(
   // At the upper limit of joint 5: it stays there.
   robot::JointVector q = robot::JointVector::Zero();
   q[5] = 1.0;
-  dq = fem::joint_step(J, T, q, limits, step).value();
+  dq = fem::joint_step(J, T, q, limits, step).value().dq_rad;
   CHECK(dq[5] == 0.0);
   CHECK_THAT(dq[3], WithinAbs(expected[3], 1e-15));
 
   step.damping = 1e-3;  // damping shortens the step
-  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().norm() <
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad.norm() <
         expected.norm());
 }
 
@@ -329,7 +330,8 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   J(3, 3) = 1.0;
   const Eigen::Vector4d T(0.001, 0.001, 0.0, 0.0);
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   // Scaling the whole step (0.1 rad down to 0.002) would leave the strong joint 2 % of its
   // step; the Levenberg-Marquardt step keeps almost all of it, the weak joint at the limit.
   CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
@@ -344,16 +346,43 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
   // towards the gradient (here by about 30 degrees).
   J(1, 1) = 0.5;
   const Eigen::Vector4d far(0.01, 0.01, 0.0, 0.0);
-  dq = fem::joint_step(J, far, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, far, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
   CHECK(fem::angle_between((J * dq).head<3>(), -far.head<3>()) < 0.03);
   J(1, 1) = 0.01;
 
   step.max_step_rad = 1.0;  // the speed limit binds the same way: 0.08 rad/s over 25 ms
   limits.speed_max_rad_s.setConstant(0.08);
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(std::abs(dq[1]), WithinAbs(0.002, 1e-9));
   CHECK(dq.cwiseAbs().maxCoeff() <= 0.002 + 1e-12);
+}
+
+TEST_CASE("Joint step: its pace is the share of the tracking step that fits the bounds",
+          "[inverse]") {
+  robot::JointLimits limits = unit_limits();
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
+  J(0, 0) = 1.0;
+  J(1, 1) = 0.01;  // weak: the step on T asks 0.1 rad of joint 1, 50 times max_step_rad
+  J(2, 2) = 1.0;
+  J(3, 3) = 1.0;
+  const Eigen::Vector4d T(0.001, 0.001, 0.0, 0.0);
+  fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
+  // The Levenberg-Marquardt step fits without scaling, but the tracking it needs does not: the
+  // pace says so, 0.002 / 0.1.
+  fem::JointStep taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(taken.pace, WithinRel(0.02, 1e-9));
+  // The smoothing's pull towards the last step does not hide the lag: the same pace.
+  step.smoothing = 1e-3;
+  step.last_step_rad << -0.001, 0.002, 0.0, 0.0, 0.0, 0.0;
+  taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK_THAT(taken.pace, WithinRel(0.02, 1e-9));
+  // A step within the bounds is taken at full pace.
+  step = {.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
+  J(1, 1) = 1.0;
+  taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  CHECK(taken.pace == 1.0);
+  CHECK_THAT(taken.dq_rad[1], WithinAbs(-0.001, 1e-15));
 }
 
 TEST_CASE("Joint step: a stress bound moves along J's null space first, then gives up on T",
@@ -367,27 +396,28 @@ TEST_CASE("Joint step: a stress bound moves along J's null space first, then giv
   const Eigen::Vector4d T(-0.001, 0.0, 0.0, 0.0);  // asks for dq0 = +0.001
   const fem::JointStepLimits step{.damping = 1e-6, .max_step_rad = 1.0, .period_s = 0.025};
   const robot::JointVector free =
-      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
 
   // The stress rises with q0 and with q4 (1 GPa/rad each): the step of T alone would add 1 MPa,
   // 0.6 MPa over the bound. Backing q4 off by 0.6 mrad meets it without touching T.
   fem::StressBound stress{.stress_Pa = 800e6, .limit_Pa = 800.4e6};
   stress.gradient_Pa_per_rad << 1e9, 0.0, 0.0, 0.0, 1e9, 0.0;
   robot::JointVector dq =
-      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value();
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value().dq_rad;
   CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
   CHECK_THAT(dq[4], WithinAbs(-0.6e-3, 1e-8));  // the damping shortens the free step by 1e-6
   CHECK((J * (dq - free)).norm() < 1e-9);
 
   // Only q0 raises the stress: the bound costs T, q0 stops where the stress reaches it.
   stress.gradient_Pa_per_rad[4] = 0.0;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value().dq_rad;
   CHECK_THAT(stress.stress_Pa + stress.gradient_Pa_per_rad.dot(dq), WithinRel(800.4e6, 1e-9));
   CHECK_THAT(dq[0], WithinAbs(0.4e-3, 1e-9));
 
   // Below the bound the step is the free one.
   stress.limit_Pa = 802e6;
-  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value() == free);
+  CHECK(fem::joint_step(J, T, robot::JointVector::Zero(), limits, step, stress).value().dq_rad ==
+        free);
 }
 
 TEST_CASE("Joint step: the acceleration limits bound its change from the last period's step",
@@ -401,17 +431,18 @@ TEST_CASE("Joint step: the acceleration limits bound its change from the last pe
   const Eigen::Vector4d T(0.002, -0.001, 0.0, 0.0);  // asks dq0 = -0.002, dq1 = 0.001
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
   // From rest: the step moves 0.000625 rad on its largest joint, the direction kept.
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[0], WithinAbs(-0.000625, 1e-15));
   CHECK_THAT(dq[1], WithinAbs(0.0003125, 1e-15));
   // After a step the same way, the full step fits: unchanged.
   step.last_step_rad << -0.0015, 0.0008, 0.0, 0.0, 0.0, 0.0;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[0], WithinAbs(-0.002, 1e-15));
   CHECK_THAT(dq[1], WithinAbs(0.001, 1e-15));
   // After a step the other way, it brakes by a_max dt^2 on the joint that must change most.
   step.last_step_rad << 0.002, 0.0, 0.0, 0.0, 0.0, 0.0;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[0], WithinAbs(0.002 - 0.000625, 1e-15));
   CHECK((dq - step.last_step_rad).cwiseAbs().maxCoeff() <= 0.000625 + 1e-15);
 }
@@ -462,11 +493,12 @@ TEST_CASE("Joint step: a joint with a small scale turns further, in rolls that c
   const Eigen::Vector4d T(0.001, 0.0, 0.0, 0.0);
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 1.0, .period_s = 0.025};
   // Unscaled, the minimum-norm step leaves the weak joint 3 nearly still.
-  robot::JointVector dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  robot::JointVector dq =
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[3], WithinRel(0.1 * dq[0], 1e-12));
   // Scaled by its lever (0.1), joint 3 is as cheap per unit of T as joint 0: they share T0.
   step.scale[3] = 0.1;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[0], WithinAbs(-0.0005, 1e-15));
   CHECK_THAT(dq[3], WithinAbs(-0.005, 1e-15));
   // Joints 3 and 5 both roll the needle (roll row 1 each) and joint 5 is as cheap: the roll row
@@ -474,13 +506,13 @@ TEST_CASE("Joint step: a joint with a small scale turns further, in rolls that c
   // z3 = -z5 = -T0 / 3.
   step.scale[5] = 0.1;
   step.roll_row << 0.0, 0.0, 0.0, 1.0, 0.0, 1.0;
-  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK_THAT(dq[0], WithinAbs(-2.0 / 3.0 * 0.001, 1e-15));
   CHECK_THAT(dq[3], WithinAbs(-0.001 / 3.0 / 0.1, 1e-15));
   CHECK_THAT(dq[3] + dq[5], WithinAbs(0.0, 1e-15));
   // The per-step bound is on z: joint 3 may turn max_step_rad / 0.1.
   step.max_step_rad = 0.002;
-  dq = fem::joint_step(J, 100.0 * T, robot::JointVector::Zero(), limits, step).value();
+  dq = fem::joint_step(J, 100.0 * T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   CHECK(std::abs(dq[3]) > 0.002);
   CHECK(std::abs(dq[3]) <= 0.02 + 1e-15);
 }
@@ -517,7 +549,7 @@ TEST_CASE("Joint step: the smoothing costs the step's change from the last perio
   step.last_step_rad << 0.0005, 0.001, 0.0, 0.0, 0.0, 0.0;
   const Eigen::Vector4d T(0.001, 0.0, 0.0, 0.0);
   const robot::JointVector dq =
-      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+      fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value().dq_rad;
   // Joint 0 minimises (dq0 + T0)^2 + d dq0^2 + mu (dq0 - last0)^2.
   CHECK_THAT(dq[0], WithinAbs((-0.001 + 1e-3 * 0.0005) / (1.0 + 1e-4 + 1e-3), 1e-15));
   // Joint 1 moves nothing: it keeps mu / (d + mu) of its last step, decaying.

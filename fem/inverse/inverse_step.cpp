@@ -149,12 +149,12 @@ Objective rigid_objective_at(const InsertionModel& model, const EmbeddedPath& pa
 // Steps 3 and 4 (eq. 14): the Jacobian of T and of the needle's largest bending stress, from one
 // constraint solve per perturbed joint on the step's H and W, then the joint step. None, with the
 // fault in report, when a solve, J or the step is not usable.
-std::optional<robot::JointVector> corrective_step(const InsertionModel& model, InsertionData& data,
-                                                  const EmbeddedPath& path, const PathGoal& goal,
-                                                  const robot::JointVector& q,
-                                                  const ConstraintVector& lambda_q,
-                                                  const InverseOptions& options,
-                                                  JacobianSolves& solves, InverseReport& report) {
+std::optional<JointStep> corrective_step(const InsertionModel& model, InsertionData& data,
+                                         const EmbeddedPath& path, const PathGoal& goal,
+                                         const robot::JointVector& q,
+                                         const ConstraintVector& lambda_q,
+                                         const InverseOptions& options, JacobianSolves& solves,
+                                         InverseReport& report) {
   // T and the needle's largest bending stress (the scratch needle is data.needle_next, which
   // only commit writes).
   ConstraintVector lambda = lambda_q;
@@ -184,8 +184,8 @@ std::optional<robot::JointVector> corrective_step(const InsertionModel& model, I
     return std::nullopt;
   }
   const StressBound stress{at_q[4], J.row(4), options.max_needle_stress_Pa};
-  std::optional<robot::JointVector> step = joint_step(
-      report.J, report.before.T, q, model.chain.limits(), limits_at(model, q, options), stress);
+  std::optional<JointStep> step = joint_step(report.J, report.before.T, q, model.chain.limits(),
+                                             limits_at(model, q, options), stress);
   if (!step) {
     report.step.ok = false;
     report.step.fault = "the joint step of the inverse controller is not finite";
@@ -226,12 +226,13 @@ InverseReport inverse_step(const InsertionModel& model, InsertionData& data,
   report.constraint_solves = 1;
   robot::JointVector dq = robot::JointVector::Zero();
   if (report.before.e.norm() > options.tolerance_m) {
-    const std::optional<robot::JointVector> step =
+    const std::optional<JointStep> step =
         corrective_step(model, data, path, goal, q, lambda_q, options, solves, report);
     if (!step) {
       return report;
     }
-    dq = *step;
+    dq = step->dq_rad;
+    report.pace = step->pace;
   } else if (!solves.ok()) {
     return failed(report, solves, true);
   }
@@ -268,12 +269,12 @@ std::optional<robot::JointVector> rigid_inverse_step(const InsertionModel& model
   };
   const ObjectiveJacobian J =
       finite_difference_jacobian(T_of, q, at_q.T, options.dq_rad, options.differences);
-  const std::optional<robot::JointVector> dq =
+  const std::optional<JointStep> step =
       joint_step(J, at_q.T, q, model.chain.limits(), limits_at(model, q, options));
-  if (!dq) {
+  if (!step) {
     return std::nullopt;
   }
-  return robot::JointVector(q + *dq);
+  return robot::JointVector(q + step->dq_rad);
 }
 
 }  // namespace needlesteer::fem

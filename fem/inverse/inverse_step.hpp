@@ -56,6 +56,7 @@ struct InverseReport {
   robot::JointVector q_command = robot::JointVector::Zero();
   ObjectiveJacobian J = ObjectiveJacobian::Zero();
   int constraint_solves = 0;
+  double pace = 1.0;  ///< the joint step's (JointStep::pace): 1 when it fitted its bounds
 };
 
 /// One inverse step towards t(c) from joints q. A constraint solve of the Jacobian that does not

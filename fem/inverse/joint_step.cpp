@@ -93,11 +93,9 @@ robot::JointVector accelerated_step(const robot::JointVector& dq, const robot::J
 
 }  // namespace
 
-std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
-                                             const robot::JointVector& q,
-                                             const robot::JointLimits& limits,
-                                             const JointStepLimits& step,
-                                             const StressBound& stress) {
+std::optional<JointStep> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
+                                    const robot::JointVector& q, const robot::JointLimits& limits,
+                                    const JointStepLimits& step, const StressBound& stress) {
   double damping = step.damping;
   robot::JointVector dq = damped_step(J, T, damping, step);
   if (!dq.allFinite() || !stress.gradient_Pa_per_rad.allFinite() || std::isnan(stress.stress_Pa)) {
@@ -133,8 +131,14 @@ std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const E
   if (!dq.allFinite()) {
     return std::nullopt;
   }
+  // The pace (JointStep::pace) is the tracking step's: with the smoothing's pull towards the last
+  // step, a lagging tip would not show in it.
+  JointStepLimits tracking = step;
+  tracking.smoothing = 0.0;
+  const double pace =
+      1.0 / std::max(1.0, overshoot(damped_step(J, T, step.damping, tracking), limits, step));
   // Position limits: a joint at its limit stops there, the others keep their step.
-  return robot::JointVector(limits.clamp(q + dq) - q);
+  return JointStep{.dq_rad = limits.clamp(q + dq) - q, .pace = pace};
 }
 
 }  // namespace needlesteer::fem

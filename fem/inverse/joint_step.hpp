@@ -10,7 +10,8 @@
 // the last period's towards it only as far as they allow. Last, the position limits clamp each
 // joint. The least squares are in the joints scaled by their lever on the needle (joint_scale.hpp),
 // with a row that keeps the needle from rolling and a cost on the step's change from the last
-// (JointStepLimits::scale, roll_row, smoothing).
+// (JointStepLimits::scale, roll_row, smoothing). How far the tracking step fits the bounds is its
+// pace (JointStep::pace), by which the insertion slows.
 #include <limits>
 #include <optional>
 
@@ -57,12 +58,23 @@ struct StressBound {
   double limit_Pa = std::numeric_limits<double>::infinity();
 };
 
+struct JointStep {
+  robot::JointVector dq_rad = robot::JointVector::Zero();
+  /// The share of the tracking step the step bounds would let through, in (0, 1]: 1 / how far
+  /// the damped least-squares step on T alone (at the base damping, without the smoothing's pull
+  /// towards the last step) overshoots max_step_rad and the speed limits. Below 1 the bounds cut
+  /// the motion the tracking needs: the damping then sheds J's weak directions (translating the
+  /// needle base), the controller steers by bending the needle instead, and a target moving on at
+  /// the same pace runs away from the tip. The insertion slows by it
+  /// (InsertionSession::progress_factor): a setpoint faster than the joints can follow is followed
+  /// as fast as they can, with the tracking kept (docs/controller.md "Pace").
+  double pace = 1.0;
+};
+
 /// None when the step is not finite (J or T holds a NaN or an infinity): a fault for the caller to
 /// report, never a silent zero step. Real-time safe.
-std::optional<robot::JointVector> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
-                                             const robot::JointVector& q,
-                                             const robot::JointLimits& limits,
-                                             const JointStepLimits& step,
-                                             const StressBound& stress = {});
+std::optional<JointStep> joint_step(const ObjectiveJacobian& J, const Eigen::Vector4d& T,
+                                    const robot::JointVector& q, const robot::JointLimits& limits,
+                                    const JointStepLimits& step, const StressBound& stress = {});
 
 }  // namespace needlesteer::fem

@@ -135,14 +135,14 @@ InsertSummary insert(Client& client, const ipc::Status& initial, double speed_mm
 std::string describe(const InsertSummary& summary) {
   const ipc::Status& s = summary.status;
   return fmt::format(
-      "{} in {:.1f} s{}: tip error mean {:.3f} mm, max {:.3f} mm, final {:.3f} mm ({} cycles in "
-      "the gel)\ndaemon: {} cycles, {} overruns, {} skipped; step time p50 {:.1f} ms, p99 {:.1f} "
-      "ms, max {:.1f} ms\n{}",
+      "{} in {:.1f} s{}: ended {:.3f} mm from the target (DONE within {:.3f} mm); tip error mean "
+      "{:.3f} mm, max {:.3f} mm ({} cycles in the gel)\ndaemon: {} cycles, {} overruns, {} "
+      "skipped; step time p50 {:.1f} ms, p99 {:.1f} ms, max {:.1f} ms\n{}",
       summary.done ? "DONE" : "stopped", summary.duration_s,
-      summary.shared_memory ? " over shared memory" : "", summary.error_mean_m * 1e3,
-      summary.error_max_m * 1e3, summary.final_error_m * 1e3, summary.samples, s.cycles, s.overruns,
-      s.skipped_cycles, s.step_time_p50_s * 1e3, s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3,
-      feedback_line(s));
+      summary.shared_memory ? " over shared memory" : "", summary.final_error_m * 1e3,
+      s.done_tolerance_m * 1e3, summary.error_mean_m * 1e3, summary.error_max_m * 1e3,
+      summary.samples, s.cycles, s.overruns, s.skipped_cycles, s.step_time_p50_s * 1e3,
+      s.step_time_p99_s * 1e3, s.step_time_max_s * 1e3, feedback_line(s));
 }
 
 void write_insert_results(const InsertSummary& summary, double speed_mm_s,
@@ -168,6 +168,7 @@ void write_insert_results(const InsertSummary& summary, double speed_mm_s,
       {"target_error_mean_mm", summary.error_mean_m * 1e3},
       {"target_error_max_mm", summary.error_max_m * 1e3},
       {"final_target_error_mm", summary.final_error_m * 1e3},
+      {"done_tolerance_mm", s.done_tolerance_m * 1e3},
       {"cycles", s.cycles},
       {"overruns", s.overruns},
       {"skipped_cycles", s.skipped_cycles},

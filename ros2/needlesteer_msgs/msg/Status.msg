@@ -26,11 +26,13 @@ uint32 trajectory_rejected_sequence_number
 string<=255 trajectory_error
 # The insertion's tracking as the session scores it (from the first cycle after the
 # puncture, the rule of needlesteer run's summary): cycles counted, mean and largest
-# |t(c) - tip|, and the last step's.
+# |t(c) - tip|, and the last step's: at the end, how far from the target the insertion
+# ended. DONE only within done_tolerance_m of it (daemon.done_tolerance_m); farther, FAULT.
 uint32 tracked_cycles
 float64 target_error_mean_m
 float64 target_error_max_m
 float64 target_error_final_m
+float64 done_tolerance_m
 # The input guards (docs/SAFETY.md): the progress the controller follows (the setpoint,
 # its changes limited to daemon.max_progress_rate_per_s), the cycles it was so limited,
 # and the samples the DDS reader refused (not finite, out of range), with the last reason.
