@@ -22,6 +22,8 @@ void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
       table.number("approach_speed_fraction", Range::left_closed(0.0, 1.0));
   table.moved("max_progress_rate_per_s", "run.max_progress_rate_per_s");
   daemon.done_tolerance_m = table.number("done_tolerance_m", Range::left_closed(0.0, 0.1));
+  daemon.expect_robot_driver = table.boolean("expect_robot_driver");
+  daemon.discovery_wait_s = table.number("discovery_wait_s", Range::closed(0.0, 60.0));
 }
 
 // All six files or none (none: no DDS Security).

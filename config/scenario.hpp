@@ -250,7 +250,13 @@ struct DaemonConfig {
   std::string robot_namespace;           ///< in every topic's name (ipc/participant.hpp); "": none
   double approach_speed_fraction = 0.0;  ///< of the joint speed and acceleration limits
   double done_tolerance_m = 0.0;         ///< DONE: the tip this close to the path's end; else FAULT
-  DdsSecurityFiles security;             ///< all empty (no DDS Security), or all six existing files
+  /// A robot driver is expected on joint_state: no joint command until its samples agreed on the
+  /// robot's pose, and no START before (docs/SAFETY.md rule 9).
+  bool expect_robot_driver = false;
+  /// No joint command and no operator action taken before the loop has run this long: DDS
+  /// discovery's time to show another controller of the robot (docs/SAFETY.md rule 6).
+  double discovery_wait_s = 0.0;
+  DdsSecurityFiles security;  ///< all empty (no DDS Security), or all six existing files
 };
 
 struct Scenario {

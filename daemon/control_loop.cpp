@@ -10,6 +10,11 @@ namespace {
 
 const fem::FaultText kOverrunFault(
     "the control step overran its period max_consecutive_overruns times in a row");
+const fem::FaultText kOutsideLimitsFault(
+    "the robot driver measures the robot outside its joint limits: no command can hold it there");
+const fem::FaultText kNeedleInGelFault(
+    "the robot stands with the needle in the gel (an insertion interrupted?): it is not resumed, "
+    "and no approach drags the needle out; withdraw it from the gel, then reset");
 
 std::int64_t period_ns(double rate_Hz) { return static_cast<std::int64_t>(1e9 / rate_Hz); }
 
@@ -23,6 +28,8 @@ LoopSettings loop_settings(const config::Scenario& scenario) {
           .max_consecutive_overruns = scenario.daemon.max_consecutive_overruns,
           .approach_speed_fraction = scenario.daemon.approach_speed_fraction,
           .done_tolerance_m = scenario.daemon.done_tolerance_m,
+          .expect_robot_driver = scenario.daemon.expect_robot_driver,
+          .discovery_wait_s = scenario.daemon.discovery_wait_s,
           .status_every_cycles = std::max(
               1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
 }
@@ -68,7 +75,12 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   adopt_offered_session();
   inputs_.rejections.read_new(rejections_);
   check_other_controllers();
-  apply_actions();
+  if (discovery_end_ns_ == 0) {
+    discovery_end_ns_ = now_ns + static_cast<std::int64_t>(settings_.discovery_wait_s * 1e9);
+  }
+  if (now_ns >= discovery_end_ns_) {  // until then the operator's actions wait in their queue
+    apply_actions();
+  }
   check_setpoint(now_ns);
   if (overruns_.exceeded(clock_.counts().overruns)) {
     fault(kOverrunFault);
@@ -96,6 +108,12 @@ void ControlLoop::adopt_offered_session() {
     return;
   }
   exchange_->take_rejection(rejection_);
+  if (reset_pending_ && exchange_->take_fresh_session_failure(reset_failure_)) {
+    reset_pending_ = false;  // FAULT, with the reset's reason
+    machine_.handle(Event::fault);
+    fault_.format("the reset failed: %s", reset_failure_.reason.data());
+    return;
+  }
   const State state = machine_.state();
   if (state != State::idle && state != State::ready && !reset_pending_) {
     return;
@@ -142,7 +160,11 @@ void ControlLoop::apply_actions() {
   }
 }
 
+// With a robot driver expected, START waits for its pose (the status says so: waiting_reason).
 void ControlLoop::start() {
+  if (settings_.expect_robot_driver && !robot_.pose_known()) {
+    return;
+  }
   if (machine_.handle(Event::start)) {
     robot_.start(now_ns_, inputs_.joint_state_writers.load(std::memory_order_relaxed) > 0);
     progress_.restart();
@@ -229,16 +251,45 @@ bool ControlLoop::registering() const {
 // Not stepping, the command holds where the robot is. A driver that measures it elsewhere when the
 // daemon starts or resets (moved by hand, or there before) moves the hold there, which is no
 // motion, so that no command pulls the robot back in one cycle and the next approach starts where
-// it stands. Once only: a driver with an offset would otherwise walk the hold away.
+// it stands; before the first command is sent the hold is the measured pose itself. Once only: a
+// driver with an offset would otherwise walk the hold away. A pose outside the joint limits, or
+// with the needle in the gel (an insertion interrupted by a restart), is a FAULT: no command can
+// hold it, and no approach may drag the needle through the tissue (docs/SAFETY.md rule 9).
 void ControlLoop::follow_measured_robot() {
-  const robot::JointVector measured_rad =
-      session_->model().chain.limits().clamp(robot_.position_rad());
-  if ((measured_rad - guard_.last_q_rad()).cwiseAbs().maxCoeff() >
-      settings_.max_joint_deviation_rad) {
+  const robot::JointVector& measured_rad = robot_.position_rad();
+  if (session_->model().chain.limits().clamp(measured_rad) != measured_rad) {
+    fault(kOutsideLimitsFault);
+    return;
+  }
+  if (!commanded_ || (measured_rad - guard_.last_q_rad()).cwiseAbs().maxCoeff() >
+                         settings_.max_joint_deviation_rad) {
     guard_.stand_at(measured_rad);
     approach_.stop();
     at_start_ = measured_rad == session_->start().ik.q_rad;
   }
+  if (session_->needle_in_gel(measured_rad)) {
+    fault(kNeedleInGelFault);
+  }
+}
+
+// Commands leave once discovery had its time and, with a driver expected, the robot's pose is
+// known; never while another controller commands the robot.
+bool ControlLoop::commanding() const {
+  return others_.count == 0 && now_ns_ >= discovery_end_ns_ &&
+         (!settings_.expect_robot_driver || robot_.pose_known());
+}
+
+// Why the daemon does not command the robot yet (static text), or nullptr.
+const char* ControlLoop::waiting_reason() const {
+  if (now_ns_ < discovery_end_ns_) {
+    return "waiting daemon.discovery_wait_s for DDS discovery to show any other controller of this "
+           "robot: no joint command yet, actions wait";
+  }
+  if (settings_.expect_robot_driver && !robot_.pose_known()) {
+    return "waiting for the robot driver's joint states to agree on the robot's pose "
+           "(daemon.expect_robot_driver): no joint command yet, START refused";
+  }
+  return nullptr;
 }
 
 // One controller per robot: while another writes this robot's joint commands, FAULT and send none.
@@ -379,6 +430,7 @@ void ControlLoop::guard(CycleResult& result) {
 }
 
 void ControlLoop::write(const CycleResult& result, double step_s) {
+  commanded_ = commanded_ || commanding();
   writer_.write({.result = result,
                  .state = machine_.state(),
                  .fault = fault_,
@@ -389,8 +441,9 @@ void ControlLoop::write(const CycleResult& result, double step_s) {
                  .setpoint_sequence_number = setpoint_.sequence_number,
                  .progress = progress_.progress(),
                  .progress_limited_cycles = progress_.limited_cycles(),
-                 .send_command = others_.count == 0,
-                 .hold = hold_reasons(machine_, measurement_hold_reason_, worker_hold_reason_)},
+                 .send_command = commanding(),
+                 .hold = hold_reasons(machine_, measurement_hold_reason_, worker_hold_reason_),
+                 .waiting = waiting_reason()},
                 machine_.stepping(), step_s);
 }
 

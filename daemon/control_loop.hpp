@@ -44,6 +44,8 @@ struct LoopSettings {
   int max_consecutive_overruns = 0;      ///< FAULT after so many overruns in a row; 0: never
   double approach_speed_fraction = 0.0;  ///< of the joint limits, to a new start pose
   double done_tolerance_m = 0.0;         ///< DONE within this of the path's end, else FAULT
+  bool expect_robot_driver = false;      ///< no command before the driver's pose (SAFETY.md 9)
+  double discovery_wait_s = 0.0;         ///< no command, no action taken before (SAFETY.md 6)
   /// The status (its percentiles take 512 values each) is made every so many cycles, and at once
   /// when the state changes.
   int status_every_cycles = 1;
@@ -86,6 +88,8 @@ class ControlLoop {
   void check_thread_faults();
   [[nodiscard]] bool registering() const;
   void follow_measured_robot();
+  [[nodiscard]] bool commanding() const;
+  [[nodiscard]] const char* waiting_reason() const;
   // decide
   double next_progress(std::int64_t now_ns);
   CycleResult guarded_advance(double c);
@@ -119,7 +123,8 @@ class ControlLoop {
   LoopSettings settings_;
   CycleWriter writer_;
   TrajectoryRejection rejection_;
-  fem::FaultText fault_text_;  ///< scratch: a fault's reason with numbers in it
+  TrajectoryRejection reset_failure_;  ///< why the reset's fresh session could not be built
+  fem::FaultText fault_text_;          ///< scratch: a fault's reason with numbers in it
   SampleRejections rejections_;
   OtherControllers others_;
   runtime::ProgressLimiter progress_;  ///< the c the controller follows: the setpoint, limited
@@ -127,10 +132,13 @@ class ControlLoop {
   EndCheck end_;
   MeasuredRobot robot_;
   std::int64_t now_ns_ = 0;  ///< the cycle's start
+  /// The first cycle's start plus daemon.discovery_wait_s (0 before the first cycle).
+  std::int64_t discovery_end_ns_ = 0;
   StateMachine machine_;
   bool have_setpoint_ = false;
   bool reset_pending_ = false;  ///< a reset asked for the fresh session it waits for
-  bool at_start_ = true;  ///< the command has reached the session's start pose (else: approach)
+  bool at_start_ = true;    ///< the command has reached the session's start pose (else: approach)
+  bool commanded_ = false;  ///< a joint command was sent
 };
 
 }  // namespace needlesteer::daemon

@@ -39,6 +39,8 @@ class SessionExchange {
   /// Offers a session; one offered before and not taken yet is freed (the newest trajectory wins).
   void offer(std::unique_ptr<InsertionSession> session);
   void reject(std::uint32_t sequence_number, std::string_view reason);
+  /// The fresh session a reset asked for could not be built: the reason, for the status.
+  void fail_fresh_session(std::string_view reason);
   /// Frees the sessions the control thread has let go.
   void free_retired();
   /// Whether the control thread asked for a fresh session (a reset) since the last call.
@@ -52,6 +54,8 @@ class SessionExchange {
   InsertionSession* swap(InsertionSession* running);
   /// The newest rejection, when there is a new one.
   bool take_rejection(TrajectoryRejection& rejection);
+  /// Why the fresh session could not be built, when a reset's build failed since the last call.
+  bool take_fresh_session_failure(TrajectoryRejection& failure);
   /// Asks the loader for a fresh session of the newest trajectory (a reset): offered, then
   /// taken by swap like a new trajectory's.
   void request_fresh_session() { fresh_requested_.store(true); }
@@ -68,6 +72,7 @@ class SessionExchange {
   std::atomic<bool> fresh_requested_{false};
   std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
   runtime::LatestValue<TrajectoryRejection> rejection_;
+  runtime::LatestValue<TrajectoryRejection> fresh_failure_;  ///< sequence_number: unused (0)
 };
 
 }  // namespace needlesteer::daemon

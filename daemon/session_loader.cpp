@@ -66,14 +66,21 @@ bool SessionLoader::work() {
   return false;
 }
 
+// A build that fails answers the reset with the reason (the status's, needlectl's), and the
+// daemon stays in FAULT.
 void SessionLoader::build_fresh() {
-  const auto start = std::chrono::steady_clock::now();
-  auto session =
-      std::make_unique<InsertionSession>(newest_, runtime::Controller::inverse, nullptr, seam_);
-  session->set_trajectory_sequence_number(newest_sequence_);
-  spdlog::info("reset: a fresh session built in {:.2f} s",
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  exchange_.offer(std::move(session));
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    auto session =
+        std::make_unique<InsertionSession>(newest_, runtime::Controller::inverse, nullptr, seam_);
+    session->set_trajectory_sequence_number(newest_sequence_);
+    spdlog::info("reset: a fresh session built in {:.2f} s",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    exchange_.offer(std::move(session));
+  } catch (const std::exception& error) {
+    spdlog::error("reset: the fresh session could not be built: {}", error.what());
+    exchange_.fail_fresh_session(error.what());
+  }
 }
 
 void SessionLoader::load(const ipc::Trajectory& sample) {

@@ -151,6 +151,8 @@ ipc::Status encode_status(const LoopFacts& facts, const LoopTiming& timing) {
   describe_refusals(facts, status);
   if (facts.state == State::hold) {
     write_hold_reasons(facts.hold, status.hold_reason);
+  } else if (facts.waiting != nullptr) {
+    copy_text(facts.waiting, status.hold_reason);
   }
   describe_feedback(facts.session.feedback_status(), status);
   return status;

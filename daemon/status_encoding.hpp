@@ -48,6 +48,9 @@ struct LoopFacts {
   std::uint32_t progress_limited_cycles = 0;
   bool send_command = true;  ///< false while another controller commands the robot
   HoldReasons hold;          ///< meaningful in HOLD only
+  /// Why no command is sent yet (static text; nullptr: none): the status's hold_reason outside
+  /// HOLD.
+  const char* waiting = nullptr;
 };
 
 /// The joint command and tip error of one cycle, stamped with the wall clock as ROS 2 messages are.

@@ -171,24 +171,28 @@ struct Run {
   // (the progress factor). The run's length, and a replay's clock: its motion waits with the
   // worker as c does.
   double progressed = 0.0;
+  int cycles = 0;  ///< run so far
   // The cycles in a row c has been at the schedule's last setpoint: c lags the schedule where the
   // setpoint changes faster than the limiter lets it, or the controller's pace slows it.
   int cycles_at_last_setpoint = 0;
 
-  // The run ends after its cycles' worth of progress (steps) and, when it follows the whole path,
-  // once c has been at the schedule's end for the settling time (a replay's motion has its own
-  // length, and a run cut to max_steps ends there).
+  // The run ends after its cycles' worth of progress (steps) and, when it follows a path, once c
+  // has been at the schedule's end for the settling time (a replay's motion has its own length);
+  // a run cut to max_steps ends after that many cycles.
   [[nodiscard]] bool finished(int steps) const {
+    if (request.max_steps > 0 && cycles >= request.max_steps) {
+      return true;
+    }
     const int settle = static_cast<int>(
         std::ceil(runtime::InsertionSession::kSettle_s * request.scenario.run.rate_Hz - 1e-9));
-    const bool whole_path =
-        request.controller != runtime::Controller::replay && request.max_steps <= 0;
+    const bool whole_path = request.controller != runtime::Controller::replay;
     return progressed >= steps - 1e-9 && (!whole_path || cycles_at_last_setpoint >= settle);
   }
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
+    cycles = k;
     record.t_s = k / request.scenario.run.rate_Hz;
     const double factor = session.progress_factor();
     progressed += factor;

@@ -53,7 +53,7 @@ void TraceWriter::write(const StepRecord& record) {
                       r.shaft_friction_N, r.gel_max_displacement_m * 1e3,
                       r.needle_max_deflection_m * 1e3);
   out_ << fmt::format(
-      ",{:.6f},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6g},{:.6g},{:.4f},{:.4f},{:.6f}", k.c,
+      ",{:.9g},{:.9g},{:.9g},{:.9g},{:.6f},{:.6f},{:.6g},{:.6g},{:.4f},{:.4f},{:.6f}", k.c,
       k.p_WTarget.x(), k.p_WTarget.y(), k.p_WTarget.z(), k.target_error_m * 1e3,
       k.path_error_m * 1e3, k.theta1_rad, k.theta2_rad, k.w2, k.wp, k.obstacle_clearance_m * 1e3);
   out_ << fmt::format(",{},{},{},{:.3g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}",

@@ -1,5 +1,7 @@
 #include "runtime/insertion_session.hpp"
 
+#include <cmath>
+
 #include "config/fem_adapter.hpp"
 
 namespace needlesteer::runtime {
@@ -23,6 +25,7 @@ InsertionSession::InsertionSession(const config::Scenario& scenario, Controller 
       start_(start != nullptr ? *start : config::require_reachable_start(scenario)),
       model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
+      rest_gel_(model_.gel.mesh, model_.gel_rest_W),
       compliance_(model_, scenario.compliance, seam),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
@@ -138,6 +141,22 @@ CycleResult InsertionSession::hold(double c) {
   measure(c, result);
   result.linearization = compliance_.status(data_, compliance_clock_s());
   return result;
+}
+
+bool InsertionSession::needle_in_gel(const robot::JointVector& q_rad) const {
+  // Every 0.5 mm of the shaft, from the base to the tip: no point between the samples can be
+  // deeper in the gel than a quarter of a millimetre.
+  constexpr double kSpacing_m = 0.0005;
+  const Eigen::Isometry3d X_WB = model_.needle_base(q_rad);
+  const double length_m = model_.needle.length_m;
+  const int samples = static_cast<int>(std::ceil(length_m / kSpacing_m));
+  for (int i = 0; i <= samples; ++i) {
+    const double s_m = length_m * i / samples;
+    if (rest_gel_.locate(X_WB * Eigen::Vector3d(0.0, 0.0, s_m))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void InsertionSession::measure(double c, CycleResult& result) const {

@@ -21,6 +21,7 @@
 #include "config/start_pose.hpp"
 #include "fem/inverse/embedded_path.hpp"
 #include "fem/inverse/inverse_step.hpp"
+#include "fem/mesh/spatial_queries.hpp"
 #include "fem/mesh/tet_mesh.hpp"
 #include "fem/sim/insertion_model.hpp"
 #include "runtime/compliance_source.hpp"
@@ -141,6 +142,11 @@ class InsertionSession {
   [[nodiscard]] const fem::EmbeddedPath& path() const { return path_; }
   [[nodiscard]] const fem::InverseOptions& options() const { return options_; }
   [[nodiscard]] double path_length_m() const { return path_.length_m(); }
+  /// Whether a straight needle on the robot at joints q would be in the gel at rest (any point
+  /// of its shaft, every half millimetre, inside a tetrahedron): a robot found there at start-up
+  /// is an insertion that was interrupted, and no approach may drag the needle out sideways
+  /// (docs/SAFETY.md rule 9). Real-time safe.
+  [[nodiscard]] bool needle_in_gel(const robot::JointVector& q_rad) const;
   /// The trajectory sample it was built for (0: the scenario's own path).
   [[nodiscard]] std::uint32_t trajectory_sequence_number() const { return trajectory_sequence_; }
   void set_trajectory_sequence_number(std::uint32_t n) { trajectory_sequence_ = n; }
@@ -153,6 +159,7 @@ class InsertionSession {
   const config::StartPose start_;
   fem::InsertionModel model_;
   fem::InsertionData data_;
+  fem::TetLocator rest_gel_;   ///< the gel at rest, for needle_in_gel
   fem::StepReport last_step_;  ///< the last committed step's report: what a held cycle reports
   ComplianceSource compliance_;
   fem::EmbeddedPath path_;

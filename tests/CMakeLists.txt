@@ -125,7 +125,7 @@ needlesteer_test(fault_boundary_tests SERIAL
   LIBS needlesteer_daemon)
 
 needlesteer_test(safety_tests
-  SOURCES safety_test.cpp
+  SOURCES safety_test.cpp restart_safety_test.cpp
   LIBS needlesteer_daemon)
 
 # needlesteerd with faults injected through its sessions' seam (tests/fault_injection.hpp; never

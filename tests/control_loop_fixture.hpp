@@ -14,7 +14,8 @@ namespace needlesteer::testing {
 
 /// The built-in scenario on a coarse gel (a model built in a fraction of a second), overridden.
 inline config::Scenario small_scenario(std::vector<std::string> overrides = {}) {
-  overrides.insert(overrides.begin(), "gel.target_nodes=600");
+  // No DDS here, so no discovery to wait for (tests/restart_safety_test.cpp waits).
+  overrides.insert(overrides.begin(), {"gel.target_nodes=600", "daemon.discovery_wait_s=0"});
   return config::load_scenario(std::nullopt, overrides);
 }
 

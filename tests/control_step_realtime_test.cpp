@@ -50,10 +50,12 @@ class WorkerCatchUp {
 
 TEST_CASE("A control cycle allocates nothing after the first, through puncture and new anchors",
           "[realtime]") {
-  const config::Scenario scenario = config::load_scenario(
-      std::nullopt,
-      {"gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
-       "compliance.max_age_s=5", "daemon.setpoint_max_age_s=5"});
+  const config::Scenario scenario =
+      config::load_scenario(std::nullopt,
+                            // No DDS here: no discovery to wait for.
+                            {"gel.target_nodes=600", "daemon.discovery_wait_s=0",
+                             "compliance.mode=async", "compliance.refresh_every_steps=0",
+                             "compliance.max_age_s=5", "daemon.setpoint_max_age_s=5"});
   daemon::InsertionSession session(scenario);
   daemon::ControlInputs inputs;
   daemon::ControlOutputs outputs;
@@ -94,7 +96,8 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
 TEST_CASE("Closed loop: a cycle registering a plant's tip and markers allocates nothing",
           "[realtime]") {
   const std::vector<std::string> overrides{
-      "gel.target_nodes=600", "compliance.mode=async", "compliance.refresh_every_steps=0",
+      "gel.target_nodes=600",   "daemon.discovery_wait_s=0",
+      "compliance.mode=async",  "compliance.refresh_every_steps=0",
       "compliance.max_age_s=5", "feedback.mode=tip_and_markers"};
   // The controller registers the gel's pose and estimates its stiffness as well.
   std::vector<std::string> controller_overrides = overrides;

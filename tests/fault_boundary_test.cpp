@@ -108,7 +108,8 @@ TEST_CASE("A reset at 1500 nodes is built off the control thread: no allocation,
           "[fault][realtime]") {
   const config::Scenario scenario = config::load_scenario(
       std::nullopt,
-      {"compliance.mode=async", "compliance.refresh_every_steps=0", "compliance.max_age_s=5"});
+      {"daemon.discovery_wait_s=0", "compliance.mode=async", "compliance.refresh_every_steps=0",
+       "compliance.max_age_s=5"});  // no DDS here: no discovery to wait for
   LoopFixture run(scenario);
   daemon::SessionLoader loader(
       [](const std::string&, const std::string&) -> config::Scenario {

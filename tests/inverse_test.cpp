@@ -361,26 +361,25 @@ TEST_CASE("Joint step: over the limits, the damping rises and sheds the weak dir
 TEST_CASE("Joint step: its pace is the share of the tracking step that fits the bounds",
           "[inverse]") {
   robot::JointLimits limits = unit_limits();
-  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Zero();
-  J(0, 0) = 1.0;
-  J(1, 1) = 0.01;  // weak: the step on T asks 0.1 rad of joint 1, 50 times max_step_rad
-  J(2, 2) = 1.0;
-  J(3, 3) = 1.0;
-  const Eigen::Vector4d T(0.001, 0.001, 0.0, 0.0);
+  fem::ObjectiveJacobian J = fem::ObjectiveJacobian::Identity();
+  const Eigen::Vector4d T(0.001, 0.004, 0.0, 0.0);  // asks dq1 = -0.004: twice max_step_rad
   fem::JointStepLimits step{.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
-  // The Levenberg-Marquardt step fits without scaling, but the tracking it needs does not: the
-  // pace says so, 0.002 / 0.1.
   fem::JointStep taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
-  CHECK_THAT(taken.pace, WithinRel(0.02, 1e-9));
+  CHECK_THAT(taken.pace, WithinRel(0.5, 1e-9));
   // The smoothing's pull towards the last step does not hide the lag: the same pace.
   step.smoothing = 1e-3;
-  step.last_step_rad << -0.001, 0.002, 0.0, 0.0, 0.0, 0.0;
+  step.last_step_rad << -0.001, -0.002, 0.0, 0.0, 0.0, 0.0;
   taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
-  CHECK_THAT(taken.pace, WithinRel(0.02, 1e-9));
-  // A step within the bounds is taken at full pace.
+  CHECK_THAT(taken.pace, WithinRel(0.5, 1e-9));
+  // A weak direction asking 50 times the bound: the pace stops at its floor.
   step = {.damping = 0.0, .max_step_rad = 0.002, .period_s = 0.025};
+  J(1, 1) = 0.01;
+  const Eigen::Vector4d weak(0.001, 0.001, 0.0, 0.0);
+  taken = fem::joint_step(J, weak, robot::JointVector::Zero(), limits, step).value();
+  CHECK(taken.pace == fem::kSlowestPace);
+  // A step within the bounds is taken at full pace.
   J(1, 1) = 1.0;
-  taken = fem::joint_step(J, T, robot::JointVector::Zero(), limits, step).value();
+  taken = fem::joint_step(J, weak, robot::JointVector::Zero(), limits, step).value();
   CHECK(taken.pace == 1.0);
   CHECK_THAT(taken.dq_rad[1], WithinAbs(-0.001, 1e-15));
 }

@@ -106,10 +106,22 @@ TEST_CASE("MeasuredRobot: an insertion is measured when a driver is there at its
   const auto read = [&](bool stepping) {
     return robot.read(mailbox, stepping, kNow_ns, commands, last_rad, error_rad, reason);
   };
-  // Not stepping: the first measurement is the hold's anchor, once.
-  mailbox.publish(measured(JointVector::Constant(0.5), 0.0));
+  // Not stepping: the measurements are the hold's anchor once kAgreeingSamples in a row agree
+  // within kAgreement_rad. A robot still moving (by hand, or a driver's default pose before its
+  // first reading) does not agree; each jump starts the run again.
+  CHECK_FALSE(robot.pose_known());
+  mailbox.publish(measured(JointVector::Constant(0.0), 0.0));
+  CHECK(read(false) == MeasuredRobot::Reading::none);
+  for (int i = 0; i < MeasuredRobot::kAgreeingSamples - 1; ++i) {
+    mailbox.publish(measured(JointVector::Constant(0.5 + 0.0002 * i), 0.0));
+    CHECK(read(false) == MeasuredRobot::Reading::none);
+    CHECK(read(false) == MeasuredRobot::Reading::none);  // no new sample: nothing counted
+  }
+  CHECK_FALSE(robot.pose_known());
+  mailbox.publish(measured(JointVector::Constant(0.5009), 0.0));
   CHECK(read(false) == MeasuredRobot::Reading::anchor);
-  CHECK(robot.position_rad()[0] == 0.5);
+  CHECK(robot.position_rad()[0] == 0.5009);
+  CHECK(robot.pose_known());
   mailbox.publish(measured(JointVector::Constant(0.6), 0.0));
   CHECK(read(false) == MeasuredRobot::Reading::none);
   // A fresh measurement at START: measured, and its following error drives the step.

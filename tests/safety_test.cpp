@@ -224,10 +224,12 @@ TEST_CASE("A tip that settles off the path's end is a FAULT, not DONE", "[safety
       small_scenario({"run.max_progress_rate_per_s=0.5", "daemon.done_tolerance_m=1e-7"}));
   run.send_setpoint(1.0);
   run.inputs.actions.push(ipc::Action::start);
-  for (int cycles = 0; run.state() != daemon::State::fault && cycles < 700; ++cycles) {
+  int cycles = 0;
+  for (; run.state() != daemon::State::fault && cycles < 2000; ++cycles) {
     run.cycle();
     REQUIRE(run.state() != daemon::State::done);
   }
+  CAPTURE(cycles);
   CHECK(run.status.progress == 1.0);
   CHECK_THAT(
       std::string(run.status.fault_reason),

@@ -135,8 +135,9 @@ std::optional<JointStep> joint_step(const ObjectiveJacobian& J, const Eigen::Vec
   // step, a lagging tip would not show in it.
   JointStepLimits tracking = step;
   tracking.smoothing = 0.0;
-  const double pace =
-      1.0 / std::max(1.0, overshoot(damped_step(J, T, step.damping, tracking), limits, step));
+  const double pace = std::max(
+      kSlowestPace,
+      1.0 / std::max(1.0, overshoot(damped_step(J, T, step.damping, tracking), limits, step)));
   // Position limits: a joint at its limit stops there, the others keep their step.
   return JointStep{.dq_rad = limits.clamp(q + dq) - q, .pace = pace};
 }

@@ -29,6 +29,11 @@ using ObjectiveJacobian = Eigen::Matrix<double, 4, 6>;
 /// 0.084 mm; without a ceiling the approach drifts sideways (docs/controller.md).
 inline constexpr double kWeakDirections = 0.1;
 
+/// The pace's floor (JointStep::pace): on a path the needle cannot follow the tracking step never
+/// fits, and an insertion slowed without a floor would crawl (the S-curve limit with its pursuit
+/// rows off took 14 times as long); a quarter keeps it within four times its schedule.
+inline constexpr double kSlowestPace = 0.25;
+
 struct JointStepLimits {
   double damping = 0.0;       ///< lambda^2 added to J J^T
   double max_step_rad = 0.0;  ///< per joint and step

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <string_view>
 #include <thread>
 
 #include <spdlog/fmt/fmt.h>
@@ -47,6 +48,10 @@ State state_of(const ipc::Status& status) { return static_cast<State>(status.sta
 // Why the daemon cannot start an insertion now; empty when it can.
 std::string not_ready(const ipc::Status& status) {
   if (state_of(status) == State::ready) {
+    // READY but waiting for what a START needs (a robot driver's pose): the daemon says so.
+    if (std::string_view(status.hold_reason).find("START refused") != std::string_view::npos) {
+      return fmt::format("the daemon cannot start yet: {}", status.hold_reason);
+    }
     return {};
   }
   return fmt::format("the daemon is {}{}: it inserts from READY (needlectl reset)",

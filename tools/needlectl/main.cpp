@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <string_view>
 #include <thread>
 
 #include <spdlog/fmt/fmt.h>
@@ -99,13 +100,22 @@ std::string state_after(ipc::Action action) {
   }
 }
 
+// The daemon reports a reset that failed (its fresh session could not be built) in its fault
+// reason; one the status showed before the reset was sent is an earlier reset's.
+bool reset_failed(const ipc::Status& now, const ipc::Status& before) {
+  constexpr std::string_view kFailed = "the reset failed";
+  const std::string_view reason(now.fault_reason);
+  return reason.starts_with(kFailed) && reason != std::string_view(before.fault_reason);
+}
+
 // Sends the action and waits until the daemon's status shows the state it leads to, so that the
 // next command of a script finds the daemon there.
 void add_action(CLI::App& app, const char* name, const char* description, ipc::Action action,
                 const Options& options) {
   app.add_subcommand(name, description)->callback([&options, action, name] {
     needlectl::Client client(settings_of(options), max_silence(options));
-    const std::string before = needlectl::state_name(daemon_status(client, options).state);
+    const ipc::Status before_status = daemon_status(client, options);
+    const std::string before = needlectl::state_name(before_status.state);
     client.wait_for_daemon(2s);
     client.send(action);
     std::this_thread::sleep_for(100ms);  // let reliable delivery finish before leaving
@@ -120,7 +130,12 @@ void add_action(CLI::App& app, const char* name, const char* description, ipc::A
             fmt::format("{} was not taken: the daemon stayed {} (from {})", name, state, before));
       }
       client.status(200ms);
-      state = needlectl::state_name(client.alive_status().state);
+      const ipc::Status& now = client.alive_status();
+      state = needlectl::state_name(now.state);
+      // A reset whose fresh session cannot be built answers at once, with the reason.
+      if (action == ipc::Action::reset && reset_failed(now, before_status)) {
+        throw std::runtime_error(fmt::format("reset was not taken: {}", now.fault_reason));
+      }
     }
   });
 }

@@ -44,7 +44,8 @@ string<=255 rejected_sample_reason
 # thread): its growth over hours is a leak (bench/soak_bench).
 uint64 heap_in_use_bytes
 # Why the state is HOLD: paused, the setpoint stale, or the closed loop's measurement
-# stale ("" in every other state).
+# stale; outside HOLD, why no joint command is sent yet (DDS discovery's wait, or an
+# expected robot driver's pose not known: "... START refused"); "" otherwise.
 string<=255 hold_reason
 # The closed loop on the measurements (feedback.mode: 0 none, 1 tip, 2 tip and markers),
 # this insertion's: the newest accepted tip measurement's age (inf before the first),
