@@ -49,7 +49,8 @@ ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings
       progress_(session.scenario().run),
       overruns_(settings.max_consecutive_overruns),
       end_(settings.done_tolerance_m, settings.rate_Hz),
-      robot_({settings.joint_state_max_age_s, settings.max_joint_deviation_rad}) {
+      robot_({settings.joint_state_max_age_s, settings.max_joint_deviation_rad}),
+      gate_(settings.discovery_wait_s, settings.expect_robot_driver) {
   machine_.handle(Event::trajectory);  // the scenario's path is loaded
 }
 
@@ -75,10 +76,8 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   adopt_offered_session();
   inputs_.rejections.read_new(rejections_);
   check_other_controllers();
-  if (discovery_end_ns_ == 0) {
-    discovery_end_ns_ = now_ns + static_cast<std::int64_t>(settings_.discovery_wait_s * 1e9);
-  }
-  if (now_ns >= discovery_end_ns_) {  // until then the operator's actions wait in their queue
+  gate_.begin_cycle(now_ns);
+  if (gate_.discovery_over()) {  // until then the operator's actions wait in their queue
     apply_actions();
   }
   check_setpoint(now_ns);
@@ -108,10 +107,10 @@ void ControlLoop::adopt_offered_session() {
     return;
   }
   exchange_->take_rejection(rejection_);
-  if (reset_pending_ && exchange_->take_fresh_session_failure(reset_failure_)) {
+  if (reset_pending_ && exchange_->take_fresh_session_failure(fault_text_)) {
     reset_pending_ = false;  // FAULT, with the reset's reason
     machine_.handle(Event::fault);
-    fault_.format("the reset failed: %s", reset_failure_.reason.data());
+    fault_.format("the reset failed: %s", fault_text_.c_str());
     return;
   }
   const State state = machine_.state();
@@ -160,9 +159,9 @@ void ControlLoop::apply_actions() {
   }
 }
 
-// With a robot driver expected, START waits for its pose (the status says so: waiting_reason).
+// With a robot driver expected, START waits for its pose (the status says why).
 void ControlLoop::start() {
-  if (settings_.expect_robot_driver && !robot_.pose_known()) {
+  if (!gate_.may_start(robot_.pose_known())) {
     return;
   }
   if (machine_.handle(Event::start)) {
@@ -261,8 +260,8 @@ void ControlLoop::follow_measured_robot() {
     fault(kOutsideLimitsFault);
     return;
   }
-  if (!commanded_ || (measured_rad - guard_.last_q_rad()).cwiseAbs().maxCoeff() >
-                         settings_.max_joint_deviation_rad) {
+  if (!gate_.commanded() || (measured_rad - guard_.last_q_rad()).cwiseAbs().maxCoeff() >
+                                settings_.max_joint_deviation_rad) {
     guard_.stand_at(measured_rad);
     approach_.stop();
     at_start_ = measured_rad == session_->start().ik.q_rad;
@@ -270,26 +269,6 @@ void ControlLoop::follow_measured_robot() {
   if (session_->needle_in_gel(measured_rad)) {
     fault(kNeedleInGelFault);
   }
-}
-
-// Commands leave once discovery had its time and, with a driver expected, the robot's pose is
-// known; never while another controller commands the robot.
-bool ControlLoop::commanding() const {
-  return others_.count == 0 && now_ns_ >= discovery_end_ns_ &&
-         (!settings_.expect_robot_driver || robot_.pose_known());
-}
-
-// Why the daemon does not command the robot yet (static text), or nullptr.
-const char* ControlLoop::waiting_reason() const {
-  if (now_ns_ < discovery_end_ns_) {
-    return "waiting daemon.discovery_wait_s for DDS discovery to show any other controller of this "
-           "robot: no joint command yet, actions wait";
-  }
-  if (settings_.expect_robot_driver && !robot_.pose_known()) {
-    return "waiting for the robot driver's joint states to agree on the robot's pose "
-           "(daemon.expect_robot_driver): no joint command yet, START refused";
-  }
-  return nullptr;
 }
 
 // One controller per robot: while another writes this robot's joint commands, FAULT and send none.
@@ -306,145 +285,6 @@ void ControlLoop::check_thread_faults() {
       inputs_.publisher_thread_fault.read_new(fault_text_)) {
     fault(fault_text_);
   }
-}
-
-// The c the step follows (runtime/progress_limiter.hpp); it advances only while the controller
-// steps from the start pose.
-double ControlLoop::next_progress(std::int64_t now_ns) {
-  if (!machine_.stepping() || !at_start_) {
-    progress_.hold();
-    return progress_.progress();
-  }
-  return progress_.follow(setpoint_.progress, static_cast<double>(now_ns) * 1e-9,
-                          session_->progress_factor());
-}
-
-void ControlLoop::fault(const fem::FaultText& reason) {
-  if (machine_.handle(Event::fault)) {
-    fault_ = reason;
-  }
-}
-
-// The control thread's fault boundary (ARCHITECTURE.md section 5c): an exception from the step (a
-// solver wrapper's, bad_alloc, invalid_argument from the path) is a FAULT with its reason, and the
-// command holds. Copying the reason allocates nothing (fixed-size text).
-CycleResult ControlLoop::guarded_advance(double c) {
-  try {
-    return advance(c);
-  } catch (const std::exception& error) {
-    fault_text_.format("the control step failed: %s", error.what());
-  } catch (...) {
-    fault_text_ = "the control step failed: an exception of unknown type";
-  }
-  fault(fault_text_);
-  return held(c);
-}
-
-// The last command again, standing (the errors without it, should even they throw).
-CycleResult ControlLoop::held(double c) {
-  CycleResult result;
-  try {
-    result = session_->hold(c);
-  } catch (...) {
-    result = CycleResult{};
-  }
-  stand(result);
-  return result;
-}
-
-// The last admitted command again, standing; an approach under way stops.
-void ControlLoop::stand(CycleResult& result) {
-  result.q_rad = guard_.last_q_rad();
-  result.qdot_rad_s.setZero();
-  approach_.stop();
-}
-
-CycleResult ControlLoop::advance(double c) {
-  if (!machine_.stepping()) {
-    return held(c);
-  }
-  if (!at_start_) {
-    return approach_start(c);
-  }
-  CycleResult result = session_->cycle(c);
-  if (result.hold_reason != nullptr) {
-    return held_by_session(result);
-  }
-  if (!result.ok()) {
-    fault(result.step.fault);
-    return result;
-  }
-  if (result.in_gel) {
-    machine_.handle(Event::entered_gel);
-  }
-  judge_end(result);
-  return result;
-}
-
-// The session held (no fresh measurement, or the worker behind): HOLD with its reason, and as
-// every HOLD the last command, standing (no approach is under way: the start pose is reached).
-CycleResult ControlLoop::held_by_session(CycleResult result) {
-  if (result.waiting_for_worker) {
-    worker_hold_reason_ = result.hold_reason;
-    machine_.handle(Event::worker_behind);
-  } else {
-    measurement_hold_reason_ = result.hold_reason;
-    machine_.handle(Event::measurement_stale);
-  }
-  stand(result);
-  return result;
-}
-
-// APPROACH before the start pose is reached: the limited-speed joint move to it
-// (runtime/joint_approach.hpp); the inverse steps start from the start pose.
-CycleResult ControlLoop::approach_start(double c) {
-  CycleResult result = session_->hold(c);
-  const robot::JointVector& start_rad = session_->start().ik.q_rad;
-  result.q_rad = approach_.next(guard_.last_q_rad(), start_rad);
-  result.qdot_rad_s = (result.q_rad - guard_.last_q_rad()) * settings_.rate_Hz;
-  at_start_ = result.q_rad == start_rad;
-  return result;
-}
-
-void ControlLoop::judge_end(const CycleResult& result) {
-  switch (end_.judge(result, fault_text_)) {
-    case EndCheck::Verdict::inserting:
-      break;
-    case EndCheck::Verdict::done:
-      machine_.handle(Event::reached_end);
-      break;
-    case EndCheck::Verdict::off_target:
-      fault(fault_text_);
-      break;
-  }
-}
-
-// The last check before a command leaves (ARCHITECTURE.md section 5c): one that fails is not
-// sent; FAULT, and the last admitted command holds.
-void ControlLoop::guard(CycleResult& result) {
-  if (guard_.admit(result.q_rad, result.qdot_rad_s, fault_text_)) {
-    return;
-  }
-  fault(fault_text_);
-  stand(result);
-}
-
-void ControlLoop::write(const CycleResult& result, double step_s) {
-  commanded_ = commanded_ || commanding();
-  writer_.write({.result = result,
-                 .state = machine_.state(),
-                 .fault = fault_,
-                 .counts = clock_.counts(),
-                 .session = *session_,
-                 .trajectory_rejection = rejection_,
-                 .sample_rejections = rejections_,
-                 .setpoint_sequence_number = setpoint_.sequence_number,
-                 .progress = progress_.progress(),
-                 .progress_limited_cycles = progress_.limited_cycles(),
-                 .send_command = commanding(),
-                 .hold = hold_reasons(machine_, measurement_hold_reason_, worker_hold_reason_),
-                 .waiting = waiting_reason()},
-                machine_.stepping(), step_s);
 }
 
 }  // namespace needlesteer::daemon

@@ -3,12 +3,13 @@
 // CLOCK_MONOTONIC, in three parts:
 //   read    the newest setpoint, the operator's actions, the measured joints and (closed loop) the
 //           tip and marker measurements from the lock-free mailboxes (loop_mailboxes.hpp), each
-//           checked (input_checks.hpp) and turned into the state machine's events;
+//           checked (input_checks.hpp) and turned into the state machine's events; whether the
+//           robot may be commanded yet (startup_gate.hpp) (control_loop.cpp);
 //   decide  the inverse step while inserting, the approach to a new start pose before, or the
 //           last command held; the end judged (end_check.hpp); the command's last check
 //           (runtime/command_guard.hpp);
 //   write   the cycle's samples and the status (status_encoding.hpp) handed to the publisher
-//           thread through a lock-free queue.
+//           thread through a lock-free queue (decide and write: control_decide.cpp).
 // No DDS call, no lock, no logging and no allocation in a cycle (docs/DAEMON.md).
 #include <atomic>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include "daemon/loop_mailboxes.hpp"
 #include "daemon/measured_robot.hpp"
 #include "daemon/session_exchange.hpp"
+#include "daemon/startup_gate.hpp"
 #include "daemon/status_encoding.hpp"
 #include "runtime/command_guard.hpp"
 #include "runtime/cycle_clock.hpp"
@@ -88,8 +90,6 @@ class ControlLoop {
   void check_thread_faults();
   [[nodiscard]] bool registering() const;
   void follow_measured_robot();
-  [[nodiscard]] bool commanding() const;
-  [[nodiscard]] const char* waiting_reason() const;
   // decide
   double next_progress(std::int64_t now_ns);
   CycleResult guarded_advance(double c);
@@ -123,8 +123,7 @@ class ControlLoop {
   LoopSettings settings_;
   CycleWriter writer_;
   TrajectoryRejection rejection_;
-  TrajectoryRejection reset_failure_;  ///< why the reset's fresh session could not be built
-  fem::FaultText fault_text_;          ///< scratch: a fault's reason with numbers in it
+  fem::FaultText fault_text_;  ///< scratch: a fault's reason with numbers in it
   SampleRejections rejections_;
   OtherControllers others_;
   runtime::ProgressLimiter progress_;  ///< the c the controller follows: the setpoint, limited
@@ -132,13 +131,11 @@ class ControlLoop {
   EndCheck end_;
   MeasuredRobot robot_;
   std::int64_t now_ns_ = 0;  ///< the cycle's start
-  /// The first cycle's start plus daemon.discovery_wait_s (0 before the first cycle).
-  std::int64_t discovery_end_ns_ = 0;
+  StartupGate gate_;
   StateMachine machine_;
   bool have_setpoint_ = false;
   bool reset_pending_ = false;  ///< a reset asked for the fresh session it waits for
-  bool at_start_ = true;    ///< the command has reached the session's start pose (else: approach)
-  bool commanded_ = false;  ///< a joint command was sent
+  bool at_start_ = true;  ///< the command has reached the session's start pose (else: approach)
 };
 
 }  // namespace needlesteer::daemon

@@ -17,26 +17,13 @@ void SessionExchange::offer(std::unique_ptr<InsertionSession> session) {
   }
 }
 
-namespace {
-
-void write_rejection(runtime::LatestValue<TrajectoryRejection>& slot, std::uint32_t sequence_number,
-                     std::string_view reason) {
-  TrajectoryRejection& rejection = slot.write_slot();
+void SessionExchange::reject(std::uint32_t sequence_number, std::string_view reason) {
+  TrajectoryRejection& rejection = rejection_.write_slot();
   rejection.sequence_number = sequence_number;
   const std::size_t n = std::min(reason.size(), rejection.reason.size() - 1);
   std::copy_n(reason.begin(), n, rejection.reason.begin());
   rejection.reason[n] = '\0';
-  slot.publish_written();
-}
-
-}  // namespace
-
-void SessionExchange::reject(std::uint32_t sequence_number, std::string_view reason) {
-  write_rejection(rejection_, sequence_number, reason);
-}
-
-void SessionExchange::fail_fresh_session(std::string_view reason) {
-  write_rejection(fresh_failure_, 0, reason);
+  rejection_.publish_written();
 }
 
 void SessionExchange::free_retired() {
@@ -64,10 +51,6 @@ InsertionSession* SessionExchange::swap(InsertionSession* running) {
 
 bool SessionExchange::take_rejection(TrajectoryRejection& rejection) {
   return rejection_.read_new(rejection);
-}
-
-bool SessionExchange::take_fresh_session_failure(TrajectoryRejection& failure) {
-  return fresh_failure_.read_new(failure);
 }
 
 }  // namespace needlesteer::daemon

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fem/sim/fault_text.hpp"
 #include "runtime/insertion_session.hpp"
 #include "runtime/latest_value.hpp"
 #include "runtime/spsc_queue.hpp"
@@ -40,7 +41,10 @@ class SessionExchange {
   void offer(std::unique_ptr<InsertionSession> session);
   void reject(std::uint32_t sequence_number, std::string_view reason);
   /// The fresh session a reset asked for could not be built: the reason, for the status.
-  void fail_fresh_session(std::string_view reason);
+  void fail_fresh_session(std::string_view reason) {
+    fresh_failure_.write_slot().set(reason);
+    fresh_failure_.publish_written();
+  }
   /// Frees the sessions the control thread has let go.
   void free_retired();
   /// Whether the control thread asked for a fresh session (a reset) since the last call.
@@ -55,7 +59,9 @@ class SessionExchange {
   /// The newest rejection, when there is a new one.
   bool take_rejection(TrajectoryRejection& rejection);
   /// Why the fresh session could not be built, when a reset's build failed since the last call.
-  bool take_fresh_session_failure(TrajectoryRejection& failure);
+  bool take_fresh_session_failure(fem::FaultText& reason) {
+    return fresh_failure_.read_new(reason);
+  }
   /// Asks the loader for a fresh session of the newest trajectory (a reset): offered, then
   /// taken by swap like a new trajectory's.
   void request_fresh_session() { fresh_requested_.store(true); }
@@ -72,7 +78,7 @@ class SessionExchange {
   std::atomic<bool> fresh_requested_{false};
   std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
   runtime::LatestValue<TrajectoryRejection> rejection_;
-  runtime::LatestValue<TrajectoryRejection> fresh_failure_;  ///< sequence_number: unused (0)
+  runtime::LatestValue<fem::FaultText> fresh_failure_;
 };
 
 }  // namespace needlesteer::daemon

@@ -171,36 +171,34 @@ struct Run {
   // (the progress factor). The run's length, and a replay's clock: its motion waits with the
   // worker as c does.
   double progressed = 0.0;
-  int cycles = 0;  ///< run so far
-  // The cycles in a row c has been at the schedule's last setpoint: c lags the schedule where the
-  // setpoint changes faster than the limiter lets it, or the controller's pace slows it.
+  // The schedule's last setpoint, and the cycles in a row c has been there: c lags the schedule
+  // where the setpoint changes faster than the limiter lets it, or the controller's pace slows it.
+  const double last_setpoint =
+      config::setpoint_at(request.scenario.run, config::setpoint_end_s(request.scenario.run));
+  const int settle_cycles = static_cast<int>(
+      std::ceil(runtime::InsertionSession::kSettle_s * request.scenario.run.rate_Hz - 1e-9));
   int cycles_at_last_setpoint = 0;
 
-  // The run ends after its cycles' worth of progress (steps) and, when it follows a path, once c
-  // has been at the schedule's end for the settling time (a replay's motion has its own length);
-  // a run cut to max_steps ends after that many cycles.
-  [[nodiscard]] bool finished(int steps) const {
+  // After `cycles`: the run ends after its cycles' worth of progress (steps) and, when it follows
+  // a path, once c has been at the schedule's end for the settling time (a replay's motion has its
+  // own length); a run cut to max_steps ends after that many cycles.
+  [[nodiscard]] bool finished(int cycles, int steps) const {
     if (request.max_steps > 0 && cycles >= request.max_steps) {
       return true;
     }
-    const int settle = static_cast<int>(
-        std::ceil(runtime::InsertionSession::kSettle_s * request.scenario.run.rate_Hz - 1e-9));
-    const bool whole_path = request.controller != runtime::Controller::replay;
-    return progressed >= steps - 1e-9 && (!whole_path || cycles_at_last_setpoint >= settle);
+    return progressed >= steps - 1e-9 && (request.controller == runtime::Controller::replay ||
+                                          cycles_at_last_setpoint >= settle_cycles);
   }
 
   // One control step and its measurement; false (with the fault) when the step failed.
   bool advance(int k, StepRecord& record, std::string& fault) {
     record.step = k;
-    cycles = k;
     record.t_s = k / request.scenario.run.rate_Hz;
     const double factor = session.progress_factor();
     progressed += factor;
     const double progress_t_s = progressed / request.scenario.run.rate_Hz;
     const double c =
         progress.follow(config::setpoint_at(request.scenario.run, record.t_s), record.t_s, factor);
-    const double last_setpoint =
-        config::setpoint_at(request.scenario.run, config::setpoint_end_s(request.scenario.run));
     cycles_at_last_setpoint = c >= last_setpoint - 1e-12 ? cycles_at_last_setpoint + 1 : 0;
     if (plant) {
       plant->feed(record.t_s, session);
@@ -271,7 +269,7 @@ RunResult run_insertion(const RunRequest& request) {
                run.session.mesh().tet_count(), steps);
   RunResult result;
   Pacer pacer(request.paced ? request.scenario.run.rate_Hz : 0.0);
-  for (int k = 1; !run.finished(steps); ++k) {
+  for (int k = 1; !run.finished(k - 1, steps); ++k) {
     if (k > kMaxCyclesPerStep * steps) {
       result.fault = fmt::format("the compliance worker held the run for {} cycles", k - steps);
       break;

@@ -17,8 +17,11 @@ double ProgressLimiter::follow(double setpoint, double now_s, double factor) {
     ++limited_cycles_;
     progress_ += factor * std::copysign(largest, change);
   } else {
-    // At full pace c is the setpoint itself (no rounding drift from adding changes).
-    progress_ = factor == 1.0 ? setpoint : progress_ + factor * change;
+    // At full pace c is the setpoint itself (no rounding drift from adding changes). Slowed, c
+    // closes a share of the gap each cycle, which never closes it: within kArrived of the
+    // setpoint it is the setpoint (else c would stop one rounding short of 1, never at the end).
+    const double paced = progress_ + factor * change;
+    progress_ = factor == 1.0 || std::abs(setpoint - paced) <= kArrived ? setpoint : paced;
   }
   return progress_;
 }

@@ -12,6 +12,9 @@ namespace needlesteer::runtime {
 
 class ProgressLimiter {
  public:
+  /// A slowed c this close to its setpoint takes it (75 nm on a 75 mm path).
+  static constexpr double kArrived = 1e-9;
+
   /// run: its max_progress_rate_per_s and rate_Hz (the cycle's period).
   explicit ProgressLimiter(const config::RunConfig& run);
 

@@ -74,9 +74,9 @@ TEST_CASE("needlesteer run --plant: a seeded closed-loop run reproduces to the l
   const nlohmann::json b = run_with_plant(second, arguments);
   CHECK(a["plant_target_error_mean_mm"] == b["plant_target_error_mean_mm"]);
   const auto trace = untimed_trace(first);
-  // 260 cycles of the short run's schedule and settling, and more where the controller's pace
-  // slowed it (measured 299).
-  CHECK(trace.size() >= 260);
+  // 260 cycles of the short run's schedule and settling, and 39 more where the controller's pace
+  // slowed it (the standoff closed before c moves on).
+  CHECK(trace.size() == 299);
   CHECK(trace == untimed_trace(second));
   // 10 % of the readings lost, none refused; the model is registered to the others.
   CHECK(a["measurements_accepted"].get<int>() > 200);

@@ -137,8 +137,8 @@ TEST_CASE("A setpoint faster than the joints can follow slows the insertion, and
   // joint step bound (controller.max_joint_step_rad, 0.08 rad/s) cannot translate the needle base
   // that fast. Taken at the setpoint's pace the tip fell behind, the needle bent to its stress
   // bound and the run ended 2.06 mm from the target (mean 0.77 mm, 420 steps); slowed to the
-  // joints' pace (fem::JointStep::pace), measured 0.099 / 0.39 mm mean / max, final 0.055 mm, in
-  // 668 steps.
+  // joints' pace (fem::JointStep::pace), measured 0.102 / 0.41 mm mean / max, final 0.056 mm, in
+  // 670 steps.
   const TemporaryFolder out;
   const nlohmann::json fast =
       run_scenario(out, "simple.toml", " --set run.setpoint_speed_per_s=0.1");

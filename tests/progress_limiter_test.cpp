@@ -50,6 +50,24 @@ TEST_CASE("ProgressLimiter: the progress factor scales the change, and 0 holds",
   CHECK(progress.follow(1.0, 1.05, 0.0) == held);
 }
 
+TEST_CASE("ProgressLimiter: slowed, c still reaches its setpoint exactly, in finite time",
+          "[runtime]") {
+  // A quarter of the gap a cycle never closes it: without the snap c stopped one rounding below 1
+  // and the insertion never reached its end.
+  needlesteer::config::RunConfig run;
+  run.rate_Hz = 40.0;
+  run.max_progress_rate_per_s = 100.0;  // no rate limit here: the gap alone
+  ProgressLimiter progress(run);
+  REQUIRE(progress.follow(0.999, 1.0, 1.0) == 0.999);
+  double c = 0.0;
+  int cycles = 0;
+  for (; cycles < 200 && c != 1.0; ++cycles) {
+    c = progress.follow(1.0, 1.0 + 0.025 * (cycles + 1), 0.25);
+  }
+  CHECK(c == 1.0);
+  CHECK(cycles < 100);  // 0.001 * 0.75^k falls below 1e-9 at k = 49
+}
+
 TEST_CASE("ProgressLimiter: time held is no licence to jump, and a restart is c = 0", "[runtime]") {
   ProgressLimiter progress = limiter();
   progress.follow(0.0025, 1.0, 1.0);
