@@ -79,6 +79,7 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   gate_.begin_cycle(now_ns);
   if (gate_.discovery_over()) {  // until then the operator's actions wait in their queue
     apply_actions();
+    outputs_.taking_actions.store(true, std::memory_order_relaxed);
   }
   check_setpoint(now_ns);
   if (overruns_.exceeded(clock_.counts().overruns)) {
@@ -165,6 +166,7 @@ void ControlLoop::start() {
     return;
   }
   if (machine_.handle(Event::start)) {
+    gate_.started();
     robot_.start(now_ns_, inputs_.joint_state_writers.load(std::memory_order_relaxed) > 0);
     progress_.restart();
   }
@@ -252,8 +254,9 @@ bool ControlLoop::registering() const {
 // motion, so that no command pulls the robot back in one cycle and the next approach starts where
 // it stands; before the first command is sent the hold is the measured pose itself. Once only: a
 // driver with an offset would otherwise walk the hold away. A pose outside the joint limits, or
-// with the needle in the gel (an insertion interrupted by a restart), is a FAULT: no command can
-// hold it, and no approach may drag the needle through the tissue (docs/SAFETY.md rule 9).
+// with the needle in the gel before this daemon started an insertion (one interrupted by a
+// restart), is a FAULT: no command can hold it, and no approach may drag the needle through the
+// tissue (docs/SAFETY.md rule 9).
 void ControlLoop::follow_measured_robot() {
   const robot::JointVector& measured_rad = robot_.position_rad();
   if (session_->model().chain.limits().clamp(measured_rad) != measured_rad) {
@@ -266,7 +269,7 @@ void ControlLoop::follow_measured_robot() {
     approach_.stop();
     at_start_ = measured_rad == session_->start().ik.q_rad;
   }
-  if (session_->needle_in_gel(measured_rad)) {
+  if (gate_.pose_inherited() && session_->needle_in_gel(measured_rad)) {
     fault(kNeedleInGelFault);
   }
 }

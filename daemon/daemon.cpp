@@ -73,9 +73,16 @@ void Daemon::supervise() {
   const auto tick = interval ? std::chrono::duration_cast<std::chrono::milliseconds>(*interval / 4)
                              : std::chrono::milliseconds(250);
   int ticks = 0;
+  bool ready = false;
   while (!stop_signal_within(std::max(tick, std::chrono::milliseconds(10)))) {
     if (healthy()) {
       notify_watchdog();
+    }
+    // READY once the control loop takes actions (after daemon.discovery_wait_s): a client that
+    // waits for it finds its START taken at once.
+    if (!ready && outputs_.taking_actions.load(std::memory_order_relaxed)) {
+      ready = true;
+      notify_ready("READY, waiting for a start command");
     }
     if (++ticks % 4 == 0) {
       notify_status(fmt::format("{}, {} cycles, {} overruns", to_string(outputs_.state.load()),
@@ -119,7 +126,6 @@ int Daemon::run() {
                publisher_.shared_memory() ? "shared memory (iceoryx)" : "the network (UDP)",
                interfaces_taken(scenario_.daemon.dds_interface),
                scenario_.daemon.security.enabled() ? ", DDS Security on" : "");
-  notify_ready("READY, waiting for a start command");
   supervise();
   notify_stopping();
   spdlog::info("stopping");

@@ -72,7 +72,9 @@ struct ControlOutputs {
   runtime::LatestValue<ipc::Status> status;   ///< the newest status, published at its own rate
   std::atomic<std::int64_t> heartbeat_ns{0};  ///< end of the last cycle: the watchdog's evidence
   std::atomic<State> state{State::idle};      ///< after the last cycle
-  std::atomic<std::uint64_t> dropped{0};      ///< cycles the publisher fell behind on
+  /// The discovery wait is over: the operator's actions are taken (systemd's READY=1 waits for it).
+  std::atomic<bool> taking_actions{false};
+  std::atomic<std::uint64_t> dropped{0};  ///< cycles the publisher fell behind on
 };
 
 }  // namespace needlesteer::daemon

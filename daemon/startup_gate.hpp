@@ -32,6 +32,11 @@ class StartupGate {
   /// After each cycle's write: whether a command has ever been sent.
   void sent(bool commanded) { commanded_ = commanded_ || commanded; }
   [[nodiscard]] bool commanded() const { return commanded_; }
+  /// A START was taken: from now on the robot's pose is this daemon's doing (a needle in the gel
+  /// after its DONE is no interrupted insertion).
+  void started() { inserted_ = true; }
+  /// No insertion of this daemon's yet: a needle found in the gel is another run's, interrupted.
+  [[nodiscard]] bool pose_inherited() const { return !inserted_; }
 
  private:
   std::int64_t discovery_wait_ns_;
@@ -40,6 +45,7 @@ class StartupGate {
   bool expect_robot_driver_;
   bool started_ = false;
   bool commanded_ = false;
+  bool inserted_ = false;
 };
 
 }  // namespace needlesteer::daemon

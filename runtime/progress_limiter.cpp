@@ -1,5 +1,6 @@
 #include "runtime/progress_limiter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace needlesteer::runtime {
@@ -8,7 +9,12 @@ ProgressLimiter::ProgressLimiter(const config::RunConfig& run)
     : max_rate_per_s_(run.max_progress_rate_per_s), period_s_(1.0 / run.rate_Hz) {}
 
 double ProgressLimiter::follow(double setpoint, double now_s, double factor) {
-  const double elapsed_s = following_ ? now_s - last_s_ : period_s_;
+  // In whole periods (at least one): a cycle woken a little late or early may change c by as much
+  // as any other, so that the same setpoints give the same c bit for bit however loaded the
+  // machine; cycles skipped after an overrun still count.
+  const double periods =
+      following_ ? std::max(1.0, std::round((now_s - last_s_) / period_s_)) : 1.0;
+  const double elapsed_s = periods * period_s_;
   last_s_ = now_s;
   following_ = true;
   const double largest = max_rate_per_s_ * elapsed_s;

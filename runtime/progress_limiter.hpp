@@ -20,7 +20,8 @@ class ProgressLimiter {
 
   /// The c to follow after a cycle that ends at now_s (any monotonic clock, s), toward the
   /// setpoint; factor in [0, 1] is the session's progress factor. The time since the previous
-  /// follow() bounds the change (one period after a hold or a restart). Real-time safe.
+  /// follow(), in whole periods (at least one; one after a hold or a restart), bounds the change.
+  /// Real-time safe.
   double follow(double setpoint, double now_s, double factor);
   /// The insertion does not step this cycle: c stays, and the next follow() counts one period
   /// (the time held is no licence to jump). Real-time safe.

@@ -128,8 +128,9 @@ TEST_CASE("A robot found with the needle in the gel is not resumed: FAULT, and n
   CHECK_THAT(std::string(run.status.fault_reason), Contains("needle in the gel"));
 }
 
-TEST_CASE("A reset whose fresh session cannot be built is a FAULT with the reason, and may be retried",
-          "[safety]") {
+TEST_CASE(
+    "A reset whose fresh session cannot be built is a FAULT with the reason, and may be retried",
+    "[safety]") {
   const config::Scenario scenario = small_scenario();
   LoopFixture run(scenario);
   run.inputs.actions.push(ipc::Action::abort);
