@@ -75,9 +75,10 @@ class SessionExchange {
   runtime::SpscQueue<InsertionSession*, kRetiredCapacity> retired_;  // first: cache-line aligned
   InsertionSession* first_;
   std::atomic<InsertionSession*> offered_{nullptr};
-  std::atomic<bool> fresh_requested_{false};
+  // Ordered by alignment, so the class is not padded.
   std::vector<std::unique_ptr<InsertionSession>> owned_;  ///< the loader's (and construction's)
   runtime::LatestValue<TrajectoryRejection> rejection_;
+  std::atomic<bool> fresh_requested_{false};
   runtime::LatestValue<fem::FaultText> fresh_failure_;
 };
 
