@@ -151,7 +151,7 @@ Round one_round(const Options& options, const ipc::DdsSettings& settings, pid_t 
   round.done = inserted.rfind("DONE", 0) == 0;
   round.mean_mm = number_after(inserted, "tip error mean");
   round.max_mm = number_after(inserted, "max");
-  round.final_mm = number_after(inserted, "final");
+  round.final_mm = number_after(inserted, "ended");  // "ended X mm from the target"
   hostile_burst(settings);
   std::this_thread::sleep_for(1500ms);  // a status or two after, and the client's writers gone
   ipc::Status status{};

@@ -26,6 +26,21 @@ void read_daemon_safety(TableReader& table, DaemonConfig& daemon) {
   daemon.discovery_wait_s = table.number("discovery_wait_s", Range::closed(0.0, 60.0));
 }
 
+// Below the control thread's: a worker that could preempt it would delay the control step by a
+// whole refresh.
+void read_worker_priority(TableReader& table, DaemonConfig& daemon) {
+  daemon.worker_realtime_priority = table.integer("worker_realtime_priority", Range::closed(0, 98));
+  const int control = daemon.realtime_priority;
+  if (daemon.worker_realtime_priority > 0 && daemon.worker_realtime_priority >= control) {
+    table.fail("worker_realtime_priority",
+               "the compliance worker must be below the control thread's "
+               "daemon.realtime_priority = " +
+                   std::to_string(control) + " (allowed: 0" +
+                   (control > 1 ? ", or 1 to " + std::to_string(control - 1) : std::string()) +
+                   ")");
+  }
+}
+
 // All six files or none (none: no DDS Security).
 DdsSecurityFiles read_security(TableReader table, const std::filesystem::path& base_dir) {
   DdsSecurityFiles security;
@@ -108,6 +123,7 @@ DaemonConfig read_daemon(TableReader table, const std::filesystem::path& base_di
   daemon.max_consecutive_overruns =
       table.integer("max_consecutive_overruns", Range::closed(0, 1000000));
   daemon.realtime_priority = table.integer("realtime_priority", Range::closed(0, 99));
+  read_worker_priority(table, daemon);
   daemon.cpu = table.integer("cpu", Range::closed(-1, 1023));
   daemon.lock_memory = table.boolean("lock_memory");
   daemon.dds_domain = table.integer("dds_domain", Range::closed(0, 232));

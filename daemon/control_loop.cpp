@@ -238,9 +238,16 @@ void ControlLoop::check_measurements() {
   }
 }
 
-// A HOLD for the compliance worker ends once a fresher linearisation arrived.
+// A HOLD for the compliance worker ends once a fresher linearisation arrived, and in FAULT when
+// the worker stopped.
 void ControlLoop::check_worker() {
-  if (machine_.worker_behind() && session_->worker_hold_reason() == nullptr) {
+  if (!machine_.worker_behind()) {
+    return;
+  }
+  if (const char* failure = session_->worker_failure()) {
+    fault_text_ = failure;
+    fault(fault_text_);
+  } else if (session_->worker_hold_reason() == nullptr) {
     machine_.handle(Event::worker_caught_up);
   }
 }

@@ -8,10 +8,10 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include "daemon/realtime.hpp"
 #include "daemon/secure_participant.hpp"
 #include "daemon/service_notify.hpp"
 #include "ipc/dds_settings.hpp"
+#include "runtime/thread_scheduling.hpp"
 
 namespace needlesteer::daemon {
 
@@ -46,8 +46,7 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
 
 Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with,
                runtime::SessionSeam* seam)
-    : sessions_(std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr,
-                                                   seam)),
+    : sessions_(daemon_session(scenario, seam)),
       scenario_(scenario),
       loader_(std::move(scenario_with), sessions_, scenario, seam),
       participant_(create_participant(scenario, dds_settings(scenario.daemon))),
@@ -105,21 +104,31 @@ std::string interfaces_taken(const std::string& dds_interface) {
 
 int Daemon::run() {
   if (scenario_.daemon.lock_memory) {
-    if (const std::string refused = lock_memory(); !refused.empty()) {
+    if (const std::string refused = runtime::lock_memory(); !refused.empty()) {
       spdlog::warn("{}", refused);
     }
   }
   outputs_.heartbeat_ns.store(monotonic_ns());
-  const RealtimeRequest request{scenario_.daemon.realtime_priority, scenario_.daemon.cpu};
+  const runtime::RealtimeRequest request{scenario_.daemon.realtime_priority, scenario_.daemon.cpu};
   std::thread control([&] {
-    for (const std::string& refused : make_thread_realtime(request)) {
+    runtime::name_this_thread("ns-control");
+    for (const std::string& refused : runtime::make_thread_realtime(request)) {
       spdlog::warn("control thread: {}", refused);  // before the loop: logging is allowed
     }
     loop_.run(stop_);
   });
-  std::thread inputs([&] { dds_inputs_.run(stop_); });
-  std::thread loader([&] { loader_.run(stop_); });
-  std::thread publisher([&] { publisher_.run(stop_); });
+  std::thread inputs([&] {
+    runtime::name_this_thread("ns-dds-input");
+    dds_inputs_.run(stop_);
+  });
+  std::thread loader([&] {
+    runtime::name_this_thread("ns-loader");
+    loader_.run(stop_);
+  });
+  std::thread publisher([&] {
+    runtime::name_this_thread("ns-publisher");
+    publisher_.run(stop_);
+  });
   spdlog::info("needlesteerd ready: {} Hz, {} nodes, DDS domain {} over {} from {}{}",
                scenario_.run.rate_Hz, sessions_.first().model().gel.mesh.node_count(),
                scenario_.daemon.dds_domain,

@@ -6,12 +6,14 @@
 #include "app/run_cli.hpp"
 #include "app/scenario_options.hpp"
 #include "daemon/daemon.hpp"
+#include "runtime/thread_pools.hpp"
 
 namespace needlesteer::daemon {
 
 int needlesteerd_main(int argc, char** argv, const std::function<void(CLI::App&)>& add_options,
                       runtime::SessionSeam* seam) {
-  block_stop_signals();  // before any thread: only the main thread takes them
+  runtime::note_blas_pool_threads();  // before any thread of ours: the others are the BLAS's
+  block_stop_signals();               // before any thread: only the main thread takes them
   CLI::App app{"needlesteerd: the real-time needle-insertion controller, over DDS", "needlesteerd"};
   app::ScenarioOptions scenario_options;
   // The daemon's default is the async compliance mode with a free-running worker (ARCHITECTURE.md

@@ -12,6 +12,16 @@
 
 namespace needlesteer::daemon {
 
+std::unique_ptr<InsertionSession> daemon_session(const config::Scenario& scenario,
+                                                 runtime::SessionSeam* seam) {
+  auto session =
+      std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr, seam);
+  for (const std::string& refused : session->worker_scheduling_refused()) {
+    spdlog::warn("compliance worker: {}", refused);
+  }
+  return session;
+}
+
 std::string trajectory_layer(const ipc::Trajectory& sample) {
   if (fem::FaultText reason; !ipc::accept_trajectory(sample, reason)) {
     throw std::invalid_argument(reason.c_str());
@@ -71,8 +81,7 @@ bool SessionLoader::work() {
 void SessionLoader::build_fresh() {
   try {
     const auto start = std::chrono::steady_clock::now();
-    auto session =
-        std::make_unique<InsertionSession>(newest_, runtime::Controller::inverse, nullptr, seam_);
+    auto session = daemon_session(newest_, seam_);
     session->set_trajectory_sequence_number(newest_sequence_);
     spdlog::info("reset: a fresh session built in {:.2f} s",
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -88,8 +97,7 @@ void SessionLoader::load(const ipc::Trajectory& sample) {
   try {
     const auto start = std::chrono::steady_clock::now();
     config::Scenario scenario = scenario_with_(trajectory_layer(sample), source);
-    auto session =
-        std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr, seam_);
+    auto session = daemon_session(scenario, seam_);
     session->set_trajectory_sequence_number(sample.sequence_number);
     spdlog::info("{}: {} points, path {:.1f} mm, session built in {:.1f} s", source,
                  sample.point_count, session->path_length_m() * 1e3,

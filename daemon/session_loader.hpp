@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "config/scenario.hpp"
@@ -25,6 +26,11 @@ using ScenarioWithLayer =
 /// The [trajectory] layer of a sample: its points as trajectory.points_m (G frame, m). Throws
 /// std::invalid_argument when the sample holds fewer than 2 or more than kMaxTrajectoryPoints.
 std::string trajectory_layer(const ipc::Trajectory& sample);
+
+/// A session of the daemon's (the inverse controller) for the scenario; what its compliance
+/// worker could not get of daemon.worker_realtime_priority is logged, once per session.
+std::unique_ptr<InsertionSession> daemon_session(const config::Scenario& scenario,
+                                                 runtime::SessionSeam* seam);
 
 class SessionLoader {
  public:

@@ -1,10 +1,13 @@
 #include "runtime/compliance_source.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
 #include "runtime/thread_pools.hpp"
+#include "runtime/thread_scheduling.hpp"
 
 namespace needlesteer::runtime {
 
@@ -30,8 +33,14 @@ double compliance_clock_s() {
 }
 
 ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
-                                   const config::ComplianceConfig& config, SessionSeam* seam)
-    : model_(model), config_(config), seam_(seam), request_(model), linearizer_(model) {
+                                   const config::ComplianceConfig& config, SessionSeam* seam,
+                                   int worker_priority)
+    : model_(model),
+      config_(config),
+      seam_(seam),
+      request_(model),
+      linearizer_(model),
+      worker_priority_(worker_priority) {
   if (free_running(config_)) {
     requests_ = std::make_unique<runtime::LatestValue<fem::LinearizationRequest>>(
         [&model] { return fem::LinearizationRequest(model); });
@@ -61,6 +70,33 @@ void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
   stop_.store(false);
   worker_failed_.store(false);
   worker_ = std::thread([this] { run_worker(); });
+  schedule_worker();
+  worker_cpu_s_ = -1.0;
+  worker_ran_at_s_ = now_s;
+}
+
+// Its priority for the worker and the BLAS pool; and the clock of its heartbeat.
+void ComplianceSource::schedule_worker() {
+  scheduling_refused_ = make_blas_pool_realtime(worker_priority_);
+  if (std::string refused = make_realtime(worker_.native_handle(), worker_priority_);
+      !refused.empty()) {
+    scheduling_refused_.insert(scheduling_refused_.begin(), std::move(refused));
+  }
+  if (pthread_getcpuclockid(worker_.native_handle(), &worker_clock_) != 0) {
+    worker_clock_ = CLOCK_MONOTONIC;  // no CPU clock: a heartbeat that never stops
+  }
+}
+
+double ComplianceSource::worker_silent_s(double now_s) {
+  timespec cpu{};
+  if (clock_gettime(worker_clock_, &cpu) == 0) {  // else the thread ended: silent
+    const double cpu_s = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
+    if (cpu_s != worker_cpu_s_) {
+      worker_cpu_s_ = cpu_s;
+      worker_ran_at_s_ = now_s;
+    }
+  }
+  return now_s - worker_ran_at_s_;
 }
 
 void ComplianceSource::stop_worker() {
@@ -71,6 +107,7 @@ void ComplianceSource::stop_worker() {
 }
 
 void ComplianceSource::run_worker() {
+  name_this_thread("ns-worker");
   limit_blas_threads(worker_pool_threads(config_.worker_threads));
   try {
     while (!stop_.load(std::memory_order_relaxed)) {
@@ -119,25 +156,35 @@ double ComplianceSource::fault_age_s() const {
                                : config_.max_age_s;
 }
 
+bool ComplianceSource::worker_working(const fem::InsertionData& data, double now_s) {
+  if (!free_running(config_)) {
+    return true;
+  }
+  if (worker_failed_.load(std::memory_order_acquire)) {
+    fault_ = worker_fault_;
+    return false;
+  }
+  results_->take_new();
+  const double age_s = status(data, now_s).age_s;
+  const double silent_s = worker_silent_s(now_s);
+  if (age_s > fault_age_s() && silent_s > config_.max_age_s) {
+    fault_.format(
+        "stale linearisation: %.3f s old, beyond compliance.max_age_s = %.3f s and %.0f times "
+        "the worker's last refresh (%.3f s), and the worker has not run for %.3f s: the "
+        "compliance worker stopped",
+        age_s, config_.max_age_s, kFaultRefreshes, newest().compute_s, silent_s);
+    return false;
+  }
+  return true;
+}
+
 bool ComplianceSource::prepare(fem::InsertionData& data, double now_s) {
   data.gel_linearization = nullptr;
   if (sync()) {
     return true;
   }
-  if (free_running(config_)) {
-    if (worker_failed_.load(std::memory_order_acquire)) {
-      fault_ = worker_fault_;
-      return false;
-    }
-    results_->take_new();
-    const double age_s = status(data, now_s).age_s;
-    if (age_s > fault_age_s()) {
-      fault_.format(
-          "stale linearisation: %.3f s old, beyond compliance.max_age_s = %.3f s and %.0f times "
-          "the worker's last refresh (%.3f s): the compliance worker stopped",
-          age_s, config_.max_age_s, kFaultRefreshes, newest().compute_s);
-      return false;
-    }
+  if (!worker_working(data, now_s)) {
+    return false;
   }
   data.gel_linearization = &newest();
   return true;

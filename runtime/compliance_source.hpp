@@ -10,18 +10,26 @@
 //    from 1 to 0 as the tip moves from half hold_distance_m to hold_distance_m away from where it
 //    was in the linearised state, the callers scale the insertion's progress by it, and at 0
 //    hold_reason() says so and the session holds (the state stands still) until a fresher one
-//    arrives. A linearisation older than max_age_s,
-//    or than kFaultRefreshes of the worker's own last refresh time when that is longer (a large
-//    mesh), is a fault: the worker stopped.
+//    arrives. A starved worker (a loaded machine) slows the insertion the same way. Only a worker
+//    that stopped is a fault: its linearisation older than max_age_s, or than kFaultRefreshes of
+//    its own last refresh time when that is longer (a large mesh), and the worker not run for
+//    max_age_s. Its heartbeat is its CPU time (the kernel's count): a starved or slow worker's
+//    advances, one blocked for good, or ended, does not.
+//    The worker, and the BLAS pool it factorises with, may run SCHED_FIFO (below the control
+//    thread: daemon.worker_realtime_priority).
 // The step's side (prepare, committed) allocates nothing and never blocks. The worker is the
 // compliance worker thread of ARCHITECTURE.md section 3: runtime/ owns the thread, fem/ computes.
 // The worker's body is a fault boundary: what it throws ends its work, and the next prepare()
 // is a fault with that reason.
+#include <ctime>
+
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "config/scenario.hpp"
 #include "fem/sim/fault_text.hpp"
@@ -47,8 +55,9 @@ class ComplianceSource {
  public:
   /// seam: a test's, called by the worker before each refresh (session_seam.hpp); null in
   /// production.
+  /// worker_priority: SCHED_FIFO for the free-running worker and the BLAS pool (0: ordinary).
   ComplianceSource(const fem::InsertionModel& model, const config::ComplianceConfig& config,
-                   SessionSeam* seam = nullptr);
+                   SessionSeam* seam = nullptr, int worker_priority = 0);
   ~ComplianceSource();
   ComplianceSource(const ComplianceSource&) = delete;
   ComplianceSource& operator=(const ComplianceSource&) = delete;
@@ -62,8 +71,17 @@ class ComplianceSource {
   double progress_factor(const fem::InsertionData& data);
   /// Why a step should wait for the worker (static text), or nullptr: progress_factor() is 0.
   const char* hold_reason(const fem::InsertionData& data);
+  /// What start() could not get of the worker's scheduling (worker_priority), one line each.
+  [[nodiscard]] const std::vector<std::string>& scheduling_refused() const {
+    return scheduling_refused_;
+  }
+  /// Whether the free-running worker works: false, with the reason in fault() (valid until the
+  /// next call), when it threw, or stopped (its linearisation older than fault_age_s() and its
+  /// CPU time standing still for max_age_s). Takes the newest linearisation. True in the other
+  /// modes.
+  bool worker_working(const fem::InsertionData& data, double now_s);
   /// Before a step: data.gel_linearization at the newest linearisation (null in sync). False, with
-  /// the reason in fault() (valid until the next call), when it is older than the hard bound.
+  /// the reason in fault(), when the worker does not work (worker_working).
   bool prepare(fem::InsertionData& data, double now_s);
   /// The age (s) past which prepare() is a fault: max_age_s, or kFaultRefreshes of the newest
   /// linearisation's compute time when that is longer.
@@ -81,6 +99,9 @@ class ComplianceSource {
  private:
   void stop_worker();
   void run_worker();
+  void schedule_worker();
+  /// Since when (compliance clock) the worker has not run: its CPU time read now.
+  double worker_silent_s(double now_s);
   void remember_commit(const fem::InsertionData& data, double now_s);
   [[nodiscard]] double lead_m(const fem::InsertionData& data) const;
   [[nodiscard]] const fem::GelLinearization& newest() const;
@@ -103,6 +124,11 @@ class ComplianceSource {
   fem::FaultText worker_fault_;
   std::atomic<bool> worker_failed_{false};
   std::thread worker_;
+  int worker_priority_;
+  std::vector<std::string> scheduling_refused_;
+  clockid_t worker_clock_{};      ///< the worker's CPU-time clock
+  double worker_cpu_s_ = -1.0;    ///< its value when last read
+  double worker_ran_at_s_ = 0.0;  ///< when it last changed (compliance clock)
   fem::FaultText fault_;
 };
 

@@ -26,7 +26,7 @@ InsertionSession::InsertionSession(const config::Scenario& scenario, Controller 
       model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
       rest_gel_(model_.gel.mesh, model_.gel_rest_W),
-      compliance_(model_, scenario.compliance, seam),
+      compliance_(model_, scenario.compliance, seam, scenario.daemon.worker_realtime_priority),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
       seam_(seam),
@@ -105,20 +105,19 @@ void InsertionSession::commit(double c, CycleResult& result) {
 
 CycleResult InsertionSession::cycle(double c, const robot::JointVector& q_replay_rad) {
   if (const char* reason = feedback_.stale_reason(now_s_)) {
-    CycleResult held = hold(c);
-    held.hold_reason = reason;
-    return held;
+    return held_for(c, reason, false);
   }
-  if (const char* reason = compliance_.hold_reason(data_)) {
-    CycleResult held = hold(c);
-    held.hold_reason = reason;
-    held.waiting_for_worker = true;
-    return held;
-  }
+  // Asked before prepare(), which takes the newest linearisation last: the one the step uses.
+  const char* worker_reason = compliance_.hold_reason(data_);
   CycleResult result;
-  if (prepare(result) && step(c, q_replay_rad, result)) {
-    commit(c, result);
-    return result;
+  if (prepare(result)) {  // a stopped worker is a fault, while the session waits for it too
+    if (worker_reason != nullptr) {
+      return held_for(c, worker_reason, true);
+    }
+    if (step(c, q_replay_rad, result)) {
+      commit(c, result);
+      return result;
+    }
   }
   // The failed step left the state as it was: the command holds, with the reason.
   result.q_rad = q_rad_;
@@ -141,6 +140,13 @@ CycleResult InsertionSession::hold(double c) {
   measure(c, result);
   result.linearization = compliance_.status(data_, compliance_clock_s());
   return result;
+}
+
+CycleResult InsertionSession::held_for(double c, const char* reason, bool waiting_for_worker) {
+  CycleResult held = hold(c);
+  held.hold_reason = reason;
+  held.waiting_for_worker = waiting_for_worker;
+  return held;
 }
 
 bool InsertionSession::needle_in_gel(const robot::JointVector& q_rad) const {

@@ -92,7 +92,8 @@ class InsertionSession {
   /// prepare, step and commit; on a failure the command holds (result.step.ok = false). In closed
   /// loop (feedback.mode) with a stale measurement it holds instead (result.hold_reason), and so
   /// it does while the compliance worker is behind (compliance.hold_distance_m): the state stands
-  /// still until a fresher linearisation arrives.
+  /// still until a fresher linearisation arrives (a worker that stopped is a failure, held or
+  /// not).
   CycleResult cycle(double c, const robot::JointVector& q_replay_rad = robot::JointVector::Zero());
   /// The command as it is (a held robot: zero joint speed), with the current errors; the next
   /// step accelerates from rest.
@@ -126,12 +127,21 @@ class InsertionSession {
   /// Why cycle() would wait for the compliance worker now (static text); nullptr when it would
   /// step. Takes the newest linearisation.
   const char* worker_hold_reason() { return compliance_.hold_reason(data_); }
+  /// Why the compliance worker is a failure now (it threw, or it stopped), or nullptr; cycle()
+  /// asks itself, the daemon while it HOLDs for the worker (ComplianceSource::worker_working).
+  const char* worker_failure() {
+    return compliance_.worker_working(data_, compliance_clock_s()) ? nullptr : compliance_.fault();
+  }
   /// The share of its nominal rate the insertion's progress may advance at: 1 but when the
   /// compliance worker is behind, or when the last committed step's joints could not move as far
   /// as the controller wanted (CycleResult::pace), so that the target waits for a tip that lags.
   /// The callers scale their progress by it.
   double progress_factor() { return std::min(compliance_.progress_factor(data_), pace_); }
 
+  /// What the compliance worker could not get of its scheduling (ComplianceSource).
+  [[nodiscard]] const std::vector<std::string>& worker_scheduling_refused() const {
+    return compliance_.scheduling_refused();
+  }
   [[nodiscard]] const config::Scenario& scenario() const { return scenario_; }
   /// Where the robot starts (and a reset returns to).
   [[nodiscard]] const config::StartPose& start() const { return start_; }
@@ -152,6 +162,8 @@ class InsertionSession {
   void set_trajectory_sequence_number(std::uint32_t n) { trajectory_sequence_ = n; }
 
  private:
+  /// hold(c) with the reason (static text).
+  CycleResult held_for(double c, const char* reason, bool waiting_for_worker);
   void measure(double c, CycleResult& result) const;
 
   const config::Scenario scenario_;  ///< its own copy: a loaded trajectory's scenario is its alone

@@ -1,6 +1,13 @@
 #include "runtime/thread_pools.hpp"
 
+#include <dirent.h>
+#include <sched.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <thread>
 
@@ -17,7 +24,46 @@ int blas_threads() {
   return get_threads != nullptr ? get_threads() : 0;
 }
 
+// The BLAS pool's threads (their Linux thread ids), as note_blas_pool_threads found them.
+std::vector<pid_t>& blas_pool() {
+  static std::vector<pid_t> threads;
+  return threads;
+}
+
 }  // namespace
+
+void note_blas_pool_threads() {
+  std::vector<pid_t>& threads = blas_pool();
+  threads.clear();
+  DIR* tasks = opendir("/proc/self/task");
+  if (tasks == nullptr) {
+    return;
+  }
+  while (const dirent* entry = readdir(tasks)) {
+    const auto tid = static_cast<pid_t>(std::strtol(entry->d_name, nullptr, 10));
+    if (tid > 0 && tid != gettid()) {
+      threads.push_back(tid);
+    }
+  }
+  closedir(tasks);
+}
+
+std::vector<std::string> make_blas_pool_realtime(int priority) {
+  std::vector<std::string> refused;
+  if (priority <= 0) {
+    return refused;
+  }
+  sched_param param{};
+  param.sched_priority = priority;
+  for (const pid_t tid : blas_pool()) {
+    if (sched_setscheduler(tid, SCHED_FIFO, &param) != 0) {
+      refused.push_back("SCHED_FIFO priority " + std::to_string(priority) + " for the BLAS " +
+                        "pool's thread " + std::to_string(tid) + " refused (" +
+                        std::strerror(errno) + "): it runs with ordinary scheduling");
+    }
+  }
+  return refused;
+}
 
 int worker_pool_threads(int configured) {
   if (configured > 0) {

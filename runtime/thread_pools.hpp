@@ -6,6 +6,12 @@
 // processes: a refresh of 517 ms with 2 threads against 69 ms with 1 (docs/PERFORMANCE.md, "The
 // worker's threads"). CHOLMOD's own OpenMP regions run serially on every thread that factorises
 // (fem/solve/sparse_cholesky.cpp), so the BLAS's pool is the only one.
+// OpenBLAS starts its pool's threads in its library constructor, before main: the threads a
+// program has when main begins, its own aside, are the pool's (note_blas_pool_threads), so that
+// the worker's scheduling can be given to them too (make_blas_pool_realtime).
+#include <string>
+#include <vector>
+
 namespace needlesteer::runtime {
 
 /// The pool's width for compliance.worker_threads: that value, or for 0 the hardware threads
@@ -15,6 +21,13 @@ int worker_pool_threads(int configured);
 /// Limits the BLAS's pool (for the process) to `threads`. A BLAS other than OpenBLAS (another
 /// chosen by the system's alternatives) is left as it is.
 void limit_blas_threads(int threads);
+
+/// Remembers the BLAS pool's threads: call first in main, before the program starts any thread.
+void note_blas_pool_threads();
+
+/// SCHED_FIFO at `priority` for the threads note_blas_pool_threads found (none: nothing to do);
+/// the refusals, one line each.
+std::vector<std::string> make_blas_pool_realtime(int priority);
 
 /// The BLAS's pool limited to `threads` while this lives, and its width before restored after the
 /// last of those alive at once: an offline run in a caller's process (the Python module's) leaves

@@ -4,17 +4,22 @@
 // matched plant and one whose gel is 30 % softer than the model both reach DONE; a tracker that
 // stops is HOLD with the reason and the insertion resumes when it is back; bad measurements
 // (not finite, unstamped, from the future, stale, an outlier) are refused with their reason and
-// do not disturb the insertion.
+// do not disturb the insertion. And a daemon killed mid-insertion and started again against the
+// plant does not move it and refuses to resume (docs/SAFETY.md rule 9).
 #include <nlohmann/json.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <functional>
 #include <future>
 #include <limits>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "echo_driver.hpp"
 #include "ipc/endpoint.hpp"
@@ -337,4 +342,63 @@ TEST_CASE("needlesteerd: bad measurements are refused with the reason, the inser
   // daemon_e2e_test.cpp).
   CHECK(s.target_error_max_m < 2e-3);
   CHECK(daemon.process.terminate() == 0);
+}
+
+TEST_CASE(
+    "needlesteerd killed mid-insertion and started again: no motion, the insertion not resumed, "
+    "the reason in its status",
+    "[daemon][dds][safety]") {
+  // As systemd's Restart= would: SIGKILL (no clean stop), then the same daemon again, a robot
+  // driver expected (the installed service's setting), against a plant that follows the commands.
+  const TemporaryFolder folder;
+  const TemporaryFolder restarted_folder;
+  const std::vector<std::string> sets{"daemon.expect_robot_driver=true",
+                                      "daemon.joint_state_max_age_s=0.5", "compliance.max_age_s=2"};
+  auto first = std::make_unique<RunningDaemon>(folder, sets);
+  const std::uint32_t domain = first->domain;
+  RunningPlant plant(folder, domain, {});
+  REQUIRE(first->wait_for("READY=1", 60s));
+  REQUIRE(plant.ready());
+  const ipc::Participant participant(client_settings(domain));
+  ipc::Reader<ipc::Status> statuses(participant);
+  ipc::Reader<ipc::JointCommand> commands(participant);
+  auto insertion = std::async(std::launch::async,
+                              [&] { return run_program(first->ctl("insert --speed 7.68")); });
+  const ipc::Status inserting = wait_status(
+      statuses, [](const ipc::Status& s) { return in_state(s, ipc::State::inserting); }, 30s);
+  REQUIRE(in_state(inserting, ipc::State::inserting));
+  std::this_thread::sleep_for(2s);  // some 15 mm into the gel
+  ::kill(first->process.pid(), SIGKILL);
+  first.reset();  // reaped
+  CHECK(insertion.get().status == 1);
+  std::this_thread::sleep_for(500ms);
+  commands.take_each([](const ipc::JointCommand&) {});  // the killed daemon's last
+
+  RunningDaemon restarted(restarted_folder, sets);
+  const ipc::Status refused = wait_status(
+      statuses, [](const ipc::Status& s) { return in_state(s, ipc::State::fault); }, 60s);
+  REQUIRE(in_state(refused, ipc::State::fault));
+  CHECK_THAT(std::string(refused.fault_reason),
+             Catch::Matchers::StartsWith("the robot stands with the needle in the gel"));
+  const testing::ProgramResult again = run_program(restarted.ctl("insert --speed 7.68"));
+  CHECK(again.status == 1);
+  CHECK_THAT(again.err, Contains("the robot stands with the needle in the gel"));
+  // Every command the restarted daemon sent (after its discovery wait of 1 s) is the pose the
+  // plant stood at, standing.
+  std::this_thread::sleep_for(1500ms);
+  std::vector<robot::JointVector> sent;
+  commands.take_each([&](const ipc::JointCommand& command) {
+    sent.emplace_back(Eigen::Map<const robot::JointVector>(command.position_rad));
+    CHECK(Eigen::Map<const robot::JointVector>(command.velocity_rad_s).isZero());
+  });
+  REQUIRE(sent.size() >= 5);
+  double moved_rad = 0.0;
+  for (const robot::JointVector& q : sent) {
+    moved_rad = std::max(moved_rad, (q - sent.front()).cwiseAbs().maxCoeff());
+  }
+  CHECK(moved_rad == 0.0);
+  const nlohmann::json plant_summary = plant.stop();
+  INFO(plant_summary.dump(2));
+  CHECK(plant_summary["faults"] == 0);  // no yield of the plant's needle, no jump
+  CHECK(restarted.process.terminate() == 0);
 }

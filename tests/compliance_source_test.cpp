@@ -1,8 +1,10 @@
 // The async compliance mode (ARCHITECTURE.md section 2, runtime/compliance_source.hpp): the
 // linearisation's point columns rebuild the sync step's compliance exactly, lock-step refreshes
-// follow the sync insertion, the free-running worker delivers, and a stale linearisation is a
-// fault.
+// follow the sync insertion, the free-running worker delivers, a late worker is waited for, and
+// only a stopped one's stale linearisation is a fault.
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <thread>
 #include <utility>
 
@@ -32,7 +34,8 @@ config::Scenario push_scenario() {
 double now_s() { return runtime::compliance_clock_s(); }
 
 struct Push {
-  Push(config::Scenario s, const config::ComplianceConfig& compliance, double worker_delay_s = 0.0)
+  Push(config::Scenario s, const config::ComplianceConfig& compliance, double worker_delay_s = 0.0,
+       double worker_busy_s = 0.0)
       : scenario(std::move(s)),
         model(config::make_insertion_model(scenario, config::require_reachable_start(scenario),
                                            config::make_gel_mesh(scenario.gel, ""))),
@@ -40,6 +43,7 @@ struct Push {
         push(config::straight_push(scenario, config::require_reachable_start(scenario))),
         source(model, compliance, &faults) {
     faults.worker_delay_s = worker_delay_s;
+    faults.worker_busy_s = worker_busy_s;
     source.start(data, now_s());
   }
 
@@ -149,8 +153,10 @@ TEST_CASE("The free-running compliance worker delivers newer linearisations as t
   CHECK((async.data.needle.tip() - sync.data.needle.tip()).norm() < 2e-4);
 }
 
-TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a silent step",
-          "[async]") {
+TEST_CASE(
+    "A linearisation older than compliance.max_age_s, of a worker that stopped, is a fault, not a "
+    "silent step",
+    "[async]") {
   // The worker held up for 5 s: past its next refresh, nothing new arrives.
   Push run(push_scenario(), free_running(1e-9, 0.002), 5.0);
   REQUIRE(run.source.prepare(run.data, now_s()));  // the start-up linearisation is current
@@ -158,10 +164,46 @@ TEST_CASE("A linearisation older than compliance.max_age_s is a fault, not a sil
   // The bound is 4 of the worker's refresh times when that is longer than max_age_s.
   const double refresh_s = run.source.status(run.data, now_s()).compute_s;
   CHECK(run.source.fault_age_s() == runtime::ComplianceSource::kFaultRefreshes * refresh_s);
-  std::this_thread::sleep_for(std::chrono::duration<double>(run.source.fault_age_s() + 0.01));
-  CHECK_FALSE(run.source.prepare(run.data, now_s()));
+  // Asleep, as a worker blocked for good is: its CPU time stands still. Each cycle's prepare
+  // reads it, as the control loop's does.
+  const double deadline_s = now_s() + run.source.fault_age_s() + 1.0;
+  bool prepared = true;
+  while (prepared && now_s() < deadline_s) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    prepared = run.source.prepare(run.data, now_s());
+  }
+  CHECK_FALSE(prepared);
   CHECK(run.data.gel_linearization == nullptr);
   CHECK_THAT(run.source.fault(), Catch::Matchers::StartsWith("stale linearisation: "));
+}
+
+TEST_CASE(
+    "A worker that runs but is late (starved by a loaded machine, or slow) is waited for: only a "
+    "stopped one is a fault",
+    "[async]") {
+  // Each refresh costs the worker 1.5 s of work, as a starved worker's would take in wall time:
+  // past compliance.max_age_s = 0.05 s and 4 of the start-up refresh (some 10 ms).
+  Push run(push_scenario(), free_running(0.05, 0.001), 0.0, 1.5);
+  const double fault_age_s = run.source.fault_age_s();
+  const std::uint64_t first_version = run.source.status(run.data, now_s()).version;
+  double oldest_s = 0.0;
+  int k = 0;
+  int held = 0;
+  for (int cycle = 0; cycle < 100; ++cycle) {        // 2.5 s
+    REQUIRE(run.source.prepare(run.data, now_s()));  // a wait, not a fault
+    if (run.source.hold_reason(run.data) == nullptr) {
+      run.step(++k);
+    } else {
+      ++held;
+    }
+    oldest_s = std::max(oldest_s, run.source.status(run.data, now_s()).age_s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  INFO("fault age " << fault_age_s << " s, oldest linearisation " << oldest_s << " s, " << k
+                    << " steps, " << held << " held");
+  CHECK(oldest_s > fault_age_s);  // past the age alone once made a fault
+  CHECK(held > 10);                      // the steps waited for the worker
+  CHECK(run.source.status(run.data, now_s()).version > first_version);  // which delivered
 }
 
 TEST_CASE(

@@ -188,6 +188,21 @@ TEST_CASE("The daemon's DDS file must exist, its robot namespace be a ROS 2 name
                       "letter then letters, digits or '_', separated by '/'"));
 }
 
+TEST_CASE("The compliance worker's real-time priority must be below the control thread's",
+          "[config][errors]") {
+  CHECK(load_scenario(std::nullopt,
+                      {"daemon.realtime_priority=80", "daemon.worker_realtime_priority=10"})
+            .daemon.worker_realtime_priority == 10);
+  CHECK(load_scenario(std::nullopt).daemon.worker_realtime_priority == 0);  // ordinary
+  CHECK_THAT(load_error("[daemon]\nrealtime_priority = 80\nworker_realtime_priority = 80\n"),
+             Contains("daemon.worker_realtime_priority = 80: the compliance worker must be "
+                      "below the control thread's daemon.realtime_priority = 80 (allowed: 0, or "
+                      "1 to 79)"));
+  CHECK_THAT(override_error({"daemon.worker_realtime_priority=10"}),
+             Contains("daemon.worker_realtime_priority = 10: the compliance worker must be "
+                      "below the control thread's daemon.realtime_priority = 0 (allowed: 0)"));
+}
+
 TEST_CASE("The DDS domain is taken from the variable a scenario names when it is set",
           "[config][dds]") {
   const std::vector<std::string> ros = {"daemon.dds_domain=4",

@@ -77,6 +77,36 @@ TEST_CASE("A compliance worker that throws is a FAULT with its reason, the comma
   CHECK(run.commanded() == held);
 }
 
+TEST_CASE(
+    "A compliance worker that stops while the insertion waits for it is a FAULT with the reason, "
+    "the command held",
+    "[fault]") {
+  // Asleep for good after its first refresh (no CPU time: a stopped worker), and a hold distance
+  // the steps reach at once: HOLD for the worker, then FAULT once its linearisation is older than
+  // compliance.max_age_s and the worker has not run for as long.
+  testing::FaultInjection faults;
+  faults.worker_delay_s = 60.0;
+  LoopFixture run(
+      testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=0",
+                               "compliance.max_age_s=0.3", "compliance.hold_distance_m=1e-5"}),
+      &faults);
+  run.ramp_setpoint(kSetpointPerCycle);
+  run.inputs.actions.push(ipc::Action::start);
+  bool held = false;
+  for (int i = 0; i < 200 && run.state() != daemon::State::fault; ++i) {
+    run.cycle();
+    held = held || run.state() == daemon::State::hold;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  CHECK(held);
+  REQUIRE(run.state() == daemon::State::fault);
+  CHECK_THAT(std::string(run.status.fault_reason),
+             Contains("stale linearisation: ") && Contains("the compliance worker stopped"));
+  const robot::JointVector commanded = run.commanded();
+  run.cycle();
+  CHECK(run.commanded() == commanded);
+}
+
 TEST_CASE("A NaN in the Jacobian is a FAULT with its reason, and its fault path allocates nothing",
           "[fault][realtime]") {
   testing::FaultInjection faults;

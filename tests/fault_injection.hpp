@@ -2,8 +2,10 @@
 // The faults the tests inject into a session through its seam (runtime/session_seam.hpp), to see
 // the fault boundaries at work: a step that throws (as a CHOLMOD wrapper or bad_alloc would), a
 // slow step (overruns; a stalled loop for the watchdog), an inverse step whose Jacobian
-// perturbation is NaN from the third step (J not finite), a compliance worker that throws or is
-// slow. Set the fields before the session is built: the control and worker threads read them.
+// perturbation is NaN from the third step (J not finite), a compliance worker that throws, waits
+// (as a blocked one would: no CPU time) or works on (as a starved or slow one does: its CPU time
+// advances). Set the fields before the session is built: the control and worker threads read
+// them.
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -18,7 +20,8 @@ struct FaultInjection final : runtime::SessionSeam {
   double step_delay_s = 0.0;
   bool jacobian_nan = false;
   bool worker_throws = false;
-  double worker_delay_s = 0.0;
+  double worker_delay_s = 0.0;  ///< asleep before each refresh
+  double worker_busy_s = 0.0;   ///< busy (spinning) before each refresh
 
   void before_step(int steps, fem::InverseOptions& options) override {
     if (step_throws) {
@@ -35,6 +38,10 @@ struct FaultInjection final : runtime::SessionSeam {
       throw std::runtime_error("injected fault (worker_throws)");
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(worker_delay_s));
+    const auto busy_until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(worker_busy_s);
+    while (std::chrono::steady_clock::now() < busy_until) {
+    }
   }
 };
 

@@ -275,6 +275,52 @@ TEST_CASE("A thin needle pressed on the surface buckles at Euler's load: a fault
   CHECK(forces[forces.size() - 2] <= 1.01 * euler_N);
 }
 
+TEST_CASE(
+    "A constraint solve stopped at its cap further than a micrometre from its laws is refused, "
+    "the state left as it was: within it, the step is committed and counted",
+    "[insertion]") {
+  // 25 mm into the gel, several anchors along the shaft: a coupled problem.
+  Insertion insertion({"interaction.puncture_force_N=1.0"});
+  const int k =
+      insertion.run_until(1, [](const fem::StepReport& r) { return r.inserted_length_m > 0.025; });
+  fem::InsertionData& data = insertion.data;
+  REQUIRE(data.anchors.size() >= 2);
+  // The robot 2 mm further along the push in one step, the solver allowed one sweep.
+  const robot::JointVector q_far = insertion.q_at_step(k + 80);
+  fem::NlcpOptions& nlcp = insertion.model.options.nlcp;
+  const fem::NlcpOptions as_configured = nlcp;
+  nlcp.max_iterations = 1;
+  const fem::NeedleState needle_before = data.needle;
+  const Eigen::Matrix3Xd gel_before = data.x_gel;
+  const int steps_before = data.steps;
+  const fem::StepReport refused = fem::step(insertion.model, data, q_far);
+  INFO("one sweep: violation " << refused.nlcp.violation_m << " m");
+  REQUIRE_FALSE(refused.ok);
+  CHECK(refused.nlcp.violation_m > fem::kUsableViolation_m);
+  CHECK_THAT(std::string(refused.fault.c_str()),
+             Catch::Matchers::StartsWith("the constraint solve did not converge (1 iterations, "
+                                         "violation ") &&
+                 Catch::Matchers::EndsWith(" m, allowed 1e-06 m)"));
+  CHECK(max_node_distance(data.needle, needle_before) == 0.0);
+  CHECK(data.x_gel == gel_before);
+  CHECK(data.steps == steps_before);
+
+  // The next step of the push, a tolerance no solve reaches and a cap of 20 sweeps: the solve
+  // stops at its cap a hair from its laws, and the step is committed with it (counted unconverged
+  // by the callers).
+  nlcp = as_configured;
+  nlcp.tolerance_m = 1e-30;
+  nlcp.max_iterations = 20;
+  const fem::StepReport committed = fem::step(insertion.model, data, insertion.q_at_step(k + 1));
+  INFO("the cap " << nlcp.max_iterations << " iterations: violation " << committed.nlcp.violation_m
+                  << " m");
+  CHECK(committed.ok);
+  CHECK_FALSE(committed.nlcp.converged);
+  CHECK(committed.nlcp.iterations == nlcp.max_iterations);
+  CHECK(committed.nlcp.violation_m <= fem::kUsableViolation_m);
+  CHECK(data.steps == steps_before + 1);
+}
+
 TEST_CASE("A needle that would hold more anchors than a step has room for is refused, by key",
           "[insertion]") {
   const config::Scenario scenario = straight_scenario({"interaction.anchor_spacing_m=0.002"});

@@ -44,6 +44,17 @@ struct NlcpResult {
   bool converged = false;
 };
 
+/// A solve that stops at its iteration cap this close to its laws is still used (and counted as
+/// unconverged); further, it is refused (docs/SAFETY.md rule 10). Measured: the solves that stop
+/// at the cap end at 1-2 nm, against the 1 nm tolerance; a micrometre is a thousandth of what
+/// moves the tip measurably and a hundredth of the controller's mean error.
+inline constexpr double kUsableViolation_m = 1e-6;
+
+/// Converged, or stopped within kUsableViolation_m of its laws (false for a NaN violation).
+[[nodiscard]] inline bool usable(const NlcpResult& result) {
+  return result.converged || result.violation_m <= kUsableViolation_m;
+}
+
 /// lambda holds the warm start on entry (zeros for a cold start) and the solution on exit (rows of
 /// no block in `blocks` keep theirs: a force held fixed, as the inverse step holds registration's);
 /// delta, on exit, holds delta_free + W lambda. Allocation-free when lambda and delta already have

@@ -21,20 +21,14 @@ PathGoal path_goal(const EmbeddedPath& path, double c, const InverseOptions& opt
 
 namespace {
 
-// A solve of the Jacobian that stops at its iteration cap this close to its laws still gives a
-// usable column: the async daemon's perturbed solves stop there now and then at 1-2 nm, against
-// the 1 nm tolerance (NlcpOptions), a thousandth of what would move the tip measurably.
-constexpr double kJacobianSolveFault_m = 1e-6;
-
 // The constraint solves of the Jacobian (eq. 14): the first that gave a non-finite multiplier, or
-// stopped unconverged further than kJacobianSolveFault_m from its laws, makes the step a fault (a
-// Jacobian from it would steer blind).
+// stopped unconverged further than kUsableViolation_m from its laws, makes the step a fault (a
+// Jacobian from it would steer blind). The async daemon's perturbed solves stop at their cap now
+// and then at 1-2 nm: those columns are used.
 class JacobianSolves {
  public:
   void check(const NlcpResult& result, const ConstraintVector& lambda, int joint) {
-    const bool unconverged =
-        !result.converged && !(result.violation_m <= kJacobianSolveFault_m);  // NaN: unconverged
-    if (ok() && (unconverged || !lambda.allFinite())) {
+    if (ok() && (!usable(result) || !lambda.allFinite())) {
       failed_joint_ = joint;
       failed_ = result;
       finite_ = lambda.allFinite();
@@ -55,7 +49,7 @@ class JacobianSolves {
       fault.format(
           "the Jacobian's constraint solve %s did not converge (%d iterations, violation "
           "%.3g m, allowed %.0e m)",
-          solve.data(), failed_.iterations, failed_.violation_m, kJacobianSolveFault_m);
+          solve.data(), failed_.iterations, failed_.violation_m, kUsableViolation_m);
     }
   }
 

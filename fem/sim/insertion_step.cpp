@@ -188,6 +188,14 @@ bool apply_motion(const InsertionModel& model, InsertionData& data, StepReport& 
     report.fault = "the constraint solve produced a non-finite motion";
     return false;
   }
+  // A state further than that from its laws (the tip through the gel's surface, the base off the
+  // flange) is not the model's: the step is refused (docs/SAFETY.md rule 10).
+  if (!usable(report.nlcp)) {
+    report.fault.format(
+        "the constraint solve did not converge (%d iterations, violation %.3g m, allowed %.0e m)",
+        report.nlcp.iterations, report.nlcp.violation_m, kUsableViolation_m);
+    return false;
+  }
   for (std::size_t i = 0; i < data.needle.nodes.size(); ++i) {
     const Eigen::Index at = 6 * static_cast<Eigen::Index>(i);
     data.needle_next.nodes[i].x = data.needle.nodes[i].x + data.dx_needle.segment<3>(at);

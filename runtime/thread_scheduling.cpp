@@ -1,24 +1,31 @@
-#include "daemon/realtime.hpp"
+#include "runtime/thread_scheduling.hpp"
 
-#include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
 
 #include <cerrno>
 #include <cstring>
 
-namespace needlesteer::daemon {
+namespace needlesteer::runtime {
+
+std::string make_realtime(pthread_t thread, int priority) {
+  if (priority <= 0) {
+    return {};
+  }
+  sched_param param{};
+  param.sched_priority = priority;
+  const int error = pthread_setschedparam(thread, SCHED_FIFO, &param);
+  if (error != 0) {
+    return "SCHED_FIFO priority " + std::to_string(priority) + " refused (" + std::strerror(error) +
+           "): running with ordinary scheduling";
+  }
+  return {};
+}
 
 std::vector<std::string> make_thread_realtime(const RealtimeRequest& request) {
   std::vector<std::string> refused;
-  if (request.priority > 0) {
-    sched_param param{};
-    param.sched_priority = request.priority;
-    const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-    if (error != 0) {
-      refused.push_back("SCHED_FIFO priority " + std::to_string(request.priority) + " refused (" +
-                        std::strerror(error) + "): running with ordinary scheduling");
-    }
+  if (std::string error = make_realtime(pthread_self(), request.priority); !error.empty()) {
+    refused.push_back(std::move(error));
   }
   if (request.cpu >= 0) {
     cpu_set_t set;
@@ -41,4 +48,8 @@ std::string lock_memory() {
   return {};
 }
 
-}  // namespace needlesteer::daemon
+void name_this_thread(const char* name) {
+  pthread_setname_np(pthread_self(), name);  // longer than 15 characters: left unnamed
+}
+
+}  // namespace needlesteer::runtime
