@@ -234,8 +234,8 @@ struct DaemonConfig {
   double status_rate_Hz = 0.0;           ///< rate of the status topic
   int max_consecutive_overruns = 0;      ///< FAULT after this many overruns in a row; 0: never
   int realtime_priority = 0;             ///< SCHED_FIFO priority of the control thread; 0: ordinary
-  /// SCHED_FIFO priority of the compliance worker and its BLAS pool, below realtime_priority;
-  /// 0: ordinary (runtime/thread_pools.hpp).
+  /// needlesteerd: SCHED_FIFO priority of the compliance worker and its BLAS pool, below
+  /// realtime_priority; 0: ordinary (runtime/thread_pools.hpp, daemon/session_loader.cpp).
   int worker_realtime_priority = 0;
   int cpu = -1;              ///< CPU the control thread is pinned to; -1: any
   bool lock_memory = false;  ///< mlockall(MCL_CURRENT | MCL_FUTURE) at start-up

@@ -9,13 +9,42 @@
 
 #include "config/config_error.hpp"
 #include "ipc/sample_checks.hpp"
+#include "runtime/thread_scheduling.hpp"
 
 namespace needlesteer::daemon {
 
+namespace {
+
+// daemon.worker_realtime_priority, when the worker may have it: below a control thread that gets
+// its own (were the control thread's refused, the busy worker would run above it), and on a
+// machine with a core beside the worker's (on one, the worker would leave the daemon's ordinary
+// threads, the publisher's and DDS's, only the kernel's real-time throttling margin).
+int worker_priority(const config::DaemonConfig& daemon) {
+  if (daemon.worker_realtime_priority <= 0) {
+    return 0;
+  }
+  if (std::thread::hardware_concurrency() < 2) {
+    spdlog::warn("compliance worker: ordinary scheduling, not SCHED_FIFO {}: one CPU only",
+                 daemon.worker_realtime_priority);
+    return 0;
+  }
+  if (const std::string refused = runtime::realtime_refused(daemon.realtime_priority);
+      !refused.empty()) {
+    spdlog::warn(
+        "compliance worker: ordinary scheduling, not SCHED_FIFO {}: the control "
+        "thread's priority {} is refused ({})",
+        daemon.worker_realtime_priority, daemon.realtime_priority, refused);
+    return 0;
+  }
+  return daemon.worker_realtime_priority;
+}
+
+}  // namespace
+
 std::unique_ptr<InsertionSession> daemon_session(const config::Scenario& scenario,
                                                  runtime::SessionSeam* seam) {
-  auto session =
-      std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr, seam);
+  auto session = std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr,
+                                                    seam, worker_priority(scenario.daemon));
   for (const std::string& refused : session->worker_scheduling_refused()) {
     spdlog::warn("compliance worker: {}", refused);
   }

@@ -69,24 +69,31 @@ void ComplianceSource::start(const fem::InsertionData& data, double now_s) {
   results_->take_new();
   stop_.store(false);
   worker_failed_.store(false);
-  worker_ = std::thread([this] { run_worker(); });
-  schedule_worker();
-  worker_cpu_s_ = -1.0;
-  worker_ran_at_s_ = now_s;
-}
-
-// Its priority for the worker and the BLAS pool; and the clock of its heartbeat.
-void ComplianceSource::schedule_worker() {
-  scheduling_refused_ = make_blas_pool_realtime(worker_priority_);
-  if (std::string refused = make_realtime(worker_.native_handle(), worker_priority_);
-      !refused.empty()) {
-    scheduling_refused_.insert(scheduling_refused_.begin(), std::move(refused));
-  }
+  worker_scheduled_.store(false);
+  worker_ = std::thread([this] {
+    schedule_worker();
+    worker_scheduled_.store(true, std::memory_order_release);
+    worker_scheduled_.notify_one();
+    run_worker();
+  });
+  worker_scheduled_.wait(false, std::memory_order_acquire);  // its scheduling_refused_ written
   if (pthread_getcpuclockid(worker_.native_handle(), &worker_clock_) != 0) {
     worker_clock_ = CLOCK_MONOTONIC;  // no CPU clock: a heartbeat that never stops
   }
+  worker_cpu_s_ = -1.0;
 }
 
+// The worker's first act, before its BLAS pool may grow (limit_blas_threads): its priority, and
+// the pool's.
+void ComplianceSource::schedule_worker() {
+  name_this_thread("ns-worker");
+  scheduling_refused_ = make_blas_pool_realtime(worker_priority_);
+  if (std::string refused = make_realtime(pthread_self(), worker_priority_); !refused.empty()) {
+    scheduling_refused_.insert(scheduling_refused_.begin(), std::move(refused));
+  }
+}
+
+// Since the first reading while stale (worker_cpu_s_ < 0), or since the CPU time last changed.
 double ComplianceSource::worker_silent_s(double now_s) {
   timespec cpu{};
   if (clock_gettime(worker_clock_, &cpu) == 0) {  // else the thread ended: silent
@@ -107,7 +114,6 @@ void ComplianceSource::stop_worker() {
 }
 
 void ComplianceSource::run_worker() {
-  name_this_thread("ns-worker");
   limit_blas_threads(worker_pool_threads(config_.worker_threads));
   try {
     while (!stop_.load(std::memory_order_relaxed)) {
@@ -166,8 +172,12 @@ bool ComplianceSource::worker_working(const fem::InsertionData& data, double now
   }
   results_->take_new();
   const double age_s = status(data, now_s).age_s;
+  if (age_s <= fault_age_s()) {
+    worker_cpu_s_ = -1.0;  // the worker's CPU time is read (a syscall) only while stale
+    return true;
+  }
   const double silent_s = worker_silent_s(now_s);
-  if (age_s > fault_age_s() && silent_s > config_.max_age_s) {
+  if (silent_s > config_.max_age_s) {
     fault_.format(
         "stale linearisation: %.3f s old, beyond compliance.max_age_s = %.3f s and %.0f times "
         "the worker's last refresh (%.3f s), and the worker has not run for %.3f s: the "

@@ -83,8 +83,8 @@ class ComplianceSource {
   /// Before a step: data.gel_linearization at the newest linearisation (null in sync). False, with
   /// the reason in fault(), when the worker does not work (worker_working).
   bool prepare(fem::InsertionData& data, double now_s);
-  /// The age (s) past which prepare() is a fault: max_age_s, or kFaultRefreshes of the newest
-  /// linearisation's compute time when that is longer.
+  /// The age (s) past which prepare() is a fault if the worker does not run either: max_age_s, or
+  /// kFaultRefreshes of the newest linearisation's compute time when that is longer.
   [[nodiscard]] double fault_age_s() const;
   /// How many of the worker's refresh times a linearisation may be old before it is a fault: the
   /// one in flight when the session held, the held state's, and a margin for a loaded machine.
@@ -123,11 +123,12 @@ class ComplianceSource {
   /// The worker's fault boundary: what it threw (written before worker_failed_ is set).
   fem::FaultText worker_fault_;
   std::atomic<bool> worker_failed_{false};
+  std::atomic<bool> worker_scheduled_{false};  ///< the worker applied its scheduling
   std::thread worker_;
   int worker_priority_;
   std::vector<std::string> scheduling_refused_;
   clockid_t worker_clock_{};      ///< the worker's CPU-time clock
-  double worker_cpu_s_ = -1.0;    ///< its value when last read
+  double worker_cpu_s_ = -1.0;    ///< its value when last read while stale; -1: not read since
   double worker_ran_at_s_ = 0.0;  ///< when it last changed (compliance clock)
   fem::FaultText fault_;
 };

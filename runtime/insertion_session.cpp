@@ -19,14 +19,15 @@ const char* controller_name(Controller controller) {
 }
 
 InsertionSession::InsertionSession(const config::Scenario& scenario, Controller controller,
-                                   const config::StartPose* start, SessionSeam* seam)
+                                   const config::StartPose* start, SessionSeam* seam,
+                                   int worker_priority)
     : scenario_(scenario),
       controller_(controller),
       start_(start != nullptr ? *start : config::require_reachable_start(scenario)),
       model_(config::make_insertion_model(scenario, start_, config::read_gel_mesh(scenario.gel))),
       data_(model_),
       rest_gel_(model_.gel.mesh, model_.gel_rest_W),
-      compliance_(model_, scenario.compliance, seam, scenario.daemon.worker_realtime_priority),
+      compliance_(model_, scenario.compliance, seam, worker_priority),
       path_(config::scenario_path(scenario, model_)),
       options_(config::inverse_options(scenario)),
       seam_(seam),

@@ -70,10 +70,12 @@ class InsertionSession {
   /// config::ConfigError (and fem::MeshError) for what the scenario asks that cannot be built.
   /// start: where the robot starts, when not the scenario's own start pose (a plant driven by
   /// another's controller starts where that one does). seam: a test's (session_seam.hpp), null
-  /// in production; it must outlive the session.
+  /// in production; it must outlive the session. worker_priority: SCHED_FIFO for the compliance
+  /// worker and the BLAS pool (needlesteerd's daemon.worker_realtime_priority; 0: ordinary).
   explicit InsertionSession(const config::Scenario& scenario,
                             Controller controller = Controller::inverse,
-                            const config::StartPose* start = nullptr, SessionSeam* seam = nullptr);
+                            const config::StartPose* start = nullptr, SessionSeam* seam = nullptr,
+                            int worker_priority = 0);
   InsertionSession(const InsertionSession&) = delete;
   InsertionSession& operator=(const InsertionSession&) = delete;
 

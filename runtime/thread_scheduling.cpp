@@ -22,6 +22,22 @@ std::string make_realtime(pthread_t thread, int priority) {
   return {};
 }
 
+std::string realtime_refused(int priority) {
+  if (priority <= 0) {
+    return {};
+  }
+  int policy = 0;
+  sched_param before{};
+  pthread_getschedparam(pthread_self(), &policy, &before);
+  sched_param param{};
+  param.sched_priority = priority;
+  if (const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); error != 0) {
+    return std::strerror(error);
+  }
+  pthread_setschedparam(pthread_self(), policy, &before);  // lowering is always allowed
+  return {};
+}
+
 std::vector<std::string> make_thread_realtime(const RealtimeRequest& request) {
   std::vector<std::string> refused;
   if (std::string error = make_realtime(pthread_self(), request.priority); !error.empty()) {

@@ -22,6 +22,10 @@ std::vector<std::string> make_thread_realtime(const RealtimeRequest& request);
 /// priority 0 leaves it alone.
 std::string make_realtime(pthread_t thread, int priority);
 
+/// Whether SCHED_FIFO at `priority` would be granted: tried on the calling thread, whose scheduling
+/// is then put back. The refusal's reason (strerror), or empty (also for priority 0).
+std::string realtime_refused(int priority);
+
 /// mlockall(MCL_CURRENT | MCL_FUTURE); the refusal's reason, or empty.
 std::string lock_memory();
 

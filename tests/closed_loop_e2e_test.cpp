@@ -374,24 +374,36 @@ TEST_CASE(
   std::this_thread::sleep_for(500ms);
   commands.take_each([](const ipc::JointCommand&) {});  // the killed daemon's last
 
+  // Every command the restarted daemon sends, taken as they come (the reader keeps the last 8).
   RunningDaemon restarted(restarted_folder, sets);
-  const ipc::Status refused = wait_status(
-      statuses, [](const ipc::Status& s) { return in_state(s, ipc::State::fault); }, 60s);
+  std::vector<robot::JointVector> sent;
+  const auto take_commands = [&] {
+    commands.take_each([&](const ipc::JointCommand& command) {
+      sent.emplace_back(Eigen::Map<const robot::JointVector>(command.position_rad));
+      CHECK(Eigen::Map<const robot::JointVector>(command.velocity_rad_s).isZero());
+    });
+  };
+  ipc::Status refused{};
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (!in_state(refused, ipc::State::fault) && std::chrono::steady_clock::now() < until) {
+    statuses.wait_newest(refused, 50ms);
+    take_commands();
+  }
   REQUIRE(in_state(refused, ipc::State::fault));
   CHECK_THAT(std::string(refused.fault_reason),
              Catch::Matchers::StartsWith("the robot stands with the needle in the gel"));
-  const testing::ProgramResult again = run_program(restarted.ctl("insert --speed 7.68"));
-  CHECK(again.status == 1);
-  CHECK_THAT(again.err, Contains("the robot stands with the needle in the gel"));
-  // Every command the restarted daemon sent (after its discovery wait of 1 s) is the pose the
-  // plant stood at, standing.
-  std::this_thread::sleep_for(1500ms);
-  std::vector<robot::JointVector> sent;
-  commands.take_each([&](const ipc::JointCommand& command) {
-    sent.emplace_back(Eigen::Map<const robot::JointVector>(command.position_rad));
-    CHECK(Eigen::Map<const robot::JointVector>(command.velocity_rad_s).isZero());
-  });
-  REQUIRE(sent.size() >= 5);
+  auto again = std::async(std::launch::async,
+                          [&] { return run_program(restarted.ctl("insert --speed 7.68")); });
+  for (int i = 0; i < 40 || again.wait_for(0s) != std::future_status::ready; ++i) {
+    std::this_thread::sleep_for(50ms);
+    take_commands();
+  }
+  const testing::ProgramResult refused_insert = again.get();
+  CHECK(refused_insert.status == 1);
+  CHECK_THAT(refused_insert.err, Contains("the robot stands with the needle in the gel"));
+  // Every command it sent (after its discovery wait of 1 s) is the pose the plant stood at,
+  // standing.
+  REQUIRE(sent.size() >= 20);
   double moved_rad = 0.0;
   for (const robot::JointVector& q : sent) {
     moved_rad = std::max(moved_rad, (q - sent.front()).cwiseAbs().maxCoeff());

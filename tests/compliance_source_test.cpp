@@ -182,8 +182,8 @@ TEST_CASE(
     "stopped one is a fault",
     "[async]") {
   // Each refresh costs the worker 1.5 s of work, as a starved worker's would take in wall time:
-  // past compliance.max_age_s = 0.05 s and 4 of the start-up refresh (some 10 ms).
-  Push run(push_scenario(), free_running(0.05, 0.001), 0.0, 1.5);
+  // past compliance.max_age_s = 0.3 s and 4 of the start-up refresh (some 10 ms).
+  Push run(push_scenario(), free_running(0.3, 0.001), 0.0, 1.5);
   const double fault_age_s = run.source.fault_age_s();
   const std::uint64_t first_version = run.source.status(run.data, now_s()).version;
   double oldest_s = 0.0;
@@ -202,7 +202,7 @@ TEST_CASE(
   INFO("fault age " << fault_age_s << " s, oldest linearisation " << oldest_s << " s, " << k
                     << " steps, " << held << " held");
   CHECK(oldest_s > fault_age_s);  // past the age alone once made a fault
-  CHECK(held > 10);                      // the steps waited for the worker
+  CHECK(held > 10);               // the steps waited for the worker
   CHECK(run.source.status(run.data, now_s()).version > first_version);  // which delivered
 }
 

@@ -81,11 +81,11 @@ TEST_CASE(
     "A compliance worker that stops while the insertion waits for it is a FAULT with the reason, "
     "the command held",
     "[fault]") {
-  // Asleep for good after its first refresh (no CPU time: a stopped worker), and a hold distance
+  // Asleep before its first refresh (no CPU time: a stopped worker), and a hold distance
   // the steps reach at once: HOLD for the worker, then FAULT once its linearisation is older than
   // compliance.max_age_s and the worker has not run for as long.
   testing::FaultInjection faults;
-  faults.worker_delay_s = 60.0;
+  faults.worker_delay_s = 4.0;  // the FAULT comes within a second; the teardown waits the rest
   LoopFixture run(
       testing::small_scenario({"compliance.mode=async", "compliance.refresh_every_steps=0",
                                "compliance.max_age_s=0.3", "compliance.hold_distance_m=1e-5"}),
