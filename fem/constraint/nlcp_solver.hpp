@@ -45,9 +45,9 @@ struct NlcpResult {
 };
 
 /// A solve that stops at its iteration cap this close to its laws is still used (and counted as
-/// unconverged); further, it is refused (docs/SAFETY.md rule 10). Measured: the solves that stop
-/// at the cap end at 1-2 nm, against the 1 nm tolerance; a micrometre is a thousandth of what
-/// moves the tip measurably and a hundredth of the controller's mean error.
+/// unconverged); further, it is refused (docs/SAFETY.md rule 10). Measured: the async daemon's
+/// Jacobian solves that stop at their cap end at 1-2 nm, against the 1 nm tolerance; a
+/// micrometre is about a hundredth of the controller's mean tip error.
 inline constexpr double kUsableViolation_m = 1e-6;
 
 /// Converged, or stopped within kUsableViolation_m of its laws (false for a NaN violation).
