@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <mutex>
 #include <thread>
 
 #include "fem/solve/loaded_function.hpp"
+#include "runtime/thread_scheduling.hpp"
 
 namespace needlesteer::runtime {
 
@@ -57,9 +57,8 @@ std::vector<std::string> make_blas_pool_realtime(int priority) {
   param.sched_priority = priority;
   for (const pid_t tid : blas_pool()) {
     if (sched_setscheduler(tid, SCHED_FIFO, &param) != 0) {
-      refused.push_back("SCHED_FIFO priority " + std::to_string(priority) + " for the BLAS " +
-                        "pool's thread " + std::to_string(tid) + " refused (" +
-                        std::strerror(errno) + "): it runs with ordinary scheduling");
+      refused.push_back("the BLAS pool's thread " + std::to_string(tid) + ": " +
+                        fifo_refusal(priority, errno));
     }
   }
   return refused;

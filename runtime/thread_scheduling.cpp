@@ -8,18 +8,28 @@
 
 namespace needlesteer::runtime {
 
+namespace {
+
+// pthread_setschedparam's error (0: granted).
+int set_fifo(pthread_t thread, int priority) {
+  sched_param param{};
+  param.sched_priority = priority;
+  return pthread_setschedparam(thread, SCHED_FIFO, &param);
+}
+
+}  // namespace
+
+std::string fifo_refusal(int priority, int error) {
+  return "SCHED_FIFO priority " + std::to_string(priority) + " refused (" + std::strerror(error) +
+         "): running with ordinary scheduling";
+}
+
 std::string make_realtime(pthread_t thread, int priority) {
   if (priority <= 0) {
     return {};
   }
-  sched_param param{};
-  param.sched_priority = priority;
-  const int error = pthread_setschedparam(thread, SCHED_FIFO, &param);
-  if (error != 0) {
-    return "SCHED_FIFO priority " + std::to_string(priority) + " refused (" + std::strerror(error) +
-           "): running with ordinary scheduling";
-  }
-  return {};
+  const int error = set_fifo(thread, priority);
+  return error != 0 ? fifo_refusal(priority, error) : std::string();
 }
 
 std::string realtime_refused(int priority) {
@@ -29,9 +39,7 @@ std::string realtime_refused(int priority) {
   int policy = 0;
   sched_param before{};
   pthread_getschedparam(pthread_self(), &policy, &before);
-  sched_param param{};
-  param.sched_priority = priority;
-  if (const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param); error != 0) {
+  if (const int error = set_fifo(pthread_self(), priority); error != 0) {
     return std::strerror(error);
   }
   pthread_setschedparam(pthread_self(), policy, &before);  // lowering is always allowed

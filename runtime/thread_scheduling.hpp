@@ -22,6 +22,9 @@ std::vector<std::string> make_thread_realtime(const RealtimeRequest& request);
 /// priority 0 leaves it alone.
 std::string make_realtime(pthread_t thread, int priority);
 
+/// What a refused SCHED_FIFO at `priority` means, for the log (error: an errno value).
+std::string fifo_refusal(int priority, int error);
+
 /// Whether SCHED_FIFO at `priority` would be granted: tried on the calling thread, whose scheduling
 /// is then put back. The refusal's reason (strerror), or empty (also for priority 0).
 std::string realtime_refused(int priority);
