@@ -311,7 +311,14 @@ bool send_hostile_samples(const ipc::Participant& attacker) {
   ipc::Writer<ipc::JointState> joint_states(attacker);
   ipc::Writer<ipc::Command> commands(attacker);
   ipc::Reader<ipc::Status> statuses(attacker);
-  std::this_thread::sleep_for(500ms);  // matched
+  // Matched with the daemon's endpoints before anything is sent: a sample written earlier is lost
+  // (a fixed wait was too short on a loaded machine).
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while ((setpoints.matched_readers() == 0 || joint_states.matched_readers() == 0 ||
+          commands.matched_readers() == 0 || statuses.matched_writers() == 0) &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(5ms);
+  }
   std::uint32_t n = 1000;
   std::uint32_t refused = 0;
   bool each_refused = true;
