@@ -65,7 +65,7 @@ class Reader {
                               create_topic(participant.get(), Topic<Sample>::descriptor,
                                            participant.topic_name(Topic<Sample>::name).c_str(),
                                            Topic<Sample>::qos),
-                              detail::qos_of(Topic<Sample>::qos).get(), nullptr),
+                              detail::qos_of(reader_qos(Topic<Sample>::qos)).get(), nullptr),
             "DDS reader on " + participant.topic_name(Topic<Sample>::name))),
         waitset_(checked(dds_create_waitset(participant.get()), "DDS waitset")) {
     checked(dds_waitset_attach(waitset_.get(), reader_.get(), reader_.get()), "DDS waitset attach");

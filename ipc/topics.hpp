@@ -36,7 +36,22 @@ struct TopicQos {
   bool reliable = true;
   bool transient_local = false;  ///< a late subscriber gets the last samples
   int depth = 1;                 ///< keep-last history
+  /// The readers' keep-last history, when deeper than the writers' (0: `depth`). The daemon's
+  /// inputs judge every sample that came between two takes, in order, not only the newest: a
+  /// refused one is counted even when a valid one follows it at once.
+  int reader_depth = 0;
 };
+
+/// The QoS a reader of the topic asks for.
+constexpr TopicQos reader_qos(TopicQos qos) {
+  if (qos.reader_depth > qos.depth) {
+    qos.depth = qos.reader_depth;
+  }
+  return qos;
+}
+
+/// The deeper reader history of the daemon's inputs: as many as a reader takes at once.
+inline constexpr int kInputReaderDepth = 16;
 
 /// Name (without the "rt/" prefix and the robot namespace), type and QoS of a topic, by its
 /// sample type.
@@ -56,7 +71,8 @@ struct Topic<Setpoint> {
   static constexpr const char* name = "needlesteer/setpoint";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msgs_msg_dds__Setpoint__desc;
-  static constexpr TopicQos qos{.reliable = true, .transient_local = true, .depth = 1};
+  static constexpr TopicQos qos{
+      .reliable = true, .transient_local = true, .depth = 1, .reader_depth = kInputReaderDepth};
 };
 
 template <>
@@ -72,7 +88,8 @@ struct Topic<JointState> {  // a sensor stream: the newest sample is what matter
   static constexpr const char* name = "needlesteer/joint_state";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msgs_msg_dds__JointState__desc;
-  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+  static constexpr TopicQos qos{
+      .reliable = false, .transient_local = false, .depth = 1, .reader_depth = kInputReaderDepth};
 };
 
 template <>
@@ -80,7 +97,8 @@ struct Topic<TipMeasurement> {  // a sensor stream, as joint_state
   static constexpr const char* name = "needlesteer/tip_measurement";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msgs_msg_dds__TipMeasurement__desc;
-  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+  static constexpr TopicQos qos{
+      .reliable = false, .transient_local = false, .depth = 1, .reader_depth = kInputReaderDepth};
 };
 
 template <>
@@ -88,7 +106,8 @@ struct Topic<MarkerMeasurement> {  // a sensor stream, as joint_state
   static constexpr const char* name = "needlesteer/marker_measurement";
   static constexpr const dds_topic_descriptor_t* descriptor =
       &needlesteer_msgs_msg_dds__MarkerMeasurement__desc;
-  static constexpr TopicQos qos{.reliable = false, .transient_local = false, .depth = 1};
+  static constexpr TopicQos qos{
+      .reliable = false, .transient_local = false, .depth = 1, .reader_depth = kInputReaderDepth};
 };
 
 template <>
