@@ -33,18 +33,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Library)
 
-option(NEEDLESTEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(NEEDLESTEER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-
-# The fuzz build: the libFuzzer targets of tests/fuzz and the libraries they link, nothing else
-# (clang; tests/fuzz/build.sh configures it in build/fuzz, make test runs it: docs/building.md).
-option(NEEDLESTEER_FUZZ "Build only the libFuzzer targets (tests/fuzz) and their libraries" OFF)
-if(NEEDLESTEER_FUZZ)
-  include(Fuzz)
-endif()
+# The sanitizer builds (NEEDLESTEER_SANITIZE: address or thread) and the libFuzzer targets
+# (NEEDLESTEER_FUZZ): clang trees of their own, which make test builds and runs
+# (tests/sanitizers, docs/building.md "Sanitizers").
+include(Sanitizers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
@@ -55,18 +47,12 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
-# The fuzz build stops after the libraries its targets link: the readers (config/, fem/mesh)
-# and the DDS samples' checks (ipc/).
 add_subdirectory(robot)
 add_subdirectory(config)
 add_subdirectory(fem)
 find_package(CycloneDDS 0.10 REQUIRED)
 add_subdirectory(idl)
 add_subdirectory(ipc)
-if(NEEDLESTEER_FUZZ)
-  add_subdirectory(tests/fuzz)
-  return()
-endif()
 
 add_subdirectory(runtime)
 add_subdirectory(plant)

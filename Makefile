@@ -66,16 +66,18 @@ lint: configure
 format:
 	@git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' | xargs clang-format -i
 
-# Every libFuzzer target for FUZZ_SECONDS each (10 minutes by default) in the clang build
-# build/fuzz, from the corpus earlier runs grew; make test runs each for a few seconds only.
+# Every libFuzzer target for FUZZ_SECONDS each (10 minutes by default) in the address sanitizer
+# tree build/asan, from the corpus earlier runs grew; make test runs each for a few seconds only.
 FUZZ_SECONDS ?= 600
 fuzz: deps
-	@bash tests/fuzz/run_all.sh . $(BUILD_DIR)/fuzz $(FUZZ_SECONDS)
+	@bash tests/fuzz/run_all.sh . $(BUILD_DIR)/asan $(FUZZ_SECONDS)
 
-# Debug build with AddressSanitizer + UndefinedBehaviorSanitizer, then every test.
-sanitize: deps
-	@cmake --preset sanitize > /dev/null && cmake --build --preset sanitize -j $(JOBS) \
-	  && ctest --preset sanitize -j $(JOBS)
+# What make test runs under the sanitizers, alone (tests/sanitizers): the clang trees build/asan
+# (AddressSanitizer + UndefinedBehaviorSanitizer: the unit tests, the fuzz targets) and
+# build/tsan (ThreadSanitizer: the runtime's, the daemon's and the end-to-end tests), built,
+# then those tests.
+sanitize: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -L sanitize -j $(JOBS)
 
 clean:
 	@rm -rf $(BUILD_DIR)

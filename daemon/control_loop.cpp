@@ -99,6 +99,8 @@ void ControlLoop::cycle(std::int64_t now_ns) {
   outputs_.state.store(machine_.state(), std::memory_order_relaxed);
   outputs_.heartbeat_ns.store(end_ns, std::memory_order_release);
   clock_.finish_cycle(end_ns);
+  outputs_.cycle_count.store(clock_.counts().cycles, std::memory_order_relaxed);
+  outputs_.overrun_count.store(clock_.counts().overruns, std::memory_order_relaxed);
 }
 
 // A new trajectory's session replaces the one in use between insertions (the loader frees the old

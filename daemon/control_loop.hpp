@@ -73,7 +73,8 @@ class ControlLoop {
 
   /// Real-time safe.
   [[nodiscard]] const StateMachine& machine() const { return machine_; }
-  /// Real-time safe.
+  /// The control thread's own counts: for it, and for others once it has stopped (others while
+  /// it runs: ControlOutputs::cycle_count and overrun_count). Real-time safe.
   [[nodiscard]] const CycleCounts& counts() const { return clock_.counts(); }
 
  private:

@@ -85,7 +85,8 @@ void Daemon::supervise() {
     }
     if (++ticks % 4 == 0) {
       notify_status(fmt::format("{}, {} cycles, {} overruns", to_string(outputs_.state.load()),
-                                loop_.counts().cycles, loop_.counts().overruns));
+                                outputs_.cycle_count.load(std::memory_order_relaxed),
+                                outputs_.overrun_count.load(std::memory_order_relaxed)));
     }
   }
 }

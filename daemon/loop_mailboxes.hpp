@@ -75,6 +75,9 @@ struct ControlOutputs {
   /// The discovery wait is over: the operator's actions are taken (systemd's READY=1 waits for it).
   std::atomic<bool> taking_actions{false};
   std::atomic<std::uint64_t> dropped{0};  ///< cycles the publisher fell behind on
+  /// The cycle clock's counts after the last cycle, for other threads (systemd's STATUS=).
+  std::atomic<std::uint64_t> cycle_count{0};
+  std::atomic<std::uint64_t> overrun_count{0};
 };
 
 }  // namespace needlesteer::daemon

@@ -7,16 +7,51 @@ add_library(needlesteer_test_main STATIC test_main.cpp)
 target_link_libraries(needlesteer_test_main PUBLIC Catch2::Catch2)
 needlesteer_target_defaults(needlesteer_test_main)
 
+# The sanitizer trees (tests/sanitizers, docs/building.md "Sanitizers"): clang builds in
+# <build>/asan (ASan + UBSan, and the libFuzzer targets) and <build>/tsan (TSan). In this tree a
+# test builds each, one compiler at a time and first (COST: from clean they are the longest
+# tests, and the others run beside them); the test programs marked SANITIZE then run from them.
+# In a sanitizer tree (NEEDLESTEER_SANITIZE) those programs are the target sanitizer_tests.
+option(NEEDLESTEER_SANITIZER_TESTS
+       "Build the sanitizer trees and run the SANITIZE test programs and the fuzz targets in ctest" ON)
+set(NEEDLESTEER_SANITIZER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers)
+set(NEEDLESTEER_TREE_NAME_address asan)
+set(NEEDLESTEER_TREE_NAME_thread tsan)
+foreach(kind address thread)
+  set(NEEDLESTEER_TREE_${kind} ${PROJECT_BINARY_DIR}/${NEEDLESTEER_TREE_NAME_${kind}})
+endforeach()
+set(NEEDLESTEER_RUN_SANITIZED OFF)
+if(NOT NEEDLESTEER_SANITIZE AND NEEDLESTEER_SANITIZER_TESTS)
+  set(NEEDLESTEER_RUN_SANITIZED ON)
+  foreach(kind address thread)
+    set(build_test "sanitize: ${kind}: build the clang tree (${NEEDLESTEER_TREE_NAME_${kind}}/ in the build folder)")
+    add_test(NAME ${build_test}
+             COMMAND bash ${NEEDLESTEER_SANITIZER_DIR}/build.sh ${PROJECT_SOURCE_DIR}
+                     ${NEEDLESTEER_TREE_${kind}} ${kind} 1)
+    set_tests_properties(${build_test} PROPERTIES FIXTURES_SETUP sanitize_${kind}_build
+                         TIMEOUT 2400 COST 100000 LABELS sanitize)
+  endforeach()
+endif()
+
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
 # SERIAL: its cases run alone (timing-sensitive: a control loop against the wall clock).
 # FIXTURE <name>: its cases need that ctest fixture (a test that makes their files) to run first.
+# SANITIZE <kinds>: the program runs under those sanitizers too (address, thread), as one test
+# "sanitize: <kind>: <name>" from the sanitizer tree, on the cases SANITIZE_CASES selects (a
+# Catch2 test spec; all by default): those small enough for CI's budget, tagged [sanitize].
 # "-w NoTests": a registered name that matches no case fails (a ';' in a case's name splits it,
 # and the pieces would pass having run nothing).
 function(needlesteer_test name)
-  cmake_parse_arguments(ARG "SERIAL" "FIXTURE" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "FIXTURE;SANITIZE_CASES" "SOURCES;LIBS;SANITIZE" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE needlesteer_test_main ${ARG_LIBS})
   needlesteer_target_defaults(${name})
+  if(NEEDLESTEER_SANITIZE)  # a sanitizer tree: run from the main tree's tests, not its own
+    if(NEEDLESTEER_SANITIZE IN_LIST ARG_SANITIZE)
+      set_property(GLOBAL APPEND PROPERTY NEEDLESTEER_SANITIZED_PROGRAMS ${name})
+    endif()
+    return()
+  endif()
   set(properties "")
   if(ARG_SERIAL)
     list(APPEND properties RUN_SERIAL TRUE)
@@ -30,16 +65,31 @@ function(needlesteer_test name)
   else()
     catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
   endif()
+  if(NEEDLESTEER_RUN_SANITIZED)
+    foreach(kind IN LISTS ARG_SANITIZE)
+      set(test "sanitize: ${kind}: ${name}")
+      add_test(NAME ${test} COMMAND bash ${NEEDLESTEER_SANITIZER_DIR}/run.sh
+                                    ${NEEDLESTEER_TREE_${kind}} ${kind} ${name} -w NoTests
+                                    ${ARG_SANITIZE_CASES})
+      set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED sanitize_${kind}_build
+                           TIMEOUT 1800 LABELS sanitize)
+      if(ARG_SERIAL)
+        set_tests_properties(${test} PROPERTIES RUN_SERIAL TRUE)
+      endif()
+    endforeach()
+  endif()
 endfunction()
 
 needlesteer_test(robot_tests
   SOURCES robot_kinematics_test.cpp robot_ik_test.cpp robot_realtime_test.cpp
           allocation_counter.cpp
-  LIBS needlesteer_robot)
+  LIBS needlesteer_robot
+  SANITIZE address)
 
 needlesteer_test(config_tests
   SOURCES config_test.cpp
-  LIBS needlesteer_config)
+  LIBS needlesteer_config
+  SANITIZE address)
 target_compile_definitions(config_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(cli_tests
@@ -56,48 +106,62 @@ target_compile_definitions(offline_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJE
 
 needlesteer_test(mesh_tests
   SOURCES mesh_test.cpp
-  LIBS needlesteer_mesh)
+  LIBS needlesteer_mesh
+  SANITIZE address)
 target_compile_definitions(mesh_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(solve_tests
   SOURCES solve_test.cpp
-  LIBS needlesteer_solve)
+  LIBS needlesteer_solve
+  SANITIZE address)
 
 needlesteer_test(gel_tests
   SOURCES gel_test.cpp allocation_counter.cpp
-  LIBS needlesteer_gel)
+  LIBS needlesteer_gel
+  SANITIZE address)
 
 needlesteer_test(needle_tests
   SOURCES needle_test.cpp allocation_counter.cpp
-  LIBS needlesteer_needle)
+  LIBS needlesteer_needle
+  SANITIZE address)
 
 needlesteer_test(constraint_tests
   SOURCES nlcp_test.cpp compliance_test.cpp allocation_counter.cpp
-  LIBS needlesteer_constraint needlesteer_gel)
+  LIBS needlesteer_constraint needlesteer_gel
+  SANITIZE address)
 
 needlesteer_test(insertion_tests
   SOURCES insertion_test.cpp
-  LIBS needlesteer_sim needlesteer_config)
+  LIBS needlesteer_sim needlesteer_config
+  SANITIZE address
+  # Under ASan and UBSan at -O1 the insertion runs some 90 times slower than in Release: the
+  # cases that step a needle into the gel take minutes each. Those tagged step it, free and
+  # buckling.
+  SANITIZE_CASES [sanitize])
 target_compile_definitions(insertion_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(registration_tests
   SOURCES registration_test.cpp
-  LIBS needlesteer_inverse needlesteer_config)
+  LIBS needlesteer_inverse needlesteer_config
+  SANITIZE address)
 
 needlesteer_test(runtime_tests
   SOURCES compliance_source_test.cpp lockfree_test.cpp thread_pools_test.cpp
           progress_limiter_test.cpp
-  LIBS needlesteer_runtime)
+  LIBS needlesteer_runtime
+  SANITIZE thread)
 target_compile_definitions(runtime_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(inverse_tests
   SOURCES inverse_test.cpp
-  LIBS needlesteer_inverse needlesteer_config)
+  LIBS needlesteer_inverse needlesteer_config
+  SANITIZE address)
 target_compile_definitions(inverse_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(ipc_tests
   SOURCES ipc_test.cpp
-  LIBS needlesteer_ipc)
+  LIBS needlesteer_ipc
+  SANITIZE address)
 target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The interface filter (ipc/interface_filter) in a network namespace of its own, linked to a peer
@@ -112,21 +176,25 @@ catch_discover_tests(netns_tests TEST_PREFIX "netns_tests: " EXTRA_ARGS -w NoTes
 
 needlesteer_test(daemon_tests
   SOURCES daemon_test.cpp loop_pieces_test.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon
+  SANITIZE thread)
 
 needlesteer_test(control_step_tests
   SOURCES control_step_realtime_test.cpp allocation_counter.cpp thread_pool_counter.cpp
-  LIBS needlesteer_daemon needlesteer_plant ${CMAKE_DL_LIBS})
+  LIBS needlesteer_daemon needlesteer_plant ${CMAKE_DL_LIBS}
+  SANITIZE thread)
 
 # The fault boundaries and the reset, on whole control cycles (SERIAL: the reset's cycles are
 # timed against the period).
 needlesteer_test(fault_boundary_tests SERIAL
   SOURCES fault_boundary_test.cpp allocation_counter.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon
+  SANITIZE thread)
 
 needlesteer_test(safety_tests
   SOURCES safety_test.cpp restart_safety_test.cpp
-  LIBS needlesteer_daemon)
+  LIBS needlesteer_daemon
+  SANITIZE thread)
 
 # needlesteerd with faults injected through its sessions' seam (tests/fault_injection.hpp; never
 # installed): the end-to-end tests of the fault boundaries, the deadlines and the watchdog run it.
@@ -136,7 +204,11 @@ needlesteer_target_defaults(fault_injecting_daemon)
 
 needlesteer_test(daemon_e2e_tests SERIAL
   SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp
-  LIBS needlesteer_ipc needlesteer_runtime nlohmann_json::nlohmann_json)
+  LIBS needlesteer_ipc needlesteer_runtime nlohmann_json::nlohmann_json
+  SANITIZE thread
+  # Each thread of needlesteerd at work, under TSan in CI's budget: an insertion, inputs refused,
+  # a trajectory loaded, a stall, a stop and a kill and restart against a plant.
+  SANITIZE_CASES [sanitize])
 target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NEEDLESTEERD="$<TARGET_FILE:needlesteerd>"
@@ -222,3 +294,11 @@ target_compile_definitions(daemon_security_tests PRIVATE
   TEST_PKI="${NEEDLESTEER_TEST_PKI}"
   TEST_PKI_OTHER="${NEEDLESTEER_TEST_PKI_OTHER}")
 add_dependencies(daemon_security_tests needlesteerd needlectl)
+
+# A sanitizer tree's programs to build (tests/sanitizers/build.sh): the SANITIZE ones of its kind,
+# and the fuzz targets (tests/fuzz).
+if(NEEDLESTEER_SANITIZE)
+  get_property(programs GLOBAL PROPERTY NEEDLESTEER_SANITIZED_PROGRAMS)
+  add_custom_target(sanitizer_tests)
+  add_dependencies(sanitizer_tests ${programs})
+endif()

@@ -19,8 +19,17 @@ std::size_t allocation_count() { return g_allocations.load(std::memory_order_rel
 std::size_t thread_allocation_count() { return t_allocations; }
 }  // namespace needlesteer::testing
 
-#if defined(__SANITIZE_ADDRESS__)
-// AddressSanitizer owns operator new/delete; count through its allocation hooks instead.
+// A sanitizer's runtime (AddressSanitizer, ThreadSanitizer) owns malloc and operator new: count
+// through its allocation hooks instead. g++ names them __SANITIZE_*__, clang __has_feature.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define NEEDLESTEER_SANITIZER_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define NEEDLESTEER_SANITIZER_ALLOCATOR 1
+#endif
+#endif
+
+#if defined(NEEDLESTEER_SANITIZER_ALLOCATOR)
 // Declared here: GCC 12 ships no sanitizer/allocator_interface.h (the runtime has the function).
 extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
                                                                              std::size_t),

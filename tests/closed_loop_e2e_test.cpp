@@ -347,7 +347,7 @@ TEST_CASE("needlesteerd: bad measurements are refused with the reason, the inser
 TEST_CASE(
     "needlesteerd killed mid-insertion and started again: no motion, the insertion not resumed, "
     "the reason in its status",
-    "[daemon][dds][safety]") {
+    "[daemon][dds][safety][sanitize]") {
   // As systemd's Restart= would: SIGKILL (no clean stop), then the same daemon again, a robot
   // driver expected (the installed service's setting), against a plant that follows the commands.
   const TemporaryFolder folder;
@@ -362,8 +362,10 @@ TEST_CASE(
   const ipc::Participant participant(client_settings(domain));
   ipc::Reader<ipc::Status> statuses(participant);
   ipc::Reader<ipc::JointCommand> commands(participant);
-  auto insertion = std::async(std::launch::async,
-                              [&] { return run_program(first->ctl("insert --speed 7.68")); });
+  // The command line made here: the daemon's object goes before the insertion's thread ends.
+  auto insertion = std::async(std::launch::async, [insert = first->ctl("insert --speed 7.68")] {
+    return run_program(insert);
+  });
   const ipc::Status inserting = wait_status(
       statuses, [](const ipc::Status& s) { return in_state(s, ipc::State::inserting); }, 30s);
   REQUIRE(in_state(inserting, ipc::State::inserting));

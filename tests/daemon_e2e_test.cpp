@@ -125,7 +125,7 @@ TEST_CASE("needlesteerd: an insertion over DDS as accurate as the offline run, a
 }
 
 TEST_CASE("needlesteerd: a trajectory is validated like a scenario's, refused with the reason",
-          "[daemon][dds][trajectory]") {
+          "[daemon][dds][trajectory][sanitize]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {});
   REQUIRE(daemon.wait_for("READY=1", 60s));
@@ -262,7 +262,8 @@ TEST_CASE(
   CHECK(daemon.process.terminate() == 0);
 }
 
-TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled", "[daemon][watchdog]") {
+TEST_CASE("needlesteerd: no WATCHDOG while the control loop is stalled",
+          "[daemon][watchdog][sanitize]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {"daemon.setpoint_max_age_s=60"}, {}, testing::kFaultInjectingDaemon,
                        {"--inject-step-delay", "3"});
@@ -360,7 +361,7 @@ bool send_hostile_samples(const ipc::Participant& attacker) {
 TEST_CASE(
     "needlesteerd: hostile samples and a new start pose never make a non-finite, out-of-limit "
     "or jumping command",
-    "[daemon][dds][safety]") {
+    "[daemon][dds][safety][sanitize]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {});
   REQUIRE(daemon.wait_for("READY=1", 60s));
@@ -450,7 +451,7 @@ TEST_CASE("needlesteerd: a second controller of the robot on the domain: neither
 }
 
 TEST_CASE("needlectl: a daemon stopped mid-insertion ends the wait with exit 1 at once",
-          "[daemon][dds][safety]") {
+          "[daemon][dds][safety][sanitize]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {});
   REQUIRE(daemon.wait_for("READY=1", 60s));

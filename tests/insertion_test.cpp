@@ -73,7 +73,7 @@ double max_node_distance(const fem::NeedleState& a, const fem::NeedleState& b) {
 }  // namespace
 
 TEST_CASE("chi alone: moving the base moves the needle rigidly, without internal force",
-          "[insertion]") {
+          "[insertion][sanitize]") {
   // Pull the needle back 3 mm (away from the gel: only chi is active), then a general motion.
   Insertion insertion({"replay.push=[[0.0, 0.0], [1.0, -0.003]]"});
   fem::InsertionData& data = insertion.data;
@@ -250,7 +250,7 @@ TEST_CASE(
 }
 
 TEST_CASE("A thin needle pressed on the surface buckles at Euler's load: a fault, not a crash",
-          "[insertion]") {
+          "[insertion][sanitize]") {
   // 20 G: free-standing (clamped at the base, free at the tip) it buckles at
   // P = pi^2 E I / (4 L^2) = 0.92 N, below p_f.
   Insertion insertion({"needle.outer_radius_m=0.000454", "needle.inner_radius_m=0.0003015",
@@ -322,7 +322,7 @@ TEST_CASE(
 }
 
 TEST_CASE("A needle that would hold more anchors than a step has room for is refused, by key",
-          "[insertion]") {
+          "[insertion][sanitize]") {
   const config::Scenario scenario = straight_scenario({"interaction.anchor_spacing_m=0.002"});
   CHECK_THROWS_WITH(
       config::make_insertion_model(scenario, config::require_reachable_start(scenario),

@@ -1,8 +1,8 @@
 #pragma once
 // The entry point every fuzz target of tests/fuzz defines (libFuzzer's), and what they share.
 // The same source builds two ways (tests/fuzz/CMakeLists.txt): with clang's libFuzzer in the
-// fuzz build (NEEDLESTEER_FUZZ), and with replay_main.cpp in the normal build, which runs it on
-// the files of its seed corpus as a test.
+// address sanitizer tree (NEEDLESTEER_FUZZ), and with replay_main.cpp in the normal build, which
+// runs it on the files of its seed corpus as a test.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

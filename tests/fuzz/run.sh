@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer target of the fuzz build for a bounded time. Usage:
-#   run.sh FUZZ_BUILD_DIR NAME FUZZ_SOURCE_DIR SECONDS [libFuzzer options...]
+# Runs one libFuzzer target of the address tree (tests/sanitizers/build.sh) for a bounded time.
+# Usage: run.sh ADDRESS_TREE NAME FUZZ_SOURCE_DIR SECONDS [libFuzzer options...]
 # It starts from the seed corpus (FUZZ_SOURCE_DIR/corpus/NAME, read only) and the corpus grown by
-# earlier runs (FUZZ_BUILD_DIR/corpus/NAME), uses FUZZ_SOURCE_DIR/NAME.dict when there is one, and
+# earlier runs (ADDRESS_TREE/corpus/NAME), uses FUZZ_SOURCE_DIR/NAME.dict when there is one, and
 # fails on the first crash, sanitizer report, leak, input slower than 10 s or allocation over
-# 256 MB, whose input it leaves in FUZZ_BUILD_DIR/findings/NAME/ (docs/building.md, "Fuzzing").
+# 256 MB, whose input it leaves in ADDRESS_TREE/findings/NAME/ (docs/building.md, "Fuzzing").
 set -euo pipefail
 build_dir=$1
 name=$2
