@@ -194,7 +194,9 @@ needlesteer_test(fault_boundary_tests SERIAL
 needlesteer_test(safety_tests
   SOURCES safety_test.cpp restart_safety_test.cpp
   LIBS needlesteer_daemon
-  SANITIZE thread)
+  SANITIZE thread
+  # All but the two insertions to the path's end (2 minutes of the 2.5 under TSan).
+  SANITIZE_CASES [sanitize])
 
 # needlesteerd with faults injected through its sessions' seam (tests/fault_injection.hpp; never
 # installed): the end-to-end tests of the fault boundaries, the deadlines and the watchdog run it.

@@ -40,7 +40,7 @@ robot::JointVector pose_in_gel() {
 }  // namespace
 
 TEST_CASE("No joint command before DDS discovery had its time, and START waits for it",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario({"daemon.discovery_wait_s=0.5"}));  // 20 cycles
   run.send_setpoint(0.0);
   run.inputs.actions.push(ipc::Action::start);
@@ -57,7 +57,7 @@ TEST_CASE("No joint command before DDS discovery had its time, and START waits f
 }
 
 TEST_CASE("With a driver expected, no command until its samples agree, and the first is that pose",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario({"daemon.expect_robot_driver=true"}));
   const robot::JointVector start = run.exchange.first().start().ik.q_rad;
   robot::JointVector standing = start;
@@ -92,7 +92,7 @@ TEST_CASE("With a driver expected, no command until its samples agree, and the f
 }
 
 TEST_CASE("A robot found with the needle in the gel is not resumed: FAULT, and no command moves it",
-          "[safety]") {
+          "[safety][sanitize]") {
   const robot::JointVector in_gel = pose_in_gel();
   // A fresh daemon (a restart after a SIGKILL mid-insertion) whose driver measures it there.
   const config::Scenario scenario = small_scenario({"daemon.expect_robot_driver=true"});
@@ -130,7 +130,7 @@ TEST_CASE("A robot found with the needle in the gel is not resumed: FAULT, and n
 
 TEST_CASE(
     "A reset whose fresh session cannot be built is a FAULT with the reason, and may be retried",
-    "[safety]") {
+    "[safety][sanitize]") {
   const config::Scenario scenario = small_scenario();
   LoopFixture run(scenario);
   run.inputs.actions.push(ipc::Action::abort);

@@ -43,7 +43,7 @@ robot::JointVector mid_range() { return kLimits.middle(); }
 }  // namespace
 
 TEST_CASE("A command that is not finite, outside the joint limits or too fast is not sent",
-          "[safety]") {
+          "[safety][sanitize]") {
   runtime::CommandGuard guard(kLimits, kPeriod_s, mid_range());
   fem::FaultText reason;
   const robot::JointVector zero = robot::JointVector::Zero();
@@ -73,7 +73,7 @@ TEST_CASE("A command that is not finite, outside the joint limits or too fast is
 }
 
 TEST_CASE("A stream of commands is judged by the guard's own rule: a stop from speed passes",
-          "[safety]") {
+          "[safety][sanitize]") {
   // Joint 2 speeds up at 0.9 of its acceleration limit for 6 periods (to 0.675 of its speed
   // limit), stops at once, then starts again a little over the acceleration limit.
   const double a_rad_s2 = kLimits.acceleration_max_rad_s2[1];
@@ -107,7 +107,7 @@ TEST_CASE("A stream of commands is judged by the guard's own rule: a stop from s
 }
 
 TEST_CASE("The approach to a new pose keeps inside its share of the limits, and arrives",
-          "[safety]") {
+          "[safety][sanitize]") {
   runtime::JointApproach approach(kLimits, kPeriod_s, 0.25);
   robot::JointVector q = mid_range();
   robot::JointVector target = q;
@@ -129,7 +129,7 @@ TEST_CASE("The approach to a new pose keeps inside its share of the limits, and 
   CHECK(cycles > 40);
 }
 
-TEST_CASE("A NaN in a measured joint state never becomes a command", "[safety]") {
+TEST_CASE("A NaN in a measured joint state never becomes a command", "[safety][sanitize]") {
   LoopFixture run(small_scenario());
   const robot::JointVector start = run.exchange.first().start().ik.q_rad;
   run.inputs.joint_state_writers = 1;  // a robot driver is there
@@ -156,7 +156,7 @@ TEST_CASE("A NaN in a measured joint state never becomes a command", "[safety]")
 }
 
 TEST_CASE("A trajectory taken in READY is approached at limited speed, never jumped to",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario());
   const robot::JointVector first_start = run.exchange.first().start().ik.q_rad;
   const config::Scenario moved = small_scenario({kMovedPath});
@@ -238,7 +238,7 @@ TEST_CASE("A tip that settles off the path's end is a FAULT, not DONE", "[safety
 }
 
 TEST_CASE("Another controller of the robot: FAULT naming it, no command sent, no reset meanwhile",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario());
   run.cycle();
   REQUIRE(run.samples.send_command);
@@ -263,7 +263,7 @@ TEST_CASE("Another controller of the robot: FAULT naming it, no command sent, no
 }
 
 TEST_CASE("A driver gone before an insertion leaves the robot virtual, a silent one is stale",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario());
   const robot::JointVector start = run.exchange.first().start().ik.q_rad;
   run.inputs.joint_state.publish({start, 0, run.now_ns});  // a driver published once, then left
@@ -304,7 +304,7 @@ void measure_model_tip(LoopFixture& run) {
 }  // namespace
 
 TEST_CASE("Closed loop: no fresh tip measurement is HOLD with its reason, a fresh one resumes",
-          "[safety]") {
+          "[safety][sanitize]") {
   LoopFixture run(small_scenario({"feedback.mode=tip"}));  // feedback.max_age_s = 0.2
   run.send_setpoint(0.0);
   run.inputs.actions.push(ipc::Action::start);
