@@ -31,6 +31,13 @@ if(NOT NEEDLESTEER_SANITIZE AND NEEDLESTEER_SANITIZER_TESTS)
     set_tests_properties(${build_test} PROPERTIES FIXTURES_SETUP sanitize_${kind}_build
                          TIMEOUT 2400 COST 100000 LABELS sanitize)
   endforeach()
+  # The runner itself: a race, a heap overflow and a signed overflow each fail it, with the
+  # report, also from a child process; a clean program passes.
+  add_test(NAME "sanitize: run.sh fails on any report, a child process's too, and passes a clean run"
+           COMMAND bash ${NEEDLESTEER_SANITIZER_DIR}/run_test.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_run_test)
+  set_tests_properties("sanitize: run.sh fails on any report, a child process's too, and passes a clean run"
+                       PROPERTIES LABELS sanitize)
 endif()
 
 # needlesteer_test(<name> SOURCES ... LIBS ...): one Catch2 executable, its cases registered in ctest.
