@@ -216,7 +216,7 @@ needlesteer_test(daemon_e2e_tests SERIAL
   LIBS needlesteer_ipc needlesteer_runtime nlohmann_json::nlohmann_json
   SANITIZE thread
   # Each thread of needlesteerd at work, under TSan in CI's budget: an insertion, inputs refused,
-  # a trajectory loaded, a stall, a stop and a kill and restart against a plant.
+  # a trajectory loaded, a stall, a kill and restart against a plant.
   SANITIZE_CASES [sanitize])
 target_compile_definitions(daemon_e2e_tests PRIVATE
   NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

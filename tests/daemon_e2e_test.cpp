@@ -451,7 +451,7 @@ TEST_CASE("needlesteerd: a second controller of the robot on the domain: neither
 }
 
 TEST_CASE("needlectl: a daemon stopped mid-insertion ends the wait with exit 1 at once",
-          "[daemon][dds][safety][sanitize]") {
+          "[daemon][dds][safety]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {});
   REQUIRE(daemon.wait_for("READY=1", 60s));
