@@ -1,6 +1,7 @@
 #include "daemon/daemon.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 #include <ctime>
 #include <thread>
@@ -21,25 +22,49 @@ ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
   return settings;
 }
 
-void block_stop_signals() {
+namespace {
+
+// A stop signal taken by a thread that started before main with them unblocked: OpenBLAS's pool,
+// which its library constructor starts (seen in /proc/PID/task/*/status), or a sanitizer's. With
+// the default action such a thread would end the process at once, without a clean stop; this
+// handler runs there instead, and the main thread sees the flag within its next wait.
+std::atomic<bool> g_stop_signalled{false};
+static_assert(std::atomic<bool>::is_always_lock_free);  // async-signal-safe
+
+extern "C" void on_stop_signal(int /*signal*/) {
+  g_stop_signalled.store(true, std::memory_order_relaxed);
+}
+
+sigset_t stop_signals() {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGINT);
+  return set;
+}
+
+}  // namespace
+
+void block_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+  const sigset_t set = stop_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
 
 namespace {
 
-// Waits up to `timeout` for SIGTERM or SIGINT (blocked, so they queue): true when one came.
+// Waits up to `timeout` for SIGTERM or SIGINT (blocked here, so they queue; or taken by a thread
+// that did not block them, and flagged): true when one came.
 bool stop_signal_within(std::chrono::milliseconds timeout) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGINT);
+  const sigset_t set = stop_signals();
   const timespec wait{static_cast<time_t>(timeout.count() / 1000),
                       static_cast<long>(timeout.count() % 1000) * 1'000'000};
-  return sigtimedwait(&set, nullptr, &wait) > 0;
+  return g_stop_signalled.load(std::memory_order_relaxed) ||
+         sigtimedwait(&set, nullptr, &wait) > 0 || g_stop_signalled.load(std::memory_order_relaxed);
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ class Daemon {
 };
 
 /// Blocks SIGTERM and SIGINT in the calling thread and the threads it starts later, so that the
-/// main thread alone takes them (sigtimedwait).
+/// main thread takes them (sigtimedwait); and handles them in the threads started before main
+/// (OpenBLAS's pool), where they are not blocked: a flag the main thread reads, not the default
+/// action that would end the process without a clean stop.
 void block_stop_signals();
 
 }  // namespace needlesteer::daemon

@@ -8,6 +8,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <limits>
@@ -469,4 +474,37 @@ TEST_CASE("needlectl: a daemon stopped mid-insertion ends the wait with exit 1 a
   CHECK(result.status == 1);
   CHECK_THAT(result.err, Catch::Matchers::Contains("the daemon went away"));
   CHECK(waited_s < 3.0);  // needlectl --timeout 2 s at most
+}
+
+namespace {
+
+// A thread of the process that started before main: named as the program, not the process's
+// first (OpenBLAS's pool, which its library constructor starts); 0 when there is none.
+pid_t thread_started_before_main(pid_t pid) {
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+    const pid_t tid = std::stoi(task.path().filename().string());
+    std::string name;
+    std::getline(std::ifstream(task.path() / "comm"), name);
+    if (tid != pid && name == "needlesteerd") {
+      return tid;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("needlesteerd: a SIGTERM taken by a thread that started before main stops it cleanly",
+          "[daemon][signals]") {
+  // The kernel hands a process's signal to any thread that does not block it. needlesteerd
+  // blocks SIGTERM before its own threads; OpenBLAS's pool started before main and does not.
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const pid_t pool_thread = thread_started_before_main(daemon.process.pid());
+  REQUIRE(pool_thread != 0);
+  REQUIRE(::syscall(SYS_tgkill, daemon.process.pid(), pool_thread, SIGTERM) == 0);
+  CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log", "stopped after", 5s));
+  CHECK(daemon.process.terminate() == 0);  // a clean stop, not the signal's default action
 }
