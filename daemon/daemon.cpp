@@ -1,7 +1,6 @@
 #include "daemon/daemon.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <csignal>
 #include <ctime>
 #include <thread>
@@ -9,6 +8,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
+#include "app/stop_signals.hpp"
 #include "daemon/secure_participant.hpp"
 #include "daemon/service_notify.hpp"
 #include "ipc/dds_settings.hpp"
@@ -24,17 +24,6 @@ ipc::DdsSettings dds_settings(const config::DaemonConfig& daemon) {
 
 namespace {
 
-// A stop signal taken by a thread that started before main with them unblocked: OpenBLAS's pool,
-// which its library constructor starts (seen in /proc/PID/task/*/status), or a sanitizer's. With
-// the default action such a thread would end the process at once, without a clean stop; this
-// handler runs there instead, and the main thread sees the flag within its next wait.
-std::atomic<bool> g_stop_signalled{false};
-static_assert(std::atomic<bool>::is_always_lock_free);  // async-signal-safe
-
-extern "C" void on_stop_signal(int /*signal*/) {
-  g_stop_signalled.store(true, std::memory_order_relaxed);
-}
-
 sigset_t stop_signals() {
   sigset_t set;
   sigemptyset(&set);
@@ -45,12 +34,11 @@ sigset_t stop_signals() {
 
 }  // namespace
 
+// Handled as well as blocked: a thread that started before main with them unblocked (OpenBLAS's
+// pool, which its library constructor starts; seen in /proc/PID/task/*/status) would otherwise
+// take one with the default action.
 void block_stop_signals() {
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGTERM, &action, nullptr);
-  sigaction(SIGINT, &action, nullptr);
+  app::flag_stop_signals();
   const sigset_t set = stop_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
@@ -63,8 +51,7 @@ bool stop_signal_within(std::chrono::milliseconds timeout) {
   const sigset_t set = stop_signals();
   const timespec wait{static_cast<time_t>(timeout.count() / 1000),
                       static_cast<long>(timeout.count() % 1000) * 1'000'000};
-  return g_stop_signalled.load(std::memory_order_relaxed) ||
-         sigtimedwait(&set, nullptr, &wait) > 0 || g_stop_signalled.load(std::memory_order_relaxed);
+  return app::stop_signalled() || sigtimedwait(&set, nullptr, &wait) > 0 || app::stop_signalled();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scenario_options.hpp"
+#include "app/stop_signals.hpp"
 #include "config/config_error.hpp"
 #include "ipc/dds_settings.hpp"
 #include "runtime/thread_pools.hpp"
@@ -20,18 +21,6 @@
 namespace needlesteer::tools {
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-
-extern "C" void request_stop(int /*signal*/) { g_stop = 1; }
-
-void stop_on_signals() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 struct PlantOptions {
   app::ScenarioOptions scenario;
@@ -58,14 +47,14 @@ void run(const PlantOptions& options) {
         "be the daemon's); run it against a daemon without [daemon.security]");
   }
   std::ofstream summary = open_summary(options.summary_file);
-  stop_on_signals();
+  app::flag_stop_signals();
   // The plant's factorisations, beside the daemon's on the same machine (runtime/thread_pools.hpp).
   runtime::limit_blas_threads(runtime::worker_pool_threads(scenario.compliance.worker_threads));
   PlantNode node(scenario, ipc::dds_settings(scenario.daemon, "needlesteer plant"));
   spdlog::info("plant ready: {} Hz, {} nodes, DDS domain {}; tip tracker {} Hz, markers {} Hz",
                scenario.run.rate_Hz, scenario.gel.target_nodes, scenario.daemon.dds_domain,
                scenario.plant.tip_tracker.rate_Hz, scenario.plant.markers.rate_Hz);
-  node.run(g_stop);
+  node.run(app::stop_flag());
   std::cout << node.describe() << '\n';
   if (summary.is_open()) {
     summary << node.summary().dump(2) << '\n';
