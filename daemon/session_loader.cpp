@@ -9,6 +9,8 @@
 
 #include "config/config_error.hpp"
 #include "ipc/sample_checks.hpp"
+#include "runtime/compliance_source.hpp"
+#include "runtime/thread_pools.hpp"
 #include "runtime/thread_scheduling.hpp"
 
 namespace needlesteer::daemon {
@@ -39,10 +41,23 @@ int worker_priority(const config::DaemonConfig& daemon) {
   return daemon.worker_realtime_priority;
 }
 
+// The BLAS's width (OpenBLAS's is the process's). In the sync and lock-step modes the control
+// thread factorises the gel itself, and does it single-threaded: it then waits on no pool thread
+// of lower priority, and its commands are a function of its inputs bit for bit however loaded the
+// machine. With the pool (2 threads on 2 cores), a lock-step 300-node step took 62 ms (median)
+// instead of 10 beside stress-ng, and the commands' last bits changed from run to run. A
+// free-running worker sets its own width (compliance.worker_threads) when it starts.
+void limit_control_thread_blas(const config::ComplianceConfig& compliance) {
+  if (runtime::linearises_in_stepping_thread(compliance)) {
+    runtime::limit_blas_threads(1);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<InsertionSession> daemon_session(const config::Scenario& scenario,
                                                  runtime::SessionSeam* seam) {
+  limit_control_thread_blas(scenario.compliance);
   auto session = std::make_unique<InsertionSession>(scenario, runtime::Controller::inverse, nullptr,
                                                     seam, worker_priority(scenario.daemon));
   for (const std::string& refused : session->worker_scheduling_refused()) {

@@ -32,6 +32,10 @@ double compliance_clock_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+bool linearises_in_stepping_thread(const config::ComplianceConfig& config) {
+  return !free_running(config);
+}
+
 ComplianceSource::ComplianceSource(const fem::InsertionModel& model,
                                    const config::ComplianceConfig& config, SessionSeam* seam,
                                    int worker_priority)

@@ -51,6 +51,9 @@ struct LinearizationStatus {
 /// The clock of every time ComplianceSource takes (steady, seconds).
 double compliance_clock_s();
 
+/// True when the stepping thread linearises the gel itself (sync, lock-step): no worker.
+[[nodiscard]] bool linearises_in_stepping_thread(const config::ComplianceConfig& config);
+
 class ComplianceSource {
  public:
   /// seam: a test's, called by the worker before each refresh (session_seam.hpp); null in

@@ -17,13 +17,6 @@ namespace needlesteer::runtime {
 
 namespace {
 
-// OpenBLAS is one of the BLAS the system may select (Debian's alternatives), so it is looked up,
-// not linked.
-int blas_threads() {
-  auto* get_threads = fem::loaded_function<int()>("openblas_get_num_threads");
-  return get_threads != nullptr ? get_threads() : 0;
-}
-
 // The BLAS pool's threads (their Linux thread ids), as note_blas_pool_threads found them.
 std::vector<pid_t>& blas_pool() {
   static std::vector<pid_t> threads;
@@ -70,6 +63,13 @@ int worker_pool_threads(int configured) {
   }
   const int hardware = static_cast<int>(std::thread::hardware_concurrency());
   return std::max(1, hardware - 1);
+}
+
+// OpenBLAS is one of the BLAS the system may select (Debian's alternatives), so it is looked up,
+// not linked.
+int blas_threads() {
+  auto* get_threads = fem::loaded_function<int()>("openblas_get_num_threads");
+  return get_threads != nullptr ? get_threads() : 0;
 }
 
 void limit_blas_threads(int threads) {

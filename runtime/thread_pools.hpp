@@ -21,6 +21,8 @@ int worker_pool_threads(int configured);
 /// Limits the BLAS's pool (for the process) to `threads`. A BLAS other than OpenBLAS (another
 /// chosen by the system's alternatives) is left as it is.
 void limit_blas_threads(int threads);
+/// The BLAS's pool width now (for the process); 0 for a BLAS other than OpenBLAS.
+[[nodiscard]] int blas_threads();
 
 /// Remembers the BLAS pool's threads: call first in main, before the program starts any thread.
 void note_blas_pool_threads();

@@ -182,7 +182,7 @@ catch_discover_tests(netns_tests TEST_PREFIX "netns_tests: " EXTRA_ARGS -w NoTes
                      PROPERTIES SKIP_RETURN_CODE 77)
 
 needlesteer_test(daemon_tests
-  SOURCES daemon_test.cpp loop_pieces_test.cpp
+  SOURCES daemon_test.cpp loop_pieces_test.cpp daemon_blas_test.cpp
   LIBS needlesteer_daemon
   SANITIZE thread)
 

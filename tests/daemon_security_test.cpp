@@ -36,7 +36,8 @@ const std::filesystem::path kOtherPki = TEST_PKI_OTHER;  // another CA, same nam
 // The test PKI's [daemon.security] layer, with the daemon's identity.
 const std::filesystem::path kSecured = kPki / "daemon.toml";
 // On the running daemon's coarse gel, the lock-step compliance (refreshed in the control thread
-// every step, no timing dependence): a run is a function of the setpoints its cycles see. A
+// every step, on one BLAS thread: no timing dependence): a run is a function of the setpoints its
+// cycles see (a BLAS pool of two made the last bits follow the machine's load). A
 // straight 40 mm path at 10 Hz leaves each cycle time to receive its setpoint after the last
 // cycle's command on a loaded machine (at 20 Hz, steps of up to 56 ms made a few cycles miss
 // theirs).
