@@ -5,8 +5,8 @@
 # Both at -O1: sanitized code at -O0 runs several times slower, and a Debug build keeps the
 # assertions (Eigen's index checks among them). The libraries of Debian's packages (Cyclone DDS,
 # OpenBLAS, CHOLMOD) are not instrumented: tests/sanitizers/tsan.supp says what that costs.
-# NEEDLESTEER_FUZZ (clang, with address) adds libFuzzer's coverage instrumentation to every source
-# and the libFuzzer targets of tests/fuzz.
+# NEEDLESTEER_FUZZ (clang, with address) adds the libFuzzer targets of tests/fuzz, with libFuzzer's
+# coverage instrumentation in their own sources and the libraries they fuzz (tests/fuzz).
 set(NEEDLESTEER_SANITIZE "" CACHE STRING "Sanitizers to build with: address (ASan + UBSan), thread (TSan) or none")
 if(NOT NEEDLESTEER_SANITIZE)  # "", or OFF cached by a tree configured when this was an option
   set_property(CACHE NEEDLESTEER_SANITIZE PROPERTY VALUE "")
@@ -36,7 +36,4 @@ if(NEEDLESTEER_FUZZ)
     message(FATAL_ERROR "NEEDLESTEER_FUZZ needs NEEDLESTEER_SANITIZE=address, not "
                         "'${NEEDLESTEER_SANITIZE}': the fuzz targets stop at what ASan and UBSan find")
   endif()
-  # Coverage for libFuzzer in every source; only the fuzz targets link libFuzzer itself
-  # (tests/fuzz/CMakeLists.txt), the test programs the sanitizers' default coverage hooks.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()

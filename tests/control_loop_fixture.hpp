@@ -28,7 +28,6 @@ inline daemon::LoopSettings every_cycle_status(const config::Scenario& scenario)
 }
 
 // In the order of construction (the loop runs the exchange's session), not the tightest packing.
-// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding)
 struct LoopFixture {
   daemon::SessionExchange exchange;
   daemon::ControlInputs inputs;

@@ -3,7 +3,10 @@
 # needlesteer_fuzz_target(<name> SOURCES <files>... LIBS <targets>...) builds it two ways:
 # - in the address sanitizer tree (NEEDLESTEER_FUZZ=ON, clang, tests/sanitizers/build.sh):
 #   <name>_fuzz, linked with libFuzzer, the address and undefined-behaviour sanitizers
-#   (cmake/Sanitizers.cmake);
+#   (cmake/Sanitizers.cmake). libFuzzer's coverage instrumentation is in the target's source and
+#   the LIBS it names (the parsers and checks it fuzzes), not in every source: the tree's unit
+#   tests then run at the sanitizers' speed, not at half of it, which is what the instrumentation
+#   of the FEM code cost them;
 # - in the normal build: <name>_fuzz_replay (replay_main.cpp) and two tests, "fuzz: <name>: seed
 #   corpus" (every seed through the target, g++) and "fuzz: <name>: N s of libFuzzer", which runs
 #   the address tree's <name>_fuzz for NEEDLESTEER_FUZZ_SECONDS (run.sh) once the test that builds
@@ -19,6 +22,9 @@ function(needlesteer_fuzz_target name)
     add_executable(${name}_fuzz ${ARG_SOURCES})
     target_link_libraries(${name}_fuzz PRIVATE ${ARG_LIBS})
     target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+    foreach(target ${name}_fuzz ${ARG_LIBS})
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
     needlesteer_target_defaults(${name}_fuzz)
     set_property(GLOBAL APPEND PROPERTY NEEDLESTEER_SANITIZED_PROGRAMS ${name}_fuzz)
     return()
