@@ -50,8 +50,15 @@ figures: build
 	@$(PYTHON) tools/plot/plot_insertion.py $(BUILD_DIR)/figures/straight_insertion \
 	  --out docs/figures/straight_insertion.png --title "straight_insertion.toml"
 
+# The tests run the BLAS as the programs run their factorisations: the hardware threads less the
+# control thread's one (runtime::worker_pool_threads; 1 on 2 cores). With a pool as wide as the
+# machine, OpenBLAS's idle threads spin between the calls of the tests that never narrow it, on
+# the cores the other tests and the lint need (insertion_tests: 16.6 CPU-seconds on 2 threads, 9.2
+# on 1, in the same wall time).
+TEST_BLAS_THREADS ?= $(shell n=$$(nproc); echo $$(( n > 1 ? n - 1 : 1 )))
+
 test: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD_DIR) && OPENBLAS_NUM_THREADS=$(TEST_BLAS_THREADS) ctest --output-on-failure -j $(JOBS)
 
 # Debian packages (CPack, cmake/Package.cmake): build/needlesteer_<version>_amd64.deb (the programs,
 # the systemd units, the configuration), needlesteer-dev (libraries, headers, CMake package) and
@@ -77,7 +84,7 @@ fuzz: deps
 # build/tsan (ThreadSanitizer: the runtime's, the daemon's and the end-to-end tests), built,
 # then those tests.
 sanitize: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -L sanitize -j $(JOBS)
+	@cd $(BUILD_DIR) && OPENBLAS_NUM_THREADS=$(TEST_BLAS_THREADS) ctest --output-on-failure -L sanitize -j $(JOBS)
 
 clean:
 	@rm -rf $(BUILD_DIR)

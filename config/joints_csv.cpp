@@ -67,7 +67,7 @@ double parse_field(std::string_view field, const std::string& where) {
 // "column 3 (q2_rad) = 3: outside the robot's joint limits: allowed ..." for joint (0-based).
 std::string limit_message(int joint, std::size_t column, double q,
                           const robot::JointLimits& limits) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
   const std::string name = "q" + std::to_string(joint + 1) + "_rad";
   const double lower = limits.lower_rad[joint];
   const double upper = limits.upper_rad[joint];
@@ -75,8 +75,8 @@ std::string limit_message(int joint, std::size_t column, double q,
   message += " (" + name + ") = " + config::format_number(q);
   message += ": outside the robot's joint limits: allowed " + config::format_rounded(lower);
   message += " <= " + name + " <= " + config::format_rounded(upper);
-  message += " (robot.joint_min_deg / joint_max_deg: " + config::format_rounded(lower * kDeg);
-  message += " / " + config::format_rounded(upper * kDeg) + " deg)";
+  message += " (robot.joint_min_deg / joint_max_deg: " + config::format_rounded(lower * kDegPerRad);
+  message += " / " + config::format_rounded(upper * kDegPerRad) + " deg)";
   return message;
 }
 

@@ -18,7 +18,7 @@ namespace needlesteer::config {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A shorter path is a tap of the surface, no insertion: the controller hands its objective over
 // from the entry to the tip's direction over the first millimetres (controller.blend_depth_m).
@@ -42,13 +42,14 @@ Eigen::Isometry3d read_pose(TableReader& table, std::string_view position_key,
                             std::string_view rpy_key) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = table.vector3(position_key, Range::closed(-10.0, 10.0));
-  X.linear() = robot::rotation_from_rpy(table.vector3(rpy_key, Range::closed(-360, 360)) * kDeg);
+  X.linear() =
+      robot::rotation_from_rpy(table.vector3(rpy_key, Range::closed(-360, 360)) * kRadPerDeg);
   return X;
 }
 
 robot::JointVector read_joints_deg(TableReader& table, std::string_view key, const Range& range) {
   const std::vector<double> values = table.numbers(key, robot::kJointCount, range);
-  return Eigen::Map<const robot::JointVector>(values.data()) * kDeg;
+  return Eigen::Map<const robot::JointVector>(values.data()) * kRadPerDeg;
 }
 
 FixedRegion read_fixed_region(TableReader table) {
@@ -121,8 +122,9 @@ robot::DhTable read_dh_table(TableReader& table) {
   for (std::size_t i = 0; i < links.size(); ++i) {
     links[i].d_m = rows[i].number("d_m", Range::closed(-5.0, 5.0));
     links[i].a_m = rows[i].number("a_m", Range::closed(-5.0, 5.0));
-    links[i].alpha_rad = rows[i].number("alpha_deg", Range::closed(-360, 360)) * kDeg;
-    links[i].theta_offset_rad = rows[i].number("theta_offset_deg", Range::closed(-360, 360)) * kDeg;
+    links[i].alpha_rad = rows[i].number("alpha_deg", Range::closed(-360, 360)) * kRadPerDeg;
+    links[i].theta_offset_rad =
+        rows[i].number("theta_offset_deg", Range::closed(-360, 360)) * kRadPerDeg;
     rows[i].finish();
   }
   return links;

@@ -3,7 +3,9 @@
 //  - sync: nowhere; every step linearises the gel itself (the paper's step, the reference).
 //  - async, refresh_every_steps = N > 0 (lock-step): recomputed in the caller's thread after every
 //    N-th committed step, from that state. No timing dependence: tests and evaluations reproduce,
-//    and N = 1 is the sync step exactly (the linearisation of the state the step starts from).
+//    and N = 1 is the sync step exactly (the linearisation of the state the step starts from). Bit
+//    for bit on one BLAS thread, as needlesteerd runs these modes: OpenBLAS's pool of several may
+//    change the last bits with the machine's load.
 //  - async, refresh_every_steps = 0: the compliance worker thread linearises the newest committed
 //    state as fast as it can; each step takes the newest linearisation (a triple buffer, no locks,
 //    no copies on the step's side). A slow worker slows the insertion: progress_factor() falls

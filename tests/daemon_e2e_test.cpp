@@ -500,7 +500,12 @@ TEST_CASE("needlesteerd: a SIGTERM taken by a thread that started before main st
   // The kernel hands a process's signal to any thread that does not block it. needlesteerd
   // blocks SIGTERM before its own threads; OpenBLAS's pool started before main and does not.
   const TemporaryFolder folder;
+  // OpenBLAS starts that pool only when it may use more than one thread: this daemon gets two
+  // (make test runs the BLAS one thread narrower than the machine, 1 on 2 cores: Makefile).
+  const std::optional<std::string> width = testing::environment("OPENBLAS_NUM_THREADS");
+  ::setenv("OPENBLAS_NUM_THREADS", "2", 1);
   RunningDaemon daemon(folder, {});
+  testing::restore_environment("OPENBLAS_NUM_THREADS", width);
   REQUIRE(daemon.wait_for("READY=1", 60s));
   const pid_t pool_thread = thread_started_before_main(daemon.process.pid());
   REQUIRE(pool_thread != 0);
