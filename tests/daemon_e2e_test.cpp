@@ -502,10 +502,7 @@ TEST_CASE("needlesteerd: a SIGTERM taken by a thread that started before main st
   const TemporaryFolder folder;
   // OpenBLAS starts that pool only when it may use more than one thread: this daemon gets two
   // (make test runs the BLAS one thread narrower than the machine, 1 on 2 cores: Makefile).
-  const std::optional<std::string> width = testing::environment("OPENBLAS_NUM_THREADS");
-  ::setenv("OPENBLAS_NUM_THREADS", "2", 1);
-  RunningDaemon daemon(folder, {});
-  testing::restore_environment("OPENBLAS_NUM_THREADS", width);
+  RunningDaemon daemon(folder, {}, {}, testing::kDaemon, {}, {{"OPENBLAS_NUM_THREADS", "2"}});
   REQUIRE(daemon.wait_for("READY=1", 60s));
   const pid_t pool_thread = thread_started_before_main(daemon.process.pid());
   REQUIRE(pool_thread != 0);

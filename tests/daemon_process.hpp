@@ -12,7 +12,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -26,21 +25,6 @@
 #include <vector>
 
 namespace needlesteer::testing {
-
-/// The variable's value in this process (and the children it starts), if set.
-inline std::optional<std::string> environment(const char* name) {
-  const char* value = std::getenv(name);
-  return value != nullptr ? std::optional<std::string>(value) : std::nullopt;
-}
-
-/// Sets the variable back to `value` (environment()'s), or unsets it.
-inline void restore_environment(const char* name, const std::optional<std::string>& value) {
-  if (value) {
-    ::setenv(name, value->c_str(), 1);
-  } else {
-    ::unsetenv(name);
-  }
-}
 
 class ChildProcess {
  public:

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "daemon_process.hpp"
@@ -39,18 +41,26 @@ struct RunningDaemon {
   /// needlesteerd on the test's domain and coarse gel, then `sets` (--set KEY=VALUE each); config:
   /// a scenario or layer file read first ("": none), such as the test PKI's daemon.toml for a
   /// daemon with DDS Security. It tells systemd's watchdog every 100 ms (WATCHDOG_USEC 400 ms).
-  /// program: needlesteerd, or the fault-injecting one with its options in `options`.
+  /// program: needlesteerd, or the fault-injecting one with its options in `options`; env: more
+  /// variables set in the daemon's process.
   RunningDaemon(const TemporaryFolder& folder, const std::vector<std::string>& sets,
                 const std::filesystem::path& config = {}, const std::string& program = kDaemon,
-                const std::vector<std::string>& options = {})
+                const std::vector<std::string>& options = {},
+                std::map<std::string, std::string> env = {})
       : domain(testing::test_dds_settings().domain_id),
         notify(folder.path() / "notify.sock"),
         log(folder.path() / "needlesteerd.log"),
         process(arguments(config, sets, domain, program, options),
-                {{"NOTIFY_SOCKET", notify.path().string()},
-                 {"WATCHDOG_USEC", "400000"},
-                 {"WATCHDOG_PID", "self"}},
-                log) {}
+                with_notify(std::move(env), notify.path()), log) {}
+
+  /// env, with systemd's notification socket and watchdog as the service has them.
+  static std::map<std::string, std::string> with_notify(std::map<std::string, std::string> env,
+                                                        const std::filesystem::path& socket) {
+    env.insert({{"NOTIFY_SOCKET", socket.string()},
+                {"WATCHDOG_USEC", "400000"},
+                {"WATCHDOG_PID", "self"}});
+    return env;
+  }
 
   static std::vector<std::string> arguments(const std::filesystem::path& config,
                                             const std::vector<std::string>& sets,
