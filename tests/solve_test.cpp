@@ -1,6 +1,8 @@
 // Linear solvers: CHOLMOD against Eigen's dense Cholesky, refactorisation, multi-RHS, failure
 // reporting; preconditioned CG with a Jacobi and with an older-factorisation preconditioner.
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iterator>
 #include <random>
@@ -226,4 +228,75 @@ TEST_CASE("A factorisation starts no OpenMP threads: CHOLMOD's regions run seria
   }
   const auto [before, after] = threads_around_factorisation(A);
   CHECK(after == before);
+}
+
+namespace {
+
+std::atomic<int> g_terminations{0};
+extern "C" void count_termination(int /*signal*/) { ++g_terminations; }
+
+// SIGTERM handled by count_termination (restartable, SIGUSR1 masked while it runs) for the length
+// of a test, then the default again.
+class CountedTermination {
+ public:
+  CountedTermination() {
+    struct sigaction action {};
+    action.sa_handler = count_termination;
+    sigemptyset(&action.sa_mask);
+    sigaddset(&action.sa_mask, SIGUSR1);
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGTERM, &action, nullptr);
+    g_terminations = 0;
+  }
+  ~CountedTermination() { std::signal(SIGTERM, SIG_DFL); }
+  CountedTermination(const CountedTermination&) = delete;
+  CountedTermination& operator=(const CountedTermination&) = delete;
+  CountedTermination(CountedTermination&&) = delete;
+  CountedTermination& operator=(CountedTermination&&) = delete;
+};
+
+struct sigaction termination_action() {
+  struct sigaction now {};
+  sigaction(SIGTERM, nullptr, &now);
+  return now;
+}
+
+void check_counted_termination(const struct sigaction& now) {
+  CHECK(now.sa_handler == count_termination);
+  CHECK((now.sa_flags & SA_RESTART) != 0);
+  CHECK((now.sa_flags & SA_NODEFER) == 0);                            // not signal()'s System V
+  CHECK((static_cast<unsigned>(now.sa_flags) & SA_RESETHAND) == 0U);  // meaning: one-shot
+  CHECK(sigismember(&now.sa_mask, SIGUSR1) == 1);
+}
+
+}  // namespace
+
+// The analysis runs METIS (both orderings are tried), which traps SIGABRT and SIGTERM with
+// one-shot handlers and used to give the program's back one-shot: a daemon's second SIGTERM then
+// killed it (fem/solve/metis_signals.hpp).
+TEST_CASE("An analysis leaves the program's SIGTERM handler as it was: it takes every signal",
+          "[solve][signals]") {
+  const CountedTermination counted;
+  SparseCholesky cholesky;
+  cholesky.analyze(laplacian(8, 0.1));
+  check_counted_termination(termination_action());
+  std::raise(SIGTERM);
+  std::raise(SIGTERM);
+  CHECK(g_terminations == 2);
+}
+
+TEST_CASE("Analyses in two threads at once leave the program's SIGTERM handler installed",
+          "[solve][signals]") {
+  const CountedTermination counted;
+  const SymmetricLower A = laplacian(8, 0.1);
+  const auto analyse = [&A] {
+    for (int i = 0; i < 20; ++i) {
+      SparseCholesky cholesky;
+      cholesky.analyze(A);
+    }
+  };
+  std::thread other(analyse);
+  analyse();
+  other.join();
+  check_counted_termination(termination_action());
 }

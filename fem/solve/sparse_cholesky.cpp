@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fem/solve/loaded_function.hpp"
+#include "fem/solve/metis_signals.hpp"
 
 namespace needlesteer::fem {
 
@@ -130,7 +131,10 @@ void SparseCholesky::analyze(const SymmetricLower& A) {
   }
   cholmod_free_factor(&impl_->L, &impl_->common);
   cholmod_sparse a = view(A);
-  impl_->L = cholmod_analyze(&a, &impl_->common);
+  {
+    const MetisSignalGuard metis;  // the ordering runs METIS (nmethods above)
+    impl_->L = cholmod_analyze(&a, &impl_->common);
+  }
   if (impl_->L == nullptr) {
     throw std::runtime_error("CHOLMOD analysis failed (status " +
                              std::to_string(impl_->common.status) + ")");

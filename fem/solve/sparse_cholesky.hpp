@@ -31,6 +31,8 @@ class SparseCholesky {
   SparseCholesky& operator=(SparseCholesky&&) noexcept;
 
   /// Symbolic analysis of A's pattern (lower triangle). Call again only when the pattern changes.
+  /// One analysis runs at a time in the process (METIS's signal handling: metis_signals.hpp), so
+  /// it may wait for another thread's: not for the control loop.
   void analyze(const SymmetricLower& A);
   /// Numeric factorisation of A (same pattern as analysed).
   FactorStatus factorize(const SymmetricLower& A);
