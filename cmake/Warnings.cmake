@@ -3,7 +3,9 @@
 set(NEEDLESTEER_WARNINGS
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
     -Woverloaded-virtual -Wconversion -Wdouble-promotion -Wformat=2
-    -Wimplicit-fallthrough -Werror)
+    -Wimplicit-fallthrough -Wzero-as-null-pointer-constant -Wredundant-decls -Werror)
+# The last two stand for clang-tidy's modernize-use-nullptr and readability-redundant-declaration
+# (off in .clang-tidy): the compiler sees the same, at no cost to the lint.
 # -Wnull-dereference is left out: GCC 12 raises it inside inlined Eigen packet code (false alarms).
 # GCC 12 reports false -Wrestrict errors inside libstdc++ for "literal" + std::string at -O2
 # (GCC bug 105651, fixed in GCC 13).

@@ -15,9 +15,10 @@ needlesteer_library(needlesteer_ipc
   PRIVATE OpenSSL::Crypto)
 # The generated types: their .c compiled here (not through needlesteer_idl, an INTERFACE target
 # that an installed package could not carry), their header part of ipc's interface (ipc/topics.hpp
-# includes it), installed beside ipc's.
+# includes it), installed beside ipc's. A system folder: idlc's code is not ours to warn about or
+# lint (its C names join ROS 2's dds_ module and trailing underscore with double underscores).
 add_dependencies(needlesteer_ipc needlesteer_idl_generate)
-target_include_directories(needlesteer_ipc PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>)
+target_include_directories(needlesteer_ipc SYSTEM PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>)
 # (idlc's header names the files it was made from, by their paths here: installed without them.)
 install(CODE "
   file(READ \"${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.h\" header)

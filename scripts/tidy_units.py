@@ -22,6 +22,11 @@ import re
 import subprocess
 import sys
 
+# bugprone-reserved-identifier's work, done by clang as it parses (.clang-tidy): as warnings, not
+# the errors of the build's -Werror, so that a NOLINT can take the few that must be (glibc's names).
+RESERVED_IDENTIFIERS = [f"--extra-arg=-W{flag}" for flag in (
+    "reserved-identifier", "reserved-macro-identifier",
+    "no-error=reserved-identifier", "no-error=reserved-macro-identifier")]
 UNITY_BATCH = re.compile(r"/Unity/unity_\d+_cxx\.cxx$")
 
 
@@ -91,7 +96,8 @@ def checks_for(source, cache):
 
 def tidy(build_dir, unit, checks):
     command = ["clang-tidy", "-p", build_dir, "--quiet", "--config-file=.clang-tidy",
-               "--checks=" + checks, "--extra-arg=-Wno-unknown-warning-option", unit]
+               "--checks=" + checks, "--extra-arg=-Wno-unknown-warning-option",
+               *RESERVED_IDENTIFIERS, unit]
     result = subprocess.run(command, capture_output=True, text=True, check=False)
     noise = re.compile(r"^\d+ warnings? generated\.$")
     report = [line for line in (result.stdout + result.stderr).splitlines()

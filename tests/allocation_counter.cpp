@@ -46,14 +46,14 @@ const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(on_mallo
 // allocation passes through them, operator new and std::string as well as Eigen's dynamic
 // matrices (which call std::malloc, not operator new) and the libraries' C code. An executable's
 // definitions interpose on the shared libraries' calls too. The __libc_ names are glibc's.
-// NOLINTBEGIN(bugprone-reserved-identifier)
+// NOLINTBEGIN(clang-diagnostic-reserved-identifier)
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* memory, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 }
-// NOLINTEND(bugprone-reserved-identifier)
+// NOLINTEND(clang-diagnostic-reserved-identifier)
 
 // NOLINTBEGIN(cppcoreguidelines-no-malloc,readability-inconsistent-declaration-parameter-name)
 extern "C" {

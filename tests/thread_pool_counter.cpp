@@ -34,7 +34,7 @@ std::size_t thread_pool_entries_of_this_thread() { return t_entries; }
 }  // namespace needlesteer::testing
 
 // The C ABI of libgomp and of the reference BLAS and LAPACK (Fortran: every argument by address).
-// NOLINTBEGIN(readability-identifier-naming,bugprone-reserved-identifier,readability-inconsistent-declaration-parameter-name)
+// NOLINTBEGIN(clang-diagnostic-reserved-identifier,readability-inconsistent-declaration-parameter-name)
 extern "C" {
 
 void GOMP_parallel(void (*body)(void*), void* data, unsigned threads, unsigned flags) {
@@ -89,4 +89,4 @@ void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* inf
 }
 
 }  // extern "C"
-// NOLINTEND(readability-identifier-naming,bugprone-reserved-identifier,readability-inconsistent-declaration-parameter-name)
+// NOLINTEND(clang-diagnostic-reserved-identifier,readability-inconsistent-declaration-parameter-name)
