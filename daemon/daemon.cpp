@@ -34,9 +34,9 @@ sigset_t stop_signals() {
 
 }  // namespace
 
-// Handled as well as blocked: a thread that started before main with them unblocked (OpenBLAS's
-// pool, which its library constructor starts; seen in /proc/PID/task/*/status) would otherwise
-// take one with the default action.
+// Handled as well as blocked: a thread that started before main with them unblocked would
+// otherwise take one with the default action. OpenBLAS's pool was such a thread
+// (/proc/PID/task/*/status); needlesteerd_main starts it again once they are blocked.
 void block_stop_signals() {
   app::flag_stop_signals();
   const sigset_t set = stop_signals();

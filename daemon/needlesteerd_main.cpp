@@ -12,8 +12,11 @@ namespace needlesteer::daemon {
 
 int needlesteerd_main(int argc, char** argv, const std::function<void(CLI::App&)>& add_options,
                       runtime::SessionSeam* seam) {
-  runtime::note_blas_pool_threads();  // before any thread of ours: the others are the BLAS's
-  block_stop_signals();               // before any thread of ours: the main thread takes them
+  // Before any thread of ours: the main thread takes the stop signals, and the BLAS's pool,
+  // started again from here, blocks them as well; the threads main then finds are the pool's.
+  block_stop_signals();
+  runtime::restart_blas_pool();
+  runtime::note_blas_pool_threads();
   CLI::App app{"needlesteerd: the real-time needle-insertion controller, over DDS", "needlesteerd"};
   app::ScenarioOptions scenario_options;
   // The daemon's default is the async compliance mode with a free-running worker (ARCHITECTURE.md

@@ -25,6 +25,15 @@ std::vector<pid_t>& blas_pool() {
 
 }  // namespace
 
+void restart_blas_pool() {
+  auto* shut_down = fem::loaded_function<int()>("blas_thread_shutdown_");
+  const int width = blas_threads();
+  if (shut_down != nullptr && width > 0) {
+    shut_down();
+    limit_blas_threads(width);  // the pool made again, its threads started here
+  }
+}
+
 void note_blas_pool_threads() {
   std::vector<pid_t>& threads = blas_pool();
   threads.clear();

@@ -24,6 +24,15 @@ void limit_blas_threads(int threads);
 /// The BLAS's pool width now (for the process); 0 for a BLAS other than OpenBLAS.
 [[nodiscard]] int blas_threads();
 
+/// Starts the BLAS pool's threads again from this thread, which they take their signal mask from.
+/// The pool OpenBLAS's library constructor starts before main blocks no signal, and the kernel
+/// hands a process's signal to any thread that does not block it: a SIGTERM could then run in a
+/// pool thread whatever handler was current, METIS's too, which jumps to a point of its own
+/// thread's (fem/solve/metis_signals.hpp). Call in main once the stop signals are blocked, before
+/// any thread of ours. OpenBLAS's own way around a fork: blas_thread_shutdown_, then a new pool
+/// when the width is set. Nothing for another BLAS.
+void restart_blas_pool();
+
 /// Remembers the BLAS pool's threads: call first in main, before the program starts any thread.
 void note_blas_pool_threads();
 

@@ -8,9 +8,9 @@
 
 #include <catch2/catch.hpp>
 
-#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +18,9 @@
 #include <limits>
 #include <optional>
 #include <regex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "echo_driver.hpp"
 #include "ipc/endpoint.hpp"
@@ -478,35 +480,57 @@ TEST_CASE("needlectl: a daemon stopped mid-insertion ends the wait with exit 1 a
 
 namespace {
 
-// A thread of the process that started before main: named as the program, not the process's
-// first (OpenBLAS's pool, which its library constructor starts); 0 when there is none.
-pid_t thread_started_before_main(pid_t pid) {
+struct ThreadMask {
+  pid_t tid = 0;
+  std::string name;
+  bool blocks_stop_signals = false;
+};
+
+// The threads of process `pid`, and whether each blocks SIGTERM and SIGINT: their SigBlk in
+// /proc/PID/task/*/status, a mask in hexadecimal with bit N - 1 for signal N.
+std::vector<ThreadMask> thread_masks(pid_t pid) {
+  std::vector<ThreadMask> threads;
   for (const auto& task :
        std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
-    const pid_t tid = std::stoi(task.path().filename().string());
-    std::string name;
-    std::getline(std::ifstream(task.path() / "comm"), name);
-    if (tid != pid && name == "needlesteerd") {
-      return tid;
+    ThreadMask thread;
+    thread.tid = std::stoi(task.path().filename().string());
+    std::getline(std::ifstream(task.path() / "comm"), thread.name);
+    std::ifstream status(task.path() / "status");
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("SigBlk:", 0) == 0) {
+        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+        const auto bit = [](int signal) { return 1ULL << static_cast<unsigned>(signal - 1); };
+        thread.blocks_stop_signals = (mask & bit(SIGTERM)) != 0 && (mask & bit(SIGINT)) != 0;
+      }
     }
+    threads.push_back(thread);
   }
-  return 0;
+  return threads;
 }
 
 }  // namespace
 
-TEST_CASE("needlesteerd: a SIGTERM taken by a thread that started before main stops it cleanly",
-          "[daemon][signals]") {
-  // The kernel hands a process's signal to any thread that does not block it. needlesteerd
-  // blocks SIGTERM before its own threads; OpenBLAS's pool started before main and does not.
+TEST_CASE(
+    "needlesteerd: every thread but the main one blocks SIGTERM and SIGINT, the BLAS's pool too",
+    "[daemon][signals]") {
+  // The kernel hands a process's signal to any thread that does not block it. needlesteerd's main
+  // thread takes them (sigtimedwait); OpenBLAS's pool, which its library constructor starts before
+  // main with no signal blocked, is started again from main once they are.
   const TemporaryFolder folder;
-  // OpenBLAS starts that pool only when it may use more than one thread: this daemon gets two
-  // (make test runs the BLAS one thread narrower than the machine, 1 on 2 cores: Makefile).
+  // OpenBLAS has a pool only when it may use more than one thread: this daemon gets two (make test
+  // runs the BLAS one thread narrower than the machine, 1 on 2 cores: Makefile).
   RunningDaemon daemon(folder, {}, {}, testing::kDaemon, {}, {{"OPENBLAS_NUM_THREADS", "2"}});
   REQUIRE(daemon.wait_for("READY=1", 60s));
-  const pid_t pool_thread = thread_started_before_main(daemon.process.pid());
-  REQUIRE(pool_thread != 0);
-  REQUIRE(::syscall(SYS_tgkill, daemon.process.pid(), pool_thread, SIGTERM) == 0);
-  CHECK(testing::wait_for_text(folder.path() / "needlesteerd.log", "stopped after", 5s));
+  const pid_t pid = daemon.process.pid();
+  const std::vector<ThreadMask> threads = thread_masks(pid);
+  // The pool's threads are named as the program (made from main), not as ours (ns-...).
+  CHECK(std::count_if(threads.begin(), threads.end(), [pid](const ThreadMask& thread) {
+          return thread.tid != pid && thread.name == "needlesteerd";
+        }) >= 1);
+  for (const ThreadMask& thread : threads) {
+    INFO("thread " << thread.tid << " (" << thread.name << ")");
+    // The main thread waits for them: sigtimedwait unblocks them while it waits.
+    CHECK((thread.blocks_stop_signals || thread.tid == pid));
+  }
   CHECK(daemon.process.terminate() == 0);  // a clean stop, not the signal's default action
 }
