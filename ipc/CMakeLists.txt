@@ -11,20 +11,33 @@ needlesteer_library(needlesteer_ipc
           stamp.cpp measurement_samples.cpp dds_settings.cpp publication_monitor.cpp
           interface_filter.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp ${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.c
+          ${NEEDLESTEER_ROS2_TYPE_SOURCES}
   PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim needlesteer_inverse needlesteer_config
   PRIVATE OpenSSL::Crypto)
+# idlc's .c files each define the same macro names (their type information): one unit each.
+set_source_files_properties(${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.c ${NEEDLESTEER_ROS2_TYPE_SOURCES}
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The generated types: their .c compiled here (not through needlesteer_idl, an INTERFACE target
 # that an installed package could not carry), their header part of ipc's interface (ipc/topics.hpp
 # includes it), installed beside ipc's. A system folder: idlc's code is not ours to warn about or
 # lint (its C names join ROS 2's dds_ module and trailing underscore with double underscores).
-add_dependencies(needlesteer_ipc needlesteer_idl_generate)
-target_include_directories(needlesteer_ipc SYSTEM PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>)
-# (idlc's header names the files it was made from, by their paths here: installed without them.)
-install(CODE "
-  file(READ \"${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.h\" header)
-  string(REGEX REPLACE \"  File name: [^\\n]*\\n  Source: [^\\n]*\\n\" \"  Source: idl/needlesteer_msgs.idl\\n\"
-         header \"\${header}\")
-  set(target \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${NEEDLESTEER_INSTALL_INCLUDEDIR}/needlesteer_msgs.h\")
-  message(STATUS \"Installing: \${target}\")
-  file(WRITE \"\${target}\" \"\${header}\")
-" COMPONENT Development)
+add_dependencies(needlesteer_ipc needlesteer_idl_generate needlesteer_ros2_idl_generate)
+target_include_directories(needlesteer_ipc SYSTEM PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>
+                                                         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl/ros2>)
+# idlc's header, installed as `installed` under the include folder, without the paths of the files
+# it was made from here (it names them); `source` is its IDL, relative to the source tree.
+function(install_idl_header built source installed)
+  install(CODE "
+    file(READ \"${built}\" header)
+    string(REGEX REPLACE \"  File name: [^\\n]*\\n  Source: [^\\n]*\\n\" \"  Source: ${source}\\n\"
+           header \"\${header}\")
+    set(target \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${NEEDLESTEER_INSTALL_INCLUDEDIR}/${installed}\")
+    message(STATUS \"Installing: \${target}\")
+    file(WRITE \"\${target}\" \"\${header}\")
+  " COMPONENT Development)
+endfunction()
+install_idl_header(${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.h idl/needlesteer_msgs.idl
+                   needlesteer_msgs.h)
+# The ROS 2 time stamp needlesteer_msgs.h includes, where its #include names it.
+install_idl_header(${PROJECT_BINARY_DIR}/idl/ros2/builtin_interfaces/msg/Time_.h
+                   idl/ros2/builtin_interfaces/msg/Time_.idl builtin_interfaces/msg/Time_.h)

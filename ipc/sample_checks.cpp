@@ -12,13 +12,13 @@ constexpr std::uint32_t kNanosecondsPerSecond = 1'000'000'000;
 
 bool accept_stamp(const char* topic, std::uint32_t sequence_number, const Time& stamp,
                   fem::FaultText& reason) {
-  if (stamp.sec > 0 && stamp.nanosec < kNanosecondsPerSecond) {
+  if (stamp.sec_ > 0 && stamp.nanosec_ < kNanosecondsPerSecond) {
     return true;
   }
   reason.format(
       "%s %u refused: stamp = %d s %u ns, not a wall-clock time (the time the reading "
       "describes, after the epoch)",
-      topic, sequence_number, stamp.sec, stamp.nanosec);
+      topic, sequence_number, stamp.sec_, stamp.nanosec_);
   return false;
 }
 

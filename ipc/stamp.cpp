@@ -12,7 +12,7 @@ constexpr std::int64_t kSecond_ns = 1'000'000'000;
 }  // namespace
 
 double stamp_s(const Time& stamp) {
-  return static_cast<double>(stamp.sec) + static_cast<double>(stamp.nanosec) * kNanosecond_s;
+  return static_cast<double>(stamp.sec_) + static_cast<double>(stamp.nanosec_) * kNanosecond_s;
 }
 
 Time to_stamp(double t_s) {

@@ -132,8 +132,9 @@ def trailing_comments(text):
 
 def messages(idl_text):
     """The package name and {Message.msg: text} of the IDL's message structs."""
-    structs = [s for s in parse(trailing_comments(idl_text))
-               if s.module[1:] == ["msg", "dds_"] and s.module[0] != "builtin_interfaces"]
+    # An include brings another package's types (ROS 2's time stamp): not this package's messages.
+    own_text = re.sub(r'^\s*#include\s+"[^"]+"\s*$', "", idl_text, flags=re.MULTILINE)
+    structs = [s for s in parse(trailing_comments(own_text)) if s.module[1:] == ["msg", "dds_"]]
     packages = {s.module[0] for s in structs}
     if len(packages) != 1:
         raise IdlError(f"expected the messages of one package, found {sorted(packages)}")

@@ -166,7 +166,7 @@ needlesteer_test(inverse_tests
 target_compile_definitions(inverse_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(ipc_tests
-  SOURCES ipc_test.cpp
+  SOURCES ipc_test.cpp ros2_types_test.cpp
   LIBS needlesteer_ipc
   SANITIZE address)
 target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -240,6 +240,11 @@ add_test(NAME "layers: no include climbs a layer; deliberate violations are refu
 # (scripts/idl_to_ros2_msgs.py --check).
 add_test(NAME "ros2: needlesteer_msgs is the interface of idl/; a package that differs is refused"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2_msgs_test.py ${PROJECT_SOURCE_DIR})
+
+# The standard ROS 2 messages' DDS IDL is what Debian's rosidl_adapter makes of the upstream .msg
+# files (scripts/ros2_dds_idl.py --check), under ROS 2's wire names; a tree that differs is refused.
+add_test(NAME "ros2: idl/ros2 is what rosidl_adapter makes of the upstream .msg files; a tree that differs is refused"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2_dds_idl_test.py ${PROJECT_SOURCE_DIR})
 
 # The ROS 2 DDS profile (config/dds/ros2.xml): found by multicast from the other end of a link,
 # on ROS_DOMAIN_ID, in network namespaces of the test's own (root only, skipped otherwise).

@@ -18,7 +18,8 @@ cmake --install "$build" --prefix "$stage/usr" > "$stage/install.log" || { cat "
 for file in bin/needlesteerd bin/needlectl bin/needlesteer \
             "lib/$multiarch/cmake/needlesteer/needlesteerConfig.cmake" \
             "lib/$multiarch/libneedlesteer_config.a" include/needlesteer/config/scenario_loader.hpp \
-            include/needlesteer/needlesteer_msgs.h lib/systemd/system/needlesteerd.service \
+            include/needlesteer/needlesteer_msgs.h include/needlesteer/builtin_interfaces/msg/Time_.h \
+            lib/systemd/system/needlesteerd.service \
             share/needlesteer/dds/ros2.xml share/needlesteer/scenarios/simple.toml \
             share/needlesteer/ros2/needlesteer_msgs/msg/Status.msg share/man/man8/needlesteerd.8.gz \
             share/man/man1/needlectl.1.gz share/man/man1/needlesteer.1.gz \

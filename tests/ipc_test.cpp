@@ -70,7 +70,7 @@ TEST_CASE("A joint command crosses loopback unchanged", "[ipc]") {
   REQUIRE(wait_matched(writer, 1, &ipc::Writer<ipc::JointCommand>::matched_readers));
 
   ipc::JointCommand sent{};
-  sent.stamp = {.sec = 12, .nanosec = 345};
+  sent.stamp = {.sec_ = 12, .nanosec_ = 345};
   sent.sequence_number = 7;
   sent.state = 3;
   for (int i = 0; i < 6; ++i) {
@@ -80,8 +80,8 @@ TEST_CASE("A joint command crosses loopback unchanged", "[ipc]") {
   REQUIRE(writer.write(sent));
   ipc::JointCommand received{};
   REQUIRE(reader.wait_newest(received, 5s) == 1);
-  CHECK(received.stamp.sec == 12);
-  CHECK(received.stamp.nanosec == 345);
+  CHECK(received.stamp.sec_ == 12);
+  CHECK(received.stamp.nanosec_ == 345);
   CHECK(received.sequence_number == 7);
   CHECK(received.state == 3);
   for (int i = 0; i < 6; ++i) {
@@ -194,11 +194,11 @@ TEST_CASE("The robot's namespace is in every topic's name, and must be a ROS 2 n
 
 TEST_CASE("Stamps: seconds and nanoseconds of the wall clock, both ways", "[ipc]") {
   const ipc::Time stamp = ipc::to_stamp(1'765'000'000.123456789);
-  CHECK(stamp.sec == 1'765'000'000);
+  CHECK(stamp.sec_ == 1'765'000'000);
   // A double holds the epoch's seconds to about 0.24 us: the nanoseconds round to within it.
-  CHECK(std::abs(static_cast<double>(stamp.nanosec) - 123'456'789.0) < 300.0);
-  CHECK(ipc::stamp_s({.sec = 12, .nanosec = 500'000'000}) == 12.5);
-  CHECK(ipc::to_stamp(12.5).nanosec == 500'000'000);
+  CHECK(std::abs(static_cast<double>(stamp.nanosec_) - 123'456'789.0) < 300.0);
+  CHECK(ipc::stamp_s({.sec_ = 12, .nanosec_ = 500'000'000}) == 12.5);
+  CHECK(ipc::to_stamp(12.5).nanosec_ == 500'000'000);
   // The wall clock: after 2025, and as stamp and seconds the same instant (within a second).
   const double now_s = ipc::wall_clock_s();
   CHECK(now_s > 1.7e9);
@@ -266,7 +266,7 @@ TEST_CASE("The reader's checks refuse measurements unstamped, not finite, far of
   CHECK(refused(bad) ==
         "tip_measurement 4 refused: stamp = 0 s 0 ns, not a wall-clock time (the time the reading "
         "describes, after the epoch)");
-  bad.stamp = {.sec = 5, .nanosec = 1'000'000'000};  // not a valid nanosecond count
+  bad.stamp = {.sec_ = 5, .nanosec_ = 1'000'000'000};  // not a valid nanosecond count
   CHECK_THAT(refused(bad), Contains("stamp = 5 s 1000000000 ns, not a wall-clock time"));
   bad = tip;
   bad.position_w_m[1] = std::numeric_limits<double>::quiet_NaN();
@@ -304,7 +304,7 @@ TEST_CASE("The reader's checks refuse measurements unstamped, not finite, far of
         "finite");
   markers.count = 2;  // the bad one is past the count: not read
   CHECK(ipc::accept_marker_measurement(markers, reason));
-  markers.stamp.sec = -3;
+  markers.stamp.sec_ = -3;
   CHECK_FALSE(ipc::accept_marker_measurement(markers, reason));
   CHECK_THAT(std::string(reason.c_str()), Contains("marker_measurement 9 refused: stamp = -3 s"));
 }

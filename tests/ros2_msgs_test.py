@@ -6,10 +6,10 @@ The messages' DDS members, read back from the .msg files as rosidl reads them, a
 Usage: ros2_msgs_test.py REPO_ROOT"""
 import pathlib
 import re
-import shutil
-import subprocess
 import sys
-import tempfile
+
+import check_script_testing
+from check_script_testing import edit, expect, run_check
 
 REPO = pathlib.Path(sys.argv[1]).resolve()
 SCRIPT = REPO / "scripts" / "idl_to_ros2_msgs.py"
@@ -18,32 +18,14 @@ PACKAGE = REPO / "ros2" / "needlesteer_msgs"
 
 
 def check(package: pathlib.Path):
-    result = subprocess.run([sys.executable, str(SCRIPT), "--check", str(IDL), str(package)],
-                            capture_output=True, text=True)
-    return result.returncode, result.stdout + result.stderr
-
-
-def expect(condition: bool, message: str):
-    if not condition:
-        print(f"FAILED: {message}", file=sys.stderr)
-        sys.exit(1)
+    return run_check([SCRIPT, "--check", IDL, package])
 
 
 def refused(change, expected: str):
     """A copy of the package changed by change(copy) fails the check, the output naming it."""
-    with tempfile.TemporaryDirectory() as folder:
-        copy = pathlib.Path(folder) / "needlesteer_msgs"
-        shutil.copytree(PACKAGE, copy)
-        change(copy)
-        code, output = check(copy)
-        expect(code != 0, f"a package changed ({expected}) passed the check:\n{output}")
-        expect(expected in output, f"the check's output does not name {expected!r}:\n{output}")
-
-
-def edit(path: pathlib.Path, old: str, new: str):
-    text = path.read_text()
-    expect(old in text, f"{path} has no {old!r}")
-    path.write_text(text.replace(old, new, 1))
+    check_script_testing.refused({"needlesteer_msgs": PACKAGE},
+                                 lambda copies: change(copies["needlesteer_msgs"]),
+                                 lambda copies: check(copies["needlesteer_msgs"]), expected)
 
 
 # rosidl's reading of a .msg file: "type name" lines, # comments; the DDS member types that
@@ -88,7 +70,7 @@ expect(code == 0, f"ros2/needlesteer_msgs is not what the IDL makes:\n{output}")
 idl_text = IDL.read_text()
 structs = re.findall(r"struct (\w+)_ \{", idl_text)
 messages = sorted(p.stem for p in (PACKAGE / "msg").glob("*.msg"))
-expect(sorted(s for s in structs if s != "Time") == messages,
+expect(sorted(structs) == messages,
        f"messages {messages}, IDL structs {structs}")
 for message in messages:
     from_msg = dds_members_of_msg((PACKAGE / "msg" / f"{message}.msg").read_text())

@@ -6,18 +6,26 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_program(FASTDDSGEN fastddsgen PATHS /usr/bin REQUIRED)
 
+# needlesteer_msgs.idl includes ROS 2's time stamp (idl/ros2/), which gets its own folder as its
+# #include names it (fastddsgen writes the included type beside the file it was given too).
 set(fastdds_types ${PROJECT_BINARY_DIR}/fastdds_types)
+set(ros2_idl ${PROJECT_SOURCE_DIR}/idl/ros2)
+set(time_types ${fastdds_types}/builtin_interfaces/msg)
 set(fastdds_generated ${fastdds_types}/needlesteer_msgs.cxx ${fastdds_types}/needlesteer_msgs.h
-    ${fastdds_types}/needlesteer_msgsPubSubTypes.cxx ${fastdds_types}/needlesteer_msgsPubSubTypes.h)
+    ${fastdds_types}/needlesteer_msgsPubSubTypes.cxx ${fastdds_types}/needlesteer_msgsPubSubTypes.h
+    ${time_types}/Time_.cxx ${time_types}/Time_PubSubTypes.cxx)
 add_custom_command(
   OUTPUT ${fastdds_generated}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${fastdds_types}
-  COMMAND ${FASTDDSGEN} -replace -d ${fastdds_types} ${PROJECT_SOURCE_DIR}/idl/needlesteer_msgs.idl
-  DEPENDS ${PROJECT_SOURCE_DIR}/idl/needlesteer_msgs.idl
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${time_types}
+  COMMAND ${FASTDDSGEN} -replace -I ${ros2_idl} -d ${fastdds_types}
+          ${PROJECT_SOURCE_DIR}/idl/needlesteer_msgs.idl
+  COMMAND ${FASTDDSGEN} -replace -d ${time_types} ${ros2_idl}/builtin_interfaces/msg/Time_.idl
+  DEPENDS ${PROJECT_SOURCE_DIR}/idl/needlesteer_msgs.idl ${ros2_idl}/builtin_interfaces/msg/Time_.idl
   COMMENT "Fast DDS types from needlesteer_msgs.idl (fastddsgen)")
 
 add_executable(fastdds_client fastdds_client.cpp ${fastdds_types}/needlesteer_msgs.cxx
-                              ${fastdds_types}/needlesteer_msgsPubSubTypes.cxx)
+                              ${fastdds_types}/needlesteer_msgsPubSubTypes.cxx
+                              ${time_types}/Time_.cxx ${time_types}/Time_PubSubTypes.cxx)
 target_include_directories(fastdds_client SYSTEM PRIVATE ${fastdds_types})
 # needlesteer_runtime for its percentiles (runtime/percentiles.hpp), the rule the daemon reports by.
 target_link_libraries(fastdds_client PRIVATE fastrtps fastcdr nlohmann_json::nlohmann_json

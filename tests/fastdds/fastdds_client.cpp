@@ -155,7 +155,7 @@ int take_each(fdds::DataReader* reader, Each&& each) {
 }
 
 double stamp_s(const builtin_interfaces::msg::dds_::Time_& stamp) {
-  return stamp.sec() + 1e-9 * stamp.nanosec();
+  return stamp.sec_() + 1e-9 * stamp.nanosec_();
 }
 
 // A per-cycle stream as received: how many, the gaps in its sequence numbers, and the median

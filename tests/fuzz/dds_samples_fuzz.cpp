@@ -44,7 +44,9 @@ bool trajectory_holds(const ipc::Trajectory& trajectory) {
                      [](double x) { return std::isfinite(x); });
 }
 
-bool stamp_holds(const ipc::Time& stamp) { return stamp.sec > 0 && stamp.nanosec < 1'000'000'000; }
+bool stamp_holds(const ipc::Time& stamp) {
+  return stamp.sec_ > 0 && stamp.nanosec_ < 1'000'000'000;
+}
 
 // Whether x <= limit; nullopt within rounding of the limit, where the checks' sums and this
 // oracle's may round apart (clang contracts them into fused multiply-adds as it sees fit).
