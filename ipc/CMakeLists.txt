@@ -14,9 +14,6 @@ needlesteer_library(needlesteer_ipc
           ${NEEDLESTEER_ROS2_TYPE_SOURCES}
   PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim needlesteer_inverse needlesteer_config
   PRIVATE OpenSSL::Crypto)
-# idlc's .c files each define the same macro names (their type information): one unit each.
-set_source_files_properties(${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.c ${NEEDLESTEER_ROS2_TYPE_SOURCES}
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The generated types: their .c compiled here (not through needlesteer_idl, an INTERFACE target
 # that an installed package could not carry), their header part of ipc's interface (ipc/topics.hpp
 # includes it), installed beside ipc's. A system folder: idlc's code is not ours to warn about or
