@@ -62,7 +62,8 @@ def member(field):
     if isinstance(kind, definition.AbstractSequence):
         element = type_name(kind.value_type)
         bound = f", {kind.maximum_size}" if isinstance(kind, definition.BoundedSequence) else ""
-        return f"sequence<{element}{bound}> {field.name}_;"
+        close = " >" if (element + bound).endswith(">") else ">"  # not ">>", a shift token
+        return f"sequence<{element}{bound}{close} {field.name}_;"
     return f"{type_name(kind)} {field.name}_;"
 
 
