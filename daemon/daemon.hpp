@@ -51,9 +51,10 @@ class Daemon {
 };
 
 /// Blocks SIGTERM and SIGINT in the calling thread and the threads it starts later, so that the
-/// main thread takes them (sigtimedwait); and handles them in the threads started before main
-/// (OpenBLAS's pool), where they are not blocked: a flag the main thread reads, not the default
-/// action that would end the process without a clean stop.
+/// main thread takes them (sigtimedwait); and handles them in any thread that started before main
+/// with them unblocked: a flag the main thread reads, not the default action that would end the
+/// process without a clean stop. (OpenBLAS's pool was such a thread: needlesteerd_main starts it
+/// again after this, runtime::restart_blas_pool.)
 void block_stop_signals();
 
 }  // namespace needlesteer::daemon

@@ -1,6 +1,7 @@
 // The standard ROS 2 messages' DDS types (idl/ros2/): registered under ROS 2's wire names, which
 // DDS matches topics by: <package>::msg::dds_::<Name>_ (what rmw_cyclonedds and rmw_fastrtps make
 // of a ROS 2 type), with the members the upstream .msg files give.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,4 +54,12 @@ TEST_CASE("The ROS 2 types hold the upstream messages' members", "[ipc][ros2]") 
   CHECK(state.name_._length == 0U);
   CHECK(state.position_._length == 0U);
   CHECK(state.header_.stamp_.sec_ == 0);
+  // In the .msg's order, which is the order on the wire (CDR has no member names).
+  using JointState = sensor_msgs_msg_dds__JointState_;
+  CHECK(offsetof(JointState, header_) < offsetof(JointState, name_));
+  CHECK(offsetof(JointState, name_) < offsetof(JointState, position_));
+  CHECK(offsetof(JointState, position_) < offsetof(JointState, velocity_));
+  CHECK(offsetof(JointState, velocity_) < offsetof(JointState, effort_));
+  using Time = builtin_interfaces_msg_dds__Time_;
+  CHECK(offsetof(Time, sec_) < offsetof(Time, nanosec_));
 }
