@@ -262,6 +262,39 @@ struct DaemonConfig {
   DdsSecurityFiles security;  ///< all empty (no DDS Security), or all six existing files
 };
 
+/// How needlesteerd's joint command reaches a ros2_control robot (docs/DAEMON.md "From ROS 2").
+enum class CommandInterface {
+  forward_position,  ///< std_msgs/Float64MultiArray to a forward_position_controller
+  joint_trajectory,  ///< a one-point trajectory_msgs/JointTrajectory to a
+                     ///< joint_trajectory_controller
+  none,              ///< no standard command (the native joint_command only)
+};
+
+/// The ROS 2 topics' names, as ROS 2 writes them ("joint_states", relative: in
+/// daemon.robot_namespace; "/tf", absolute); "": that endpoint is off.
+struct Ros2Topics {
+  std::string joint_states;               ///< in: sensor_msgs/JointState
+  std::string forward_position_commands;  ///< out: std_msgs/Float64MultiArray
+  std::string joint_trajectory;           ///< out: trajectory_msgs/JointTrajectory
+  std::string tip_pose;     ///< in (a closed loop, feedback.mode): geometry_msgs/PoseStamped
+  std::string gel_markers;  ///< in (feedback.mode "tip_and_markers"): geometry_msgs/PoseArray
+};
+
+/// The tf2 frame ids needlesteerd knows.
+struct Ros2Frames {
+  std::string world;  ///< W
+  std::string gel;    ///< G, the gel as registered (gel.X_WG)
+};
+
+/// needlesteerd's standard ROS 2 endpoints, beside its own (docs/DAEMON.md "From ROS 2").
+struct Ros2Config {
+  bool enabled = true;
+  std::array<std::string, 6> joint_names;  ///< the robot's six, in its order (q1 to q6)
+  CommandInterface command_interface = CommandInterface::forward_position;
+  Ros2Topics topics;
+  Ros2Frames frames;
+};
+
 struct Scenario {
   std::string source;  ///< the file it came from, or the built-in default
   GelConfig gel;
@@ -279,6 +312,7 @@ struct Scenario {
   DaemonConfig daemon;
   FeedbackConfig feedback;
   PlantConfig plant;
+  Ros2Config ros2;
 };
 
 }  // namespace needlesteer::config

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "config/layers.hpp"
+#include "config/ros2_reader.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/toml_reader.hpp"
 #include "robot/rotation.hpp"
@@ -365,6 +366,7 @@ Scenario read_scenario(const toml::table& document, const std::filesystem::path&
   scenario.daemon = read_daemon(root.table("daemon"), base_dir);
   scenario.feedback = read_feedback(root.table("feedback"), scenario.gel);
   scenario.plant = read_plant(root.table("plant"), scenario.gel);
+  scenario.ros2 = read_ros2(root.table("ros2"));
   root.finish();
   return scenario;
 }

@@ -164,6 +164,21 @@ std::string TableReader::text(std::string_view key) {
   return node.value_exact<std::string>().value_or(std::string());
 }
 
+std::vector<std::string> TableReader::texts(std::string_view key, std::size_t count) {
+  const toml::node& node = require(key);
+  const toml::array* array = node.as_array();
+  if (array == nullptr || array->size() != count ||
+      !array->is_homogeneous(toml::node_type::string)) {
+    fail_at(node, key_path(key),
+            "expected an array of " + std::to_string(count) + " strings in double quotes");
+  }
+  std::vector<std::string> values;
+  for (const toml::node& element : *array) {
+    values.push_back(element.value_exact<std::string>().value_or(std::string()));
+  }
+  return values;
+}
+
 std::string TableReader::choice_among(std::string_view key,
                                       const std::vector<std::string_view>& allowed) {
   const toml::node& node = require(key);

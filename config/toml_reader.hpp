@@ -28,6 +28,8 @@ class TableReader {
   int integer(std::string_view key, const Range& range);
   bool boolean(std::string_view key);
   std::string text(std::string_view key);
+  /// An array of exactly count strings.
+  std::vector<std::string> texts(std::string_view key, std::size_t count);
   /// A string naming one of the enum values of `names`.
   template <class Enum>
   Enum choice(std::string_view key,

@@ -62,11 +62,8 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
       scenario_(scenario),
       loader_(std::move(scenario_with), sessions_, scenario, seam),
       participant_(create_participant(scenario, dds_settings(scenario.daemon))),
-      dds_inputs_(participant_, inputs_, loader_,
-                  {scenario.robot.chain.limits(), scenario.daemon.max_joint_deviation_rad},
-                  scenario.feedback.mode),
-      publisher_(participant_, outputs_, scenario.daemon.status_rate_Hz,
-                 inputs_.publisher_thread_fault),
+      dds_inputs_(participant_, inputs_, loader_, scenario),
+      publisher_(participant_, outputs_, scenario, inputs_.publisher_thread_fault),
       loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {}
 
 // Alive: a cycle ended within the last four periods, or half a second when a period is shorter

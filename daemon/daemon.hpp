@@ -7,7 +7,8 @@
 
 #include "config/scenario.hpp"
 #include "daemon/control_loop.hpp"
-#include "daemon/dds_bridge.hpp"
+#include "daemon/dds_inputs.hpp"
+#include "daemon/dds_publisher.hpp"
 #include "daemon/session_exchange.hpp"
 #include "daemon/session_loader.hpp"
 #include "ipc/participant.hpp"

@@ -1,6 +1,8 @@
 #include "daemon/input_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace needlesteer::daemon {
 
@@ -69,12 +71,50 @@ bool following_error(const TimedJointState& measured, const robot::JointVector& 
 
 void CommandHistory::record(std::uint32_t sequence_number, const robot::JointVector& q_rad) {
   recent_[sequence_number % recent_.size()] = {sequence_number, q_rad};
+  newest_ = sequence_number;
 }
 
 const robot::JointVector& CommandHistory::answered(std::uint32_t sequence_number,
                                                    const robot::JointVector& fallback) const {
   const auto& [remembered, q_rad] = recent_[sequence_number % recent_.size()];
   return sequence_number != 0 && remembered == sequence_number ? q_rad : fallback;
+}
+
+const robot::JointVector* CommandHistory::remembered(std::uint32_t sequence_number) const {
+  const auto& [number, q_rad] = recent_[sequence_number % recent_.size()];
+  return sequence_number != 0 && number == sequence_number ? &q_rad : nullptr;
+}
+
+namespace {
+
+// The point of the segment from a to b nearest to m (in joint space).
+robot::JointVector nearest_on_segment(const robot::JointVector& a, const robot::JointVector& b,
+                                      const robot::JointVector& m) {
+  const robot::JointVector ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((m - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+}  // namespace
+
+robot::JointVector CommandHistory::on_path(const robot::JointVector& measured_rad,
+                                           const robot::JointVector& fallback) const {
+  robot::JointVector best = fallback;
+  double best_distance2 = std::numeric_limits<double>::infinity();
+  const robot::JointVector* newer = remembered(newest_);
+  // From the newest back: a later point wins a tie (a robot standing still has reached the last).
+  for (std::uint32_t back = 1; newer != nullptr && back <= recent_.size(); ++back) {
+    const robot::JointVector* older = newest_ > back ? remembered(newest_ - back) : nullptr;
+    const robot::JointVector point =
+        older != nullptr ? nearest_on_segment(*older, *newer, measured_rad) : *newer;
+    if (const double distance2 = (point - measured_rad).squaredNorm(); distance2 < best_distance2) {
+      best = point;
+      best_distance2 = distance2;
+    }
+    newer = older;
+  }
+  return best;
 }
 
 bool OverrunWatch::exceeded(std::uint64_t overruns) {

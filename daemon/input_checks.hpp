@@ -47,9 +47,20 @@ class CommandHistory {
   /// The command of that number while it is remembered (0 is "not known"); otherwise fallback.
   [[nodiscard]] const robot::JointVector& answered(std::uint32_t sequence_number,
                                                    const robot::JointVector& fallback) const;
+  /// Where on the path of the remembered commands (straight between consecutive ones) a robot
+  /// that lags behind them stands, for a measurement that does not say which command it answers:
+  /// the point of that path nearest to measured_rad (the newest of equals). A position
+  /// controller's robot is on it, at a command (a forward_position_controller's) or between two
+  /// (a joint_trajectory_controller's, which interpolates); fallback while none is remembered.
+  [[nodiscard]] robot::JointVector on_path(const robot::JointVector& measured_rad,
+                                           const robot::JointVector& fallback) const;
 
  private:
+  /// The command of that number, or null when it is not remembered.
+  [[nodiscard]] const robot::JointVector* remembered(std::uint32_t sequence_number) const;
+
   std::array<std::pair<std::uint32_t, robot::JointVector>, 64> recent_{};
+  std::uint32_t newest_ = 0;
 };
 
 /// Overruns in a row: the control step that overruns its period so many times is a FAULT.

@@ -28,6 +28,9 @@ struct TimedJointState {
   robot::JointVector position_rad = robot::JointVector::Zero();
   std::uint32_t command_sequence_number = 0;  ///< the command it answers (0: not known)
   std::int64_t received_ns = 0;
+  /// The driver does not say which command it answers (a ROS 2 joint_state_broadcaster): the
+  /// nearest point of the recent commands' path is taken (CommandHistory::on_path).
+  bool answers_nearest = false;
 };
 
 /// The samples the DDS reader refused so far, and why the last was.

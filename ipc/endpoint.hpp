@@ -1,6 +1,9 @@
 #pragma once
-// A typed DDS writer and reader of one of needlesteer's topics (ipc/topics.hpp), with the topic's
-// QoS. The samples are fixed-size types: writing and taking copy them, with no allocation.
+// A typed DDS writer and reader of a topic with its QoS: one of needlesteer's (ipc/topics.hpp), or
+// any other named at run time, such as a standard ROS 2 topic (ipc/ros2_topics.hpp). needlesteer's
+// samples are fixed-size types: writing and taking copy them, with no allocation. A ROS 2 type's
+// sequences and strings are allocated by Cyclone in the reader's own samples the first time and
+// reused after (grown when a longer one comes), and freed with the reader.
 // Neither is for the control thread: dds_write sends synchronously (ARCHITECTURE.md section 3);
 // the control thread hands its samples to a publisher thread through an SpscQueue.
 #include <array>
@@ -15,19 +18,38 @@
 
 namespace needlesteer::ipc {
 
+/// A topic as DDS names it ("rt/joint_states"), its type and its QoS.
+struct TopicSpec {
+  std::string name;
+  const dds_topic_descriptor_t* descriptor = nullptr;
+  TopicQos qos;
+};
+
+/// One of needlesteer's topics (ipc/topics.hpp), in the participant's robot namespace.
+template <class Sample>
+TopicSpec native_topic(const Participant& participant) {
+  return {participant.topic_name(Topic<Sample>::name), Topic<Sample>::descriptor,
+          Topic<Sample>::qos};
+}
+
 namespace detail {
 using QosPtr = std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)>;
 inline QosPtr qos_of(const TopicQos& qos) { return {make_qos(qos), &dds_delete_qos}; }
+inline dds_entity_t topic_of(const Participant& participant, const TopicSpec& topic) {
+  return create_topic(participant.get(), topic.descriptor, topic.name.c_str(), topic.qos);
+}
 }  // namespace detail
 
 template <class Sample>
 class Writer {
  public:
   /// Its user data is the participant's identity: who writes, for the others' discovery.
+  Writer(const Participant& participant, const TopicSpec& topic)
+      : writer_(checked(dds_create_writer(participant.get(), detail::topic_of(participant, topic),
+                                          writer_qos(participant, topic.qos).get(), nullptr),
+                        "DDS writer on " + topic.name)) {}
   explicit Writer(const Participant& participant)
-      : writer_(checked(dds_create_writer(participant.get(), topic(participant),
-                                          writer_qos(participant).get(), nullptr),
-                        "DDS writer on " + participant.topic_name(Topic<Sample>::name))) {}
+      : Writer(participant, native_topic<Sample>(participant)) {}
 
   /// Publishes the sample; false when DDS refused it (the reason is in the return code).
   bool write(const Sample& sample) { return dds_write(writer_.get(), &sample) == DDS_RETCODE_OK; }
@@ -42,16 +64,12 @@ class Writer {
   [[nodiscard]] dds_entity_t get() const { return writer_.get(); }
 
  private:
-  static detail::QosPtr writer_qos(const Participant& participant) {
-    detail::QosPtr qos = detail::qos_of(Topic<Sample>::qos);
+  static detail::QosPtr writer_qos(const Participant& participant, const TopicQos& topic_qos) {
+    detail::QosPtr qos = detail::qos_of(topic_qos);
     if (!participant.identity().empty()) {
       dds_qset_userdata(qos.get(), participant.identity().data(), participant.identity().size());
     }
     return qos;
-  }
-  static dds_entity_t topic(const Participant& participant) {
-    return create_topic(participant.get(), Topic<Sample>::descriptor,
-                        participant.topic_name(Topic<Sample>::name).c_str(), Topic<Sample>::qos);
   }
   Entity writer_;
 };
@@ -59,18 +77,27 @@ class Writer {
 template <class Sample>
 class Reader {
  public:
-  explicit Reader(const Participant& participant)
-      : reader_(checked(
-            dds_create_reader(participant.get(),
-                              create_topic(participant.get(), Topic<Sample>::descriptor,
-                                           participant.topic_name(Topic<Sample>::name).c_str(),
-                                           Topic<Sample>::qos),
-                              detail::qos_of(reader_qos(Topic<Sample>::qos)).get(), nullptr),
-            "DDS reader on " + participant.topic_name(Topic<Sample>::name))),
+  Reader(const Participant& participant, const TopicSpec& topic)
+      : descriptor_(topic.descriptor),
+        reader_(checked(dds_create_reader(participant.get(), detail::topic_of(participant, topic),
+                                          detail::qos_of(reader_qos(topic.qos)).get(), nullptr),
+                        "DDS reader on " + topic.name)),
         waitset_(checked(dds_create_waitset(participant.get()), "DDS waitset")) {
     checked(dds_waitset_attach(waitset_.get(), reader_.get(), reader_.get()), "DDS waitset attach");
     checked(dds_set_status_mask(reader_.get(), DDS_DATA_AVAILABLE_STATUS), "DDS status mask");
   }
+  explicit Reader(const Participant& participant)
+      : Reader(participant, native_topic<Sample>(participant)) {}
+  /// Frees what Cyclone allocated in the samples (a ROS 2 type's sequences and strings).
+  ~Reader() {
+    for (Sample& sample : buffer_) {
+      dds_sample_free(&sample, descriptor_, DDS_FREE_CONTENTS);
+    }
+  }
+  Reader(const Reader&) = delete;  // pointers_ point into buffer_
+  Reader& operator=(const Reader&) = delete;
+  Reader(Reader&&) = delete;
+  Reader& operator=(Reader&&) = delete;
 
   /// Takes every sample waiting; `newest` gets the last valid one. The number of valid samples.
   int take_newest(Sample& newest) {
@@ -114,6 +141,7 @@ class Reader {
 
  private:
   static constexpr std::size_t kBatch = 16;
+  const dds_topic_descriptor_t* descriptor_ = nullptr;
   Entity reader_;
   Entity waitset_;
   std::array<Sample, kBatch> buffer_{};

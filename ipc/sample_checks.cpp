@@ -72,28 +72,29 @@ bool accept_command(const Command& sample, fem::FaultText& reason) {
 }
 
 bool accept_joint_state(const JointState& sample, const robot::JointLimits& limits,
-                        double tolerance_rad, fem::FaultText& reason) {
+                        double tolerance_rad, fem::FaultText& reason, const char* topic) {
   for (int i = 0; i < robot::kJointCount; ++i) {
     const double q = sample.position_rad[i];
     if (!std::isfinite(q)) {
-      reason.format("joint_state refused: joint %d = %g rad, not finite", i + 1, q);
+      reason.format("%s refused: joint %d = %g rad, not finite", topic, i + 1, q);
       return false;
     }
     if (q < limits.lower_rad[i] - tolerance_rad || q > limits.upper_rad[i] + tolerance_rad) {
       reason.format(
-          "joint_state refused: joint %d = %.5f rad, allowed [%.5f, %.5f] rad (its limits "
+          "%s refused: joint %d = %.5f rad, allowed [%.5f, %.5f] rad (its limits "
           "and daemon.max_joint_deviation_rad)",
-          i + 1, q, limits.lower_rad[i] - tolerance_rad, limits.upper_rad[i] + tolerance_rad);
+          topic, i + 1, q, limits.lower_rad[i] - tolerance_rad,
+          limits.upper_rad[i] + tolerance_rad);
       return false;
     }
   }
   return true;
 }
 
-bool accept_tip_measurement(const TipMeasurement& sample, fem::FaultText& reason) {
-  constexpr const char* kTopic = "tip_measurement";
-  if (!accept_stamp(kTopic, sample.sequence_number, sample.stamp, reason) ||
-      !accept_point(kTopic, sample.sequence_number, -1, sample.position_w_m, reason)) {
+bool accept_tip_measurement(const TipMeasurement& sample, fem::FaultText& reason,
+                            const char* topic) {
+  if (!accept_stamp(topic, sample.sequence_number, sample.stamp, reason) ||
+      !accept_point(topic, sample.sequence_number, -1, sample.position_w_m, reason)) {
     return false;
   }
   const double* u = sample.direction_w;
@@ -102,24 +103,23 @@ bool accept_tip_measurement(const TipMeasurement& sample, fem::FaultText& reason
     return true;
   }
   reason.format(
-      "tip_measurement %u refused: direction = [%g, %g, %g], length %g, allowed a unit vector "
-      "(within %g)",
-      sample.sequence_number, u[0], u[1], u[2], length, kUnitTolerance);
+      "%s %u refused: direction = [%g, %g, %g], length %g, allowed a unit vector (within %g)",
+      topic, sample.sequence_number, u[0], u[1], u[2], length, kUnitTolerance);
   return false;
 }
 
-bool accept_marker_measurement(const MarkerMeasurement& sample, fem::FaultText& reason) {
-  constexpr const char* kTopic = "marker_measurement";
-  if (!accept_stamp(kTopic, sample.sequence_number, sample.stamp, reason)) {
+bool accept_marker_measurement(const MarkerMeasurement& sample, fem::FaultText& reason,
+                               const char* topic) {
+  if (!accept_stamp(topic, sample.sequence_number, sample.stamp, reason)) {
     return false;
   }
   if (sample.count > static_cast<unsigned>(kMaxMarkers)) {
-    reason.format("marker_measurement %u refused: count = %u, allowed 0 to %d",
-                  sample.sequence_number, sample.count, kMaxMarkers);
+    reason.format("%s %u refused: count = %u, allowed 0 to %d", topic, sample.sequence_number,
+                  sample.count, kMaxMarkers);
     return false;
   }
   for (unsigned i = 0; i < sample.count; ++i) {
-    if (!accept_point(kTopic, sample.sequence_number, static_cast<int>(i),
+    if (!accept_point(topic, sample.sequence_number, static_cast<int>(i),
                       &sample.positions_w_m[3 * i], reason)) {
       return false;
     }

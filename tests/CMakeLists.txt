@@ -166,7 +166,7 @@ needlesteer_test(inverse_tests
 target_compile_definitions(inverse_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 needlesteer_test(ipc_tests
-  SOURCES ipc_test.cpp ros2_types_test.cpp
+  SOURCES ipc_test.cpp ros2_types_test.cpp ros2_samples_test.cpp
   LIBS needlesteer_ipc
   SANITIZE address)
 target_compile_definitions(ipc_tests PRIVATE NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -212,7 +212,7 @@ target_link_libraries(fault_injecting_daemon PRIVATE needlesteer_daemon)
 needlesteer_target_defaults(fault_injecting_daemon)
 
 needlesteer_test(daemon_e2e_tests SERIAL
-  SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp
+  SOURCES daemon_e2e_test.cpp closed_loop_e2e_test.cpp ros2_e2e_test.cpp
   LIBS needlesteer_ipc needlesteer_runtime nlohmann_json::nlohmann_json
   SANITIZE thread
   # Each thread of needlesteerd at work, under TSan in CI's budget: an insertion, inputs refused,

@@ -8,6 +8,7 @@
 #include "config/config_error.hpp"
 #include "config/path_report.hpp"
 #include "config/path_spline.hpp"
+#include "config/ros_name.hpp"
 #include "config/scenario_geometry.hpp"
 #include "config/scenario_loader.hpp"
 #include "config/start_pose.hpp"
@@ -186,6 +187,65 @@ TEST_CASE("The daemon's DDS file must exist, its robot namespace be a ROS 2 name
   CHECK_THAT(load_error("[daemon]\nrobot_namespace = \"arm-2\"\n"),
              Contains("daemon.robot_namespace = \"arm-2\": \"arm-2\": allowed: segments of a "
                       "letter then letters, digits or '_', separated by '/'"));
+}
+
+TEST_CASE("[ros2]: the standard endpoints' defaults serve a ros2_control cell as it is",
+          "[config][ros2]") {
+  const Scenario scenario = load_scenario(std::nullopt);
+  CHECK(scenario.ros2.enabled);
+  CHECK(scenario.ros2.joint_names[0] == "joint_1");
+  CHECK(scenario.ros2.joint_names[5] == "joint_6");
+  CHECK(scenario.ros2.command_interface == config::CommandInterface::forward_position);
+  CHECK(scenario.ros2.topics.joint_states == "joint_states");
+  CHECK(scenario.ros2.topics.forward_position_commands == "forward_position_controller/commands");
+  CHECK(scenario.ros2.frames.world == "world");
+  const Scenario off =
+      load_scenario(std::nullopt, {"ros2.topics.joint_states=\"\"", "ros2.command_interface=none",
+                                   "ros2.topics.forward_position_commands=\"\""});
+  CHECK(off.ros2.topics.joint_states.empty());  // "": that endpoint is off
+  CHECK(off.ros2.command_interface == config::CommandInterface::none);
+}
+
+TEST_CASE("[ros2]: joint names, topic names and frame ids are checked, naming the key",
+          "[config][ros2][errors]") {
+  CHECK_THAT(
+      override_error({"ros2.joint_names=[\"a\", \"b\"]"}),
+      Contains(
+          "ros2.joint_names = [\"a\", \"b\"]: expected an array of 6 strings in double quotes"));
+  CHECK_THAT(override_error({"ros2.joint_names=[\"a\", \"b\", \"c\", \"d\", \"e\", \"a\"]"}),
+             Contains("ros2.joint_names[5] = \"a\": named twice: each joint needs its own name"));
+  CHECK_THAT(override_error({"ros2.topics.joint_states=\"2d/joints\""}),
+             Contains("ros2.topics.joint_states = \"2d/joints\": allowed: '/', '~/' or nothing, "
+                      "then tokens of letters, digits and '_' (not starting with a digit) "
+                      "separated by '/'"));
+  CHECK_THAT(override_error({"ros2.topics.tip_pose=\"joint_states\""}),
+             Contains("ros2.topics.tip_pose = \"joint_states\": the topic of "
+                      "ros2.topics.joint_states too: one topic a key"));
+  CHECK_THAT(override_error(
+                 {"ros2.command_interface=joint_trajectory", "ros2.topics.joint_trajectory=\"\""}),
+             Contains("ros2.command_interface = \"joint_trajectory\": its topic, "
+                      "ros2.topics.joint_trajectory, is \"\"; name it, or choose \"none\""));
+  CHECK_THAT(override_error({"ros2.command_interface=velocity"}),
+             Contains("ros2.command_interface = \"velocity\""));
+  CHECK_THAT(override_error({"ros2.frames.world=\"/world\""}),
+             Contains("ros2.frames.world = \"/world\": starts with '/', which tf2 refuses"));
+  CHECK_THAT(override_error({"ros2.frames.gel=\"world\""}),
+             Contains("ros2.frames.gel = \"world\": the world's frame id too"));
+}
+
+TEST_CASE("ROS 2 topic names: absolute, relative or private, tokens not starting with a digit",
+          "[config][ros2]") {
+  for (const char* good : {"joint_states", "/tf", "~/markers", "a/b_c/d2", "_hidden"}) {
+    CHECK(config::ros_topic_error(good).empty());
+  }
+  for (const char* bad :
+       {"", "/", "~", "~/", "a//b", "a/", "2a", "a/2b", "a b", "a-b", "a__b", "~a", "a/~/b"}) {
+    INFO(bad);
+    CHECK_FALSE(config::ros_topic_error(bad).empty());
+  }
+  CHECK(config::ros_frame_error("needle_tip").empty());
+  CHECK_FALSE(config::ros_frame_error("").empty());
+  CHECK_FALSE(config::ros_frame_error("a frame").empty());
 }
 
 TEST_CASE("The compliance worker's real-time priority must be below the control thread's",

@@ -8,6 +8,7 @@
 
 #include "daemon/end_check.hpp"
 #include "daemon/input_checks.hpp"
+#include "daemon/joint_state_sources.hpp"
 #include "daemon/measured_robot.hpp"
 #include "daemon/status_encoding.hpp"
 
@@ -79,6 +80,59 @@ TEST_CASE("CommandHistory: the command a measurement answers while remembered", 
   CHECK(history.answered(36, fallback)[0] == -1.0);  // overwritten by 100
   CHECK(history.answered(0, fallback)[0] == -1.0);   // 0: not known
   CHECK(history.answered(101, fallback)[0] == -1.0);
+}
+
+TEST_CASE(
+    "CommandHistory: the point of the recent commands' path nearest a measurement, for a "
+    "driver that does not say which command it answers",
+    "[daemon]") {
+  CommandHistory history;
+  const JointVector fallback = JointVector::Constant(-1.0);
+  CHECK(history.on_path(JointVector::Zero(), fallback)[0] == -1.0);  // none yet
+  history.record(1, JointVector::Constant(0.001));
+  CHECK(history.on_path(JointVector::Zero(), fallback)[0] == 0.001);  // one: that one
+  for (std::uint32_t k = 2; k <= 100; ++k) {
+    JointVector q = JointVector::Constant(0.001 * k);
+    q[5] = 0.0;  // a joint that does not move
+    history.record(k, q);
+  }
+  // A forward position controller's robot, two cycles behind: at the command before the last.
+  JointVector at_98 = JointVector::Constant(0.098);
+  at_98[5] = 0.0;
+  CHECK((history.on_path(at_98, fallback) - at_98).norm() < 1e-15);
+  // A trajectory controller's, between two commands: the point between them, not the nearer one.
+  JointVector between = JointVector::Constant(0.0704);
+  between[5] = 0.0;
+  CHECK((history.on_path(between, fallback) - between).norm() < 1e-15);
+  // Off the path (a following error): the nearest point of it, the error what is left.
+  JointVector off = between;
+  off[5] = 0.02;
+  CHECK((history.on_path(off, fallback) - between).norm() < 1e-15);
+  // Further back than the last 64: the oldest remembered, whose distance the check then judges.
+  JointVector old = JointVector::Constant(0.037);
+  old[5] = 0.0;
+  CHECK((history.on_path(JointVector::Zero(), fallback) - old).norm() < 1e-15);
+  CHECK(history.on_path(JointVector::Constant(std::nan("")), fallback)[0] == -1.0);
+}
+
+TEST_CASE("JointStateSources: one source of the robot's state at a time, refused from both",
+          "[daemon]") {
+  using needlesteer::daemon::JointStateSources;
+  JointStateSources sources(0.1, "rt/needlesteer/joint_state", "rt/joint_states");
+  FaultText reason;
+  CHECK(sources.accept(JointStateSources::ros2, kNow_ns, reason));
+  CHECK(sources.accept(JointStateSources::ros2, kNow_ns + 10'000'000, reason));
+  CHECK_FALSE(sources.accept(JointStateSources::native, kNow_ns + 20'000'000, reason));
+  CHECK_THAT(std::string(reason.c_str()),
+             Equals("joint states on both rt/needlesteer/joint_state and rt/joint_states: one "
+                    "source of the robot's state at a time (stop one driver, or turn the standard "
+                    "topic off: ros2.topics.joint_states = \"\")"));
+  // While both publish, both are refused: the state goes stale rather than mixed.
+  CHECK_FALSE(sources.accept(JointStateSources::ros2, kNow_ns + 30'000'000, reason));
+  CHECK_FALSE(sources.accept(JointStateSources::native, kNow_ns + 40'000'000, reason));
+  // The standard driver stopped: once its newest is older than the age allowed, native is taken.
+  CHECK(sources.accept(JointStateSources::native, kNow_ns + 140'000'000, reason));
+  CHECK(sources.accept(JointStateSources::native, kNow_ns + 150'000'000, reason));
 }
 
 TEST_CASE("OverrunWatch: FAULT after so many overruns in a row, never with 0", "[daemon]") {

@@ -10,18 +10,6 @@
 //   fastdds_client discover DOMAIN TIMEOUT_S
 //       Fast DDS's default participant (multicast discovery on every interface: run it in a
 //       network namespace of its own); prints how long until the daemon's status arrived.
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -35,10 +23,14 @@
 #include <thread>
 #include <vector>
 
+#include "fastdds_participant.hpp"
 #include "needlesteer_msgsPubSubTypes.h"
 #include "runtime/percentiles.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
+using fastdds_test::loopback_qos;
+using fastdds_test::take_each;
+using fastdds_test::TopicQos;
 namespace msgs = needlesteer_msgs::msg::dds_;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
@@ -46,12 +38,6 @@ using namespace std::chrono_literals;
 namespace {
 
 // The daemon's QoS of each topic (docs/DAEMON.md "Topics").
-struct TopicQos {
-  bool reliable;
-  bool transient_local;
-  int depth;
-};
-
 constexpr TopicQos kTrajectory{true, true, 1};
 constexpr TopicQos kSetpoint{true, true, 1};
 constexpr TopicQos kCommand{true, false, 16};
@@ -65,94 +51,23 @@ constexpr std::uint8_t kStateFault = 6;
 constexpr std::uint8_t kActionStart = 1;
 constexpr std::uint32_t kTrajectorySequence = 1000;  // not one a needlectl before it used
 
-template <class Qos>
-void apply(Qos& qos, const TopicQos& topic) {
-  qos.reliability().kind =
-      topic.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind =
-      topic.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = topic.depth;
-}
-
-// Loopback only: UDP on 127.0.0.1, no shared memory, unicast discovery to 127.0.0.1 (the
-// daemon's loopback profile has no multicast).
-fdds::DomainParticipantQos loopback_qos() {
-  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
-  qos.transport().use_builtin_transports = false;
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.emplace_back("127.0.0.1");
-  qos.transport().user_transports.push_back(udp);
-  eprosima::fastrtps::rtps::Locator_t loopback;
-  eprosima::fastrtps::rtps::IPLocator::setIPv4(loopback, 127, 0, 0, 1);
-  qos.wire_protocol().builtin.initialPeersList.push_back(loopback);
-  qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopback);
-  qos.wire_protocol().default_unicast_locator_list.push_back(loopback);
-  return qos;
-}
-
+// needlesteer's topics: "rt/needlesteer/<name>" (ROS 2's naming).
 class Client {
  public:
-  Client(int domain, const fdds::DomainParticipantQos& qos)
-      : participant_(fdds::DomainParticipantFactory::get_instance()->create_participant(
-            static_cast<fdds::DomainId_t>(domain), qos)) {
-    if (participant_ == nullptr) {
-      throw std::runtime_error("Fast DDS: no participant on domain " + std::to_string(domain));
-    }
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  }
-  ~Client() {
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  Client(const Client&) = delete;
-  Client& operator=(const Client&) = delete;
+  Client(int domain, const fdds::DomainParticipantQos& qos) : participant_(domain, qos) {}
 
   template <class PubSubType>
   fdds::DataWriter* writer(const char* name, const TopicQos& topic_qos) {
-    fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-    apply(qos, topic_qos);
-    return publisher_->create_datawriter(topic<PubSubType>(name), qos);
+    return participant_.writer<PubSubType>(std::string("rt/needlesteer/") + name, topic_qos);
   }
-
   template <class PubSubType>
   fdds::DataReader* reader(const char* name, const TopicQos& topic_qos) {
-    fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-    apply(qos, topic_qos);
-    return subscriber_->create_datareader(topic<PubSubType>(name), qos);
+    return participant_.reader<PubSubType>(std::string("rt/needlesteer/") + name, topic_qos);
   }
 
  private:
-  // The topic "rt/needlesteer/<name>" (ROS 2's naming), its type registered under the IDL's
-  // name (needlesteer_msgs::msg::dds_::<Type>_).
-  template <class PubSubType>
-  fdds::Topic* topic(const char* name) {
-    fdds::TypeSupport type(new PubSubType());
-    type.register_type(participant_);
-    return participant_->create_topic(std::string("rt/needlesteer/") + name, type.get_type_name(),
-                                      fdds::TOPIC_QOS_DEFAULT);
-  }
-
-  fdds::DomainParticipant* participant_;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
+  fastdds_test::Participant participant_;
 };
-
-// Takes every sample waiting, calling each(sample) on the valid ones. Their number.
-template <class Sample, class Each>
-int take_each(fdds::DataReader* reader, Each&& each) {
-  Sample sample;
-  fdds::SampleInfo info;
-  int taken = 0;
-  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) {
-      each(sample);
-      ++taken;
-    }
-  }
-  return taken;
-}
 
 double stamp_s(const builtin_interfaces::msg::dds_::Time_& stamp) {
   return stamp.sec_() + 1e-9 * stamp.nanosec_();
