@@ -11,6 +11,6 @@ needlesteer_library(needlesteer_config
   SOURCES range.cpp suggest.cpp toml_reader.cpp layers.cpp scenario_geometry.cpp
           scenario_reader.cpp start_pose.cpp scenario_loader.cpp knots.cpp path_spline.cpp
           fem_adapter.cpp straight_push.cpp ros_name.cpp closed_loop_reader.cpp path_report.cpp
-          daemon_reader.cpp joints_csv.cpp ros2_reader.cpp
+          daemon_reader.cpp joints_csv.cpp ros2_reader.cpp robot_urdf.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp
   PUBLIC needlesteer_robot needlesteer_inverse needlesteer_sim tomlplusplus::tomlplusplus Eigen3::Eigen)

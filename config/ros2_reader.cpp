@@ -54,6 +54,10 @@ Ros2Topics read_topics(TableReader table) {
   topics.joint_trajectory = read_topic(table, "joint_trajectory", used);
   topics.tip_pose = read_topic(table, "tip_pose", used);
   topics.gel_markers = read_topic(table, "gel_markers", used);
+  topics.robot_description = read_topic(table, "robot_description", used);
+  topics.diagnostics = read_topic(table, "diagnostics", used);
+  topics.tf = read_topic(table, "tf", used);
+  topics.tf_static = read_topic(table, "tf_static", used);
   table.finish();
   return topics;
 }
@@ -68,10 +72,19 @@ std::string read_frame(TableReader& table, std::string_view key) {
 
 Ros2Frames read_frames(TableReader table) {
   Ros2Frames frames;
-  frames.world = read_frame(table, "world");
-  frames.gel = read_frame(table, "gel");
-  if (frames.gel == frames.world) {
-    table.fail("gel", "the world's frame id too: the gel's frame needs its own");
+  std::vector<std::pair<std::string_view, std::string*>> keys{{"world", &frames.world},
+                                                              {"gel", &frames.gel},
+                                                              {"needle_base", &frames.needle_base},
+                                                              {"needle_tip", &frames.needle_tip},
+                                                              {"target", &frames.target}};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    *keys[i].second = read_frame(table, keys[i].first);
+    for (std::size_t k = 0; k < i; ++k) {
+      if (*keys[k].second == *keys[i].second) {
+        table.fail(keys[i].first, "the frame id of ros2.frames." + std::string(keys[k].first) +
+                                      " too: each frame needs its own");
+      }
+    }
   }
   table.finish();
   return frames;

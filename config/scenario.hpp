@@ -276,14 +276,21 @@ struct Ros2Topics {
   std::string joint_states;               ///< in: sensor_msgs/JointState
   std::string forward_position_commands;  ///< out: std_msgs/Float64MultiArray
   std::string joint_trajectory;           ///< out: trajectory_msgs/JointTrajectory
-  std::string tip_pose;     ///< in (a closed loop, feedback.mode): geometry_msgs/PoseStamped
-  std::string gel_markers;  ///< in (feedback.mode "tip_and_markers"): geometry_msgs/PoseArray
+  std::string tip_pose;           ///< in (a closed loop, feedback.mode): geometry_msgs/PoseStamped
+  std::string gel_markers;        ///< in (feedback.mode "tip_and_markers"): geometry_msgs/PoseArray
+  std::string robot_description;  ///< out, once (transient local): std_msgs/String, the URDF
+  std::string diagnostics;        ///< out, 1 Hz: diagnostic_msgs/DiagnosticArray
+  std::string tf;                 ///< out, every cycle: the needle's base and tip, the target
+  std::string tf_static;          ///< out, once (transient local): the gel
 };
 
 /// The tf2 frame ids needlesteerd knows.
 struct Ros2Frames {
-  std::string world;  ///< W
-  std::string gel;    ///< G, the gel as registered (gel.X_WG)
+  std::string world;        ///< W
+  std::string gel;          ///< G, the gel as registered (gel.X_WG)
+  std::string needle_base;  ///< B, where the joint command puts it
+  std::string needle_tip;   ///< the model's tip (the needle base's orientation)
+  std::string target;       ///< the path's point the tip is steered to
 };
 
 /// needlesteerd's standard ROS 2 endpoints, beside its own (docs/DAEMON.md "From ROS 2").

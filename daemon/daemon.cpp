@@ -64,7 +64,12 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
       participant_(create_participant(scenario, dds_settings(scenario.daemon))),
       dds_inputs_(participant_, inputs_, loader_, scenario),
       publisher_(participant_, outputs_, scenario, inputs_.publisher_thread_fault),
-      loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {}
+      loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {
+  if (scenario.ros2.enabled) {
+    const std::string& name_space = scenario.daemon.robot_namespace;
+    node_info_.emplace(participant_, "/" + name_space, ipc::ros2::kNodeName);
+  }
+}
 
 // Alive: a cycle ended within the last four periods, or half a second when a period is shorter
 // (a sync step at the paper's mesh sizes takes longer than the 25 ms period: it overruns, which

@@ -4,6 +4,7 @@
 // and publisher threads, tells systemd it is ready, then waits for SIGTERM or SIGINT, sending
 // WATCHDOG while the control loop is healthy; on the signal it stops the threads and returns.
 #include <atomic>
+#include <optional>
 
 #include "config/scenario.hpp"
 #include "daemon/control_loop.hpp"
@@ -12,6 +13,7 @@
 #include "daemon/session_exchange.hpp"
 #include "daemon/session_loader.hpp"
 #include "ipc/participant.hpp"
+#include "ipc/ros2_node_info.hpp"
 #include "runtime/insertion_session.hpp"
 
 namespace needlesteer::daemon {
@@ -47,6 +49,8 @@ class Daemon {
   ipc::Participant participant_;
   DdsInputs dds_inputs_;
   DdsPublisher publisher_;
+  /// needlesteerd as a ROS 2 node, once every endpoint exists (ros2.enabled).
+  std::optional<ipc::ros2::NodeInfo> node_info_;
   ControlLoop loop_;
   std::atomic<bool> stop_{false};
 };

@@ -5,40 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "daemon/fault_boundary.hpp"
-#include "daemon/ros2_topic_names.hpp"
 
 namespace needlesteer::daemon {
-
-Ros2Commands::Ros2Commands(const ipc::Participant& participant, const config::Scenario& scenario)
-    : samples_(scenario.ros2.joint_names, 1.0 / scenario.run.rate_Hz) {
-  const std::string topic = ros2_command_topic_name(scenario);
-  switch (scenario.ros2.command_interface) {
-    case config::CommandInterface::forward_position:
-      forward_position_.emplace(
-          participant, ipc::ros2::topic<ipc::ros2::Float64MultiArray>(topic, ipc::ros2::kStream));
-      break;
-    case config::CommandInterface::joint_trajectory:
-      joint_trajectory_.emplace(
-          participant, ipc::ros2::topic<ipc::ros2::JointTrajectory>(topic, ipc::ros2::kStream));
-      break;
-    case config::CommandInterface::none:
-      throw std::logic_error("Ros2Commands for command_interface \"none\"");
-  }
-}
-
-void Ros2Commands::write(const ipc::JointCommand& command) {
-  if (forward_position_) {
-    forward_position_->write(samples_.forward_position(command));
-  } else {
-    joint_trajectory_->write(samples_.joint_trajectory(command));
-  }
-}
 
 DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
                            const config::Scenario& scenario,
@@ -49,8 +22,8 @@ DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& 
       command_(participant),
       tip_(participant),
       status_(participant) {
-  if (scenario.ros2.enabled && scenario.ros2.command_interface != config::CommandInterface::none) {
-    ros2_commands_.emplace(participant, scenario);
+  if (scenario.ros2.enabled) {
+    ros2_.emplace(participant, scenario);
   }
 }
 
@@ -61,11 +34,11 @@ void DdsPublisher::drain() {
   while (outputs_.cycles.pop(samples)) {
     if (samples.send_command) {
       command_.write(samples.command);
-      if (ros2_commands_) {
-        ros2_commands_->write(samples.command);
-      }
     }
     tip_.write(samples.tip);
+    if (ros2_) {
+      ros2_->cycle(samples);
+    }
   }
 }
 
@@ -107,6 +80,9 @@ void DdsPublisher::publish_status(const ipc::Status& status) {
     const auto period = std::chrono::duration<double>(status_period_s_);
     next_status_ =
         std::max(next_status_ + std::chrono::duration_cast<Clock::duration>(period), now);
+    if (ros2_) {
+      ros2_->status(sent, now);
+    }
   }
 }
 

@@ -8,28 +8,15 @@
 
 #include "config/scenario.hpp"
 #include "daemon/loop_mailboxes.hpp"
+#include "daemon/ros2_outputs.hpp"
 #include "ipc/endpoint.hpp"
-#include "ipc/ros2_samples.hpp"
 
 namespace needlesteer::daemon {
-
-/// The joint command as a ros2_control cell's controller takes it (ros2.command_interface).
-class Ros2Commands {
- public:
-  /// Throws when the interface is "none" (make none of this then).
-  Ros2Commands(const ipc::Participant& participant, const config::Scenario& scenario);
-  void write(const ipc::JointCommand& command);
-
- private:
-  ipc::ros2::CommandSamples samples_;
-  std::optional<ipc::Writer<ipc::ros2::Float64MultiArray>> forward_position_;
-  std::optional<ipc::Writer<ipc::ros2::JointTrajectory>> joint_trajectory_;
-};
 
 class DdsPublisher {
  public:
   /// Faults it catches go to `faults` (the control loop's FAULT). The status at
-  /// daemon.status_rate_Hz; the joint command to a ROS 2 controller too when ros2.enabled.
+  /// daemon.status_rate_Hz; the standard ROS 2 outputs too when ros2.enabled (Ros2Outputs).
   DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
                const config::Scenario& scenario, runtime::LatestValue<fem::FaultText>& faults);
   /// Whether the per-cycle samples go out through shared memory (iceoryx).
@@ -50,7 +37,7 @@ class DdsPublisher {
   ipc::Writer<ipc::JointCommand> command_;
   ipc::Writer<ipc::TipError> tip_;
   ipc::Writer<ipc::Status> status_;
-  std::optional<Ros2Commands> ros2_commands_;
+  std::optional<Ros2Outputs> ros2_;
 };
 
 }  // namespace needlesteer::daemon

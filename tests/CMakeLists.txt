@@ -231,6 +231,11 @@ add_dependencies(daemon_e2e_tests needlesteerd fault_injecting_daemon needlectl 
 add_test(NAME "systemd: the installed units pass systemd-analyze verify"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.sh ${PROJECT_BINARY_DIR})
 
+# The robot's URDF: check_urdf parses it, and its kinematics, from its joints alone, is the model's.
+add_test(NAME "urdf: check_urdf parses the robot's URDF, whose forward kinematics is the model's at five poses within 1e-6 m"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/urdf_test.py
+                 --needlesteer $<TARGET_FILE:needlesteer>)
+
 # The layering (ARCHITECTURE.md section 6): the repository's includes climb no layer, and the
 # checker refuses a tree with deliberate violations (scripts/check_layers.py).
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"

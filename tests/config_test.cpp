@@ -230,7 +230,8 @@ TEST_CASE("[ros2]: joint names, topic names and frame ids are checked, naming th
   CHECK_THAT(override_error({"ros2.frames.world=\"/world\""}),
              Contains("ros2.frames.world = \"/world\": starts with '/', which tf2 refuses"));
   CHECK_THAT(override_error({"ros2.frames.gel=\"world\""}),
-             Contains("ros2.frames.gel = \"world\": the world's frame id too"));
+             Contains("ros2.frames.gel = \"world\": the frame id of ros2.frames.world too: each "
+                      "frame needs its own"));
 }
 
 TEST_CASE("ROS 2 topic names: absolute, relative or private, tokens not starting with a digit",

@@ -3,12 +3,15 @@
 // /joint_states refused with the reason while the robot is held still.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <thread>
@@ -16,7 +19,9 @@
 #include <vector>
 
 #include "ipc/endpoint.hpp"
+#include "ipc/ros2_node_info.hpp"
 #include "ipc/ros2_topics.hpp"
+#include "run_program.hpp"
 #include "running_daemon.hpp"
 
 using namespace needlesteer;
@@ -28,12 +33,14 @@ using needlesteer::testing::wait_status;
 
 namespace {
 
-using Endpoints = std::set<std::pair<std::string, std::string>>;  // topic, type
+using Endpoints = std::set<std::pair<std::string, std::string>>;   // topic, type
+using Keys = std::map<std::string, std::array<std::uint8_t, 16>>;  // topic: the endpoint's GUID
 
 // The endpoints of other participants that discovery reported on the built-in topic
 // (DCPSPublication or DCPSSubscription) within `timeout`, once `expected` are all there.
 Endpoints discovered(const ipc::Participant& participant, dds_entity_t builtin_topic,
-                     const Endpoints& expected, std::chrono::seconds timeout) {
+                     const Endpoints& expected, std::chrono::seconds timeout,
+                     Keys* keys = nullptr) {
   const ipc::Entity reader(
       ipc::checked(dds_create_reader(participant.get(), builtin_topic, nullptr, nullptr),
                    "DDS reader of the discovered endpoints"));
@@ -49,6 +56,10 @@ Endpoints discovered(const ipc::Participant& participant, dds_entity_t builtin_t
       const auto* endpoint = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
       if (infos[i].valid_data && std::memcmp(&endpoint->participant_key, &own, sizeof own) != 0) {
         found.emplace(endpoint->topic_name, endpoint->type_name);
+        if (keys != nullptr) {
+          std::copy(std::begin(endpoint->key.v), std::end(endpoint->key.v),
+                    (*keys)[endpoint->topic_name].begin());
+        }
       }
     }
     if (n > 0) {
@@ -93,18 +104,28 @@ std::vector<double> joints_of(const ipc::JointCommand& command) {
 
 }  // namespace
 
-TEST_CASE("needlesteerd's standard endpoints: ROS 2's topic and type names on the wire",
-          "[daemon][dds][ros2]") {
+TEST_CASE(
+    "needlesteerd's standard endpoints: ROS 2's topic and type names on the wire, the node in "
+    "ros_discovery_info",
+    "[daemon][dds][ros2]") {
   const TemporaryFolder folder;
   RunningDaemon daemon(folder, {"feedback.mode=tip"});
   REQUIRE(daemon.wait_for("READY=1", 60s));
   const ipc::Participant peer(client_settings(daemon.domain));
   const Endpoints writers{
-      {"rt/forward_position_controller/commands", "std_msgs::msg::dds_::Float64MultiArray_"}};
+      {"rt/forward_position_controller/commands", "std_msgs::msg::dds_::Float64MultiArray_"},
+      {"rt/needlesteer/joint_command", "needlesteer_msgs::msg::dds_::JointCommand_"},
+      {"rt/robot_description", "std_msgs::msg::dds_::String_"},
+      {"rt/diagnostics", "diagnostic_msgs::msg::dds_::DiagnosticArray_"}};
   const Endpoints readers{{"rt/joint_states", "sensor_msgs::msg::dds_::JointState_"},
+                          {"rt/needlesteer/setpoint", "needlesteer_msgs::msg::dds_::Setpoint_"},
                           {"rt/needlesteer/tip_pose", "geometry_msgs::msg::dds_::PoseStamped_"}};
-  const Endpoints published = discovered(peer, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, writers, 10s);
-  const Endpoints subscribed = discovered(peer, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, readers, 10s);
+  Keys writer_keys;
+  Keys reader_keys;
+  const Endpoints published =
+      discovered(peer, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, writers, 10s, &writer_keys);
+  const Endpoints subscribed =
+      discovered(peer, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, readers, 10s, &reader_keys);
   for (const auto& endpoint : writers) {
     INFO(endpoint.first << " " << endpoint.second);
     CHECK(published.count(endpoint) == 1);
@@ -121,6 +142,77 @@ TEST_CASE("needlesteerd's standard endpoints: ROS 2's topic and type names on th
   for (const auto& [topic, type] : subscribed) {
     CHECK(topic != "rt/needlesteer/gel_markers");
   }
+  // ros_discovery_info: the node /needlesteerd and its endpoints, by their GUIDs (Humble's gid).
+  ipc::Reader<ipc::ros2::ParticipantEntitiesInfo> graph(
+      peer, {"ros_discovery_info", &rmw_dds_common_msg_dds__ParticipantEntitiesInfo__desc,
+             ipc::ros2::kDiscoveryInfo});
+  std::set<std::array<std::uint8_t, 16>> node_readers;
+  std::set<std::array<std::uint8_t, 16>> node_writers;
+  std::string node;
+  const auto gids = [](const dds_sequence_rmw_dds_common_msg_dds__Gid_& seq, auto& into) {
+    for (std::uint32_t k = 0; k < seq._length; ++k) {
+      std::array<std::uint8_t, 16> guid{};
+      std::copy(seq._buffer[k].data_, seq._buffer[k].data_ + 16, guid.begin());
+      CHECK(std::all_of(seq._buffer[k].data_ + 16, seq._buffer[k].data_ + 24,
+                        [](std::uint8_t b) { return b == 0; }));
+      into.insert(guid);
+    }
+  };
+  for (int k = 0; k < 200 && node.empty(); ++k) {
+    std::this_thread::sleep_for(10ms);
+    graph.take_each([&](const ipc::ros2::ParticipantEntitiesInfo& info) {
+      if (info.node_entities_info_seq_._length == 1) {
+        const auto& entities = info.node_entities_info_seq_._buffer[0];
+        node = std::string(entities.node_namespace_) + "|" + entities.node_name_;
+        gids(entities.reader_gid_seq_, node_readers);
+        gids(entities.writer_gid_seq_, node_writers);
+      }
+    });
+  }
+  CHECK(node == "/|needlesteerd");
+  CHECK(node_writers.count(writer_keys["rt/forward_position_controller/commands"]) == 1);
+  CHECK(node_writers.count(writer_keys["rt/needlesteer/joint_command"]) == 1);
+  CHECK(node_readers.count(reader_keys["rt/joint_states"]) == 1);
+  CHECK(node_readers.count(reader_keys["rt/needlesteer/setpoint"]) == 1);
+  CHECK(daemon.process.terminate() == 0);
+}
+
+TEST_CASE(
+    "needlesteerd's /robot_description and /diagnostics: the URDF for a late RViz, the "
+    "state once a second",
+    "[daemon][dds][ros2]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const ipc::Participant peer(client_settings(daemon.domain));
+  // A late RViz gets the robot's URDF (transient local): `needlesteer urdf`'s.
+  ipc::Reader<ipc::ros2::String> description(
+      peer, ipc::ros2::topic<ipc::ros2::String>("rt/robot_description", ipc::ros2::kLatched));
+  std::string urdf;
+  for (int k = 0; k < 200 && urdf.empty(); ++k) {
+    std::this_thread::sleep_for(10ms);
+    description.take_each([&](const ipc::ros2::String& text) { urdf = text.data_; });
+  }
+  const auto expected = testing::run_program(testing::kTool + " urdf");
+  REQUIRE(expected.status == 0);
+  CHECK(urdf == expected.out);
+  CHECK_THAT(urdf, Catch::Matchers::Contains("<joint name=\"joint_6\" type=\"revolute\">"));
+  // /diagnostics once a second: READY is OK.
+  ipc::Reader<ipc::ros2::DiagnosticArray> diagnostics(
+      peer, ipc::ros2::topic<ipc::ros2::DiagnosticArray>("rt/diagnostics", ipc::ros2::kStream));
+  std::string message;
+  int level = -1;
+  for (int k = 0; k < 300 && message.empty(); ++k) {
+    std::this_thread::sleep_for(10ms);
+    diagnostics.take_each([&](const ipc::ros2::DiagnosticArray& array) {
+      if (array.status_._length == 1) {
+        message = array.status_._buffer[0].message_;
+        level = array.status_._buffer[0].level_;
+      }
+    });
+  }
+  CHECK(message == "READY");
+  CHECK(level == 0);
   CHECK(daemon.process.terminate() == 0);
 }
 
@@ -229,5 +321,64 @@ TEST_CASE(
     CHECK(standard.take_each([](const auto&) {}) == 0);
     CHECK(native.take_each([](const auto&) {}) == 0);
   }
+  CHECK(daemon.process.terminate() == 0);
+}
+
+namespace {
+
+double stamp_s(const ipc::Time& stamp) { return stamp.sec_ + 1e-9 * stamp.nanosec_; }
+
+}  // namespace
+
+TEST_CASE(
+    "needlesteerd's /tf and /tf_static: the gel, the needle's base and tip and the target, "
+    "children of the world, the tip the tip error's",
+    "[daemon][dds][ros2]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const ipc::Participant peer(client_settings(daemon.domain));
+  ipc::Reader<ipc::ros2::TFMessage> statics(
+      peer, ipc::ros2::topic<ipc::ros2::TFMessage>("rt/tf_static", ipc::ros2::kLatched));
+  ipc::Reader<ipc::ros2::TFMessage> transforms(
+      peer, ipc::ros2::topic<ipc::ros2::TFMessage>("rt/tf", ipc::ros2::kTf));
+  ipc::Reader<ipc::TipError> tips(peer);
+  std::map<std::string, std::pair<std::string, Eigen::Vector3d>> frames;  // child: parent, p
+  std::map<double, Eigen::Vector3d> tf_tips;                              // by stamp
+  std::map<double, Eigen::Vector3d> tip_errors;
+  const auto take = [&](const ipc::ros2::TFMessage& message) {
+    for (std::uint32_t k = 0; k < message.transforms_._length; ++k) {
+      const auto& t = message.transforms_._buffer[k];
+      const Eigen::Vector3d p(t.transform_.translation_.x_, t.transform_.translation_.y_,
+                              t.transform_.translation_.z_);
+      frames[t.child_frame_id_] = {t.header_.frame_id_, p};
+      if (std::string(t.child_frame_id_) == "needle_tip") {
+        tf_tips[stamp_s(t.header_.stamp_)] = p;
+      }
+    }
+  };
+  for (int k = 0; k < 100 && (tf_tips.size() < 10 || frames.size() < 4); ++k) {
+    std::this_thread::sleep_for(20ms);
+    statics.take_each(take);
+    transforms.take_each(take);
+    tips.take_each([&](const ipc::TipError& tip) {
+      tip_errors[stamp_s(tip.stamp)] = Eigen::Map<const Eigen::Vector3d>(tip.tip_w_m);
+    });
+  }
+  for (const char* child : {"gel", "needle_base", "needle_tip", "target"}) {
+    INFO(child);
+    REQUIRE(frames.count(child) == 1);
+    CHECK(frames[child].first == "world");  // one tree, rooted where the URDF's is
+  }
+  // The default gel's pose (gel.position_m).
+  CHECK((frames["gel"].second - Eigen::Vector3d(0.26, -0.03, 0.0)).norm() < 1e-12);
+  int compared = 0;
+  for (const auto& [stamp, p] : tf_tips) {
+    if (const auto tip = tip_errors.find(stamp); tip != tip_errors.end()) {
+      CHECK((tip->second - p).norm() == 0.0);
+      ++compared;
+    }
+  }
+  CHECK(compared >= 5);
   CHECK(daemon.process.terminate() == 0);
 }

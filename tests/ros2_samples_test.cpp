@@ -3,7 +3,9 @@
 // strings, whose reader keeps its samples' buffers between takes.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 
 #include "dds_test_domain.hpp"
 #include "ipc/endpoint.hpp"
+#include "ipc/ros2_diagnostics.hpp"
 #include "ipc/ros2_samples.hpp"
 #include "ipc/sample_checks.hpp"
 #include "robot/serial_chain.hpp"
@@ -305,4 +308,32 @@ TEST_CASE("A JointState through Cyclone: names and arrays of any length, again a
     CHECK(names[i] == sent[i].first);
     CHECK(positions[i] == sent[i].second);
   }
+}
+
+TEST_CASE("DiagnosticsSample: the status as /diagnostics has it, FAULT an error, HOLD a warning",
+          "[ipc][ros2]") {
+  ros2::DiagnosticsSample diagnostics("arm_1");
+  ipc::Status status{};
+  status.state = 6;  // FAULT
+  std::snprintf(status.fault_reason, sizeof status.fault_reason, "the robot does not follow");
+  status.overruns = 3;
+  status.step_time_p99_s = 0.0012345;
+  const ros2::DiagnosticArray& array = diagnostics.of(status, {1'700'000'000, 7});
+  CHECK(array.header_.stamp_.sec_ == 1'700'000'000);
+  REQUIRE(array.status_._length == 1);
+  const diagnostic_msgs_msg_dds__DiagnosticStatus_& s = array.status_._buffer[0];
+  CHECK(s.level_ == 2);  // ERROR
+  CHECK_THAT(std::string(s.name_), Equals("needlesteerd: controller"));
+  CHECK_THAT(std::string(s.message_), Equals("FAULT: the robot does not follow"));
+  CHECK_THAT(std::string(s.hardware_id_), Equals("arm_1"));
+  std::map<std::string, std::string> values;
+  for (std::uint32_t k = 0; k < s.values_._length; ++k) {
+    values[s.values_._buffer[k].key_] = s.values_._buffer[k].value_;
+  }
+  CHECK(values.at("state") == "FAULT");
+  CHECK(values.at("overruns") == "3");
+  CHECK(values.at("step time p99 (ms)") == "1.234");
+  CHECK(values.at("fault reason") == "the robot does not follow");
+  CHECK(ros2::DiagnosticsSample::level_of(4) == 1);  // HOLD: WARN
+  CHECK(ros2::DiagnosticsSample::level_of(3) == 0);  // INSERTING: OK
 }

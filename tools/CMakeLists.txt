@@ -8,7 +8,7 @@ configure_file(needlesteer/bench_plot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bench_p
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/bench_plot.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 needlesteer_program(needlesteer FOLDER needlesteer
-  SOURCES needlesteer/main.cpp needlesteer/kinematics_command.cpp
+  SOURCES needlesteer/main.cpp needlesteer/kinematics_command.cpp needlesteer/urdf_command.cpp
           needlesteer/start_pose_command.cpp needlesteer/equilibrium_command.cpp
           needlesteer/run_command.cpp needlesteer/sweep_command.cpp needlesteer/plant_command.cpp
           needlesteer/plant_node.cpp needlesteer/bench_command.cpp needlesteer/offline_options.cpp

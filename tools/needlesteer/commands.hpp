@@ -8,6 +8,9 @@ namespace needlesteer::tools {
 /// `needlesteer kinematics [SCENARIO] [--set k=v]... --q-deg a,b,c,d,e,f | --q-rad ...`
 app::Command add_kinematics_command(CLI::App& app);
 
+/// `needlesteer urdf [SCENARIO] [--set k=v]...`
+app::Command add_urdf_command(CLI::App& app);
+
 /// `needlesteer start-pose [SCENARIO] [--set k=v]... [--json]`
 app::Command add_start_pose_command(CLI::App& app);
 

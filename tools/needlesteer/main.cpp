@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       tools::add_kinematics_command(app),  tools::add_start_pose_command(app),
       tools::add_equilibrium_command(app), tools::add_run_command(app),
       tools::add_sweep_command(app),       tools::add_plant_command(app),
-      tools::add_bench_command(app),
+      tools::add_bench_command(app),       tools::add_urdf_command(app),
   };
   return app::run_cli(app, commands, argc, argv, [&] { app::setup_logging(log_level); });
 }
