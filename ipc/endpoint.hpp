@@ -100,6 +100,8 @@ class Reader {
   Reader& operator=(Reader&&) = delete;
 
   /// Takes every sample waiting; `newest` gets the last valid one. The number of valid samples.
+  /// For needlesteer's fixed-size types (a copy of a ROS 2 sample would share the reader's
+  /// buffers: take_each is for those).
   int take_newest(Sample& newest) {
     return take_each([&](const Sample& sample) { newest = sample; });
   }
