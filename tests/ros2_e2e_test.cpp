@@ -73,6 +73,17 @@ Endpoints discovered(const ipc::Participant& participant, dds_entity_t builtin_t
   return found;
 }
 
+// Takes the reader's samples, each to `each`, every 10 ms until `done()` or `timeout`.
+template <class Sample, class Each, class Done>
+void take_until(ipc::Reader<Sample>& reader, const Each& each, const Done& done,
+                std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!done() && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(10ms);
+    reader.take_each(each);
+  }
+}
+
 // A sensor_msgs/JointState whose arrays point into the object.
 struct StandardJointState {
   std::vector<std::string> names;
@@ -158,17 +169,17 @@ TEST_CASE(
       into.insert(guid);
     }
   };
-  for (int k = 0; k < 200 && node.empty(); ++k) {
-    std::this_thread::sleep_for(10ms);
-    graph.take_each([&](const ipc::ros2::ParticipantEntitiesInfo& info) {
-      if (info.node_entities_info_seq_._length == 1) {
-        const auto& entities = info.node_entities_info_seq_._buffer[0];
-        node = std::string(entities.node_namespace_) + "|" + entities.node_name_;
-        gids(entities.reader_gid_seq_, node_readers);
-        gids(entities.writer_gid_seq_, node_writers);
-      }
-    });
-  }
+  take_until(
+      graph,
+      [&](const ipc::ros2::ParticipantEntitiesInfo& info) {
+        if (info.node_entities_info_seq_._length == 1) {
+          const auto& entities = info.node_entities_info_seq_._buffer[0];
+          node = std::string(entities.node_namespace_) + "|" + entities.node_name_;
+          gids(entities.reader_gid_seq_, node_readers);
+          gids(entities.writer_gid_seq_, node_writers);
+        }
+      },
+      [&] { return !node.empty(); }, 2s);
   CHECK(node == "/|needlesteerd");
   CHECK(node_writers.count(writer_keys["rt/forward_position_controller/commands"]) == 1);
   CHECK(node_writers.count(writer_keys["rt/needlesteer/joint_command"]) == 1);
@@ -189,10 +200,9 @@ TEST_CASE(
   ipc::Reader<ipc::ros2::String> description(
       peer, ipc::ros2::topic<ipc::ros2::String>("rt/robot_description", ipc::ros2::kLatched));
   std::string urdf;
-  for (int k = 0; k < 200 && urdf.empty(); ++k) {
-    std::this_thread::sleep_for(10ms);
-    description.take_each([&](const ipc::ros2::String& text) { urdf = text.data_; });
-  }
+  take_until(
+      description, [&](const ipc::ros2::String& text) { urdf = text.data_; },
+      [&] { return !urdf.empty(); }, 2s);
   const auto expected = testing::run_program(testing::kTool + " urdf");
   REQUIRE(expected.status == 0);
   CHECK(urdf == expected.out);
@@ -202,15 +212,15 @@ TEST_CASE(
       peer, ipc::ros2::topic<ipc::ros2::DiagnosticArray>("rt/diagnostics", ipc::ros2::kStream));
   std::string message;
   int level = -1;
-  for (int k = 0; k < 300 && message.empty(); ++k) {
-    std::this_thread::sleep_for(10ms);
-    diagnostics.take_each([&](const ipc::ros2::DiagnosticArray& array) {
-      if (array.status_._length == 1) {
-        message = array.status_._buffer[0].message_;
-        level = array.status_._buffer[0].level_;
-      }
-    });
-  }
+  take_until(
+      diagnostics,
+      [&](const ipc::ros2::DiagnosticArray& array) {
+        if (array.status_._length == 1) {
+          message = array.status_._buffer[0].message_;
+          level = array.status_._buffer[0].level_;
+        }
+      },
+      [&] { return !message.empty(); }, 3s);
   CHECK(message == "READY");
   CHECK(level == 0);
   CHECK(daemon.process.terminate() == 0);
