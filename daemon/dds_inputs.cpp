@@ -136,10 +136,10 @@ void DdsInputs::take_joint_states() {
       [&](const ipc::ros2::JointState&) { deliver_joint_state(converted_joint_state_, true); });
 }
 
-void DdsInputs::deliver_joint_state(const ipc::JointState& joint_state, bool answers_nearest) {
+void DdsInputs::deliver_joint_state(const ipc::JointState& joint_state, bool answers_on_path) {
   inputs_.joint_state.publish({Eigen::Map<const robot::JointVector>(joint_state.position_rad),
                                joint_state.command_sequence_number, monotonic_ns(),
-                               answers_nearest});
+                               answers_on_path});
 }
 
 // The closed loop's measurements, checked: their stamps are the wall-clock times they describe,

@@ -68,7 +68,7 @@ class DdsInputs {
   void take_joint_states();
   void take_measurements();
   void take_ros2_measurements();
-  void deliver_joint_state(const ipc::JointState& joint_state, bool answers_nearest);
+  void deliver_joint_state(const ipc::JointState& joint_state, bool answers_on_path);
   void watch_other_controllers();
   void refuse(const fem::FaultText& reason);
   /// Each sample in arrival order: delivered when accept(sample, reason) says so, else refused.

@@ -30,7 +30,7 @@ struct TimedJointState {
   std::int64_t received_ns = 0;
   /// The driver does not say which command it answers (a ROS 2 joint_state_broadcaster): the
   /// nearest point of the recent commands' path is taken (CommandHistory::on_path).
-  bool answers_nearest = false;
+  bool answers_on_path = false;
 };
 
 /// The samples the DDS reader refused so far, and why the last was.

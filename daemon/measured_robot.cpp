@@ -41,7 +41,7 @@ MeasuredRobot::Reading MeasuredRobot::read(runtime::LatestValue<TimedJointState>
     return Reading::none;
   }
   const robot::JointVector answered =
-      newest_.answers_nearest ? commands.on_path(newest_.position_rad, last_rad)
+      newest_.answers_on_path ? commands.on_path(newest_.position_rad, last_rad)
                               : commands.answered(newest_.command_sequence_number, last_rad);
   return following_error(newest_, answered, now_ns, limits_, error_rad, reason) ? Reading::following
                                                                                 : Reading::fault;
