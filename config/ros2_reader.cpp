@@ -58,6 +58,9 @@ Ros2Topics read_topics(TableReader table) {
   topics.diagnostics = read_topic(table, "diagnostics", used);
   topics.tf = read_topic(table, "tf", used);
   topics.tf_static = read_topic(table, "tf_static", used);
+  topics.planned_path = read_topic(table, "planned_path", used);
+  topics.markers = read_topic(table, "markers", used);
+  topics.path = read_topic(table, "path", used);
   table.finish();
   return topics;
 }

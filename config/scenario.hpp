@@ -44,6 +44,8 @@ struct GelConfig {
 
 /// The needle's section is fem's own parameter struct (fem/sim/insertion_parameters.hpp).
 using NeedleConfig = fem::NeedleParameters;
+/// The most beams a needle may have (needle.elements).
+inline constexpr int kMaxNeedleElements = 1000;
 
 struct RobotConfig {
   robot::SerialChain chain = robot::SerialChain::rv1a();
@@ -278,10 +280,13 @@ struct Ros2Topics {
   std::string joint_trajectory;           ///< out: trajectory_msgs/JointTrajectory
   std::string tip_pose;           ///< in (a closed loop, feedback.mode): geometry_msgs/PoseStamped
   std::string gel_markers;        ///< in (feedback.mode "tip_and_markers"): geometry_msgs/PoseArray
+  std::string planned_path;       ///< in: nav_msgs/Path in the gel frame, a new trajectory
   std::string robot_description;  ///< out, once (transient local): std_msgs/String, the URDF
   std::string diagnostics;        ///< out, 1 Hz: diagnostic_msgs/DiagnosticArray
   std::string tf;                 ///< out, every cycle: the needle's base and tip, the target
-  std::string tf_static;          ///< out, once (transient local): the gel
+  std::string tf_static;          ///< out, once (transient local): the gel (again when registered)
+  std::string markers;            ///< out, a few Hz: visualization_msgs/MarkerArray, the live view
+  std::string path;               ///< out, a few Hz: nav_msgs/Path, the path as the gel carries it
 };
 
 /// The tf2 frame ids needlesteerd knows.

@@ -109,7 +109,7 @@ NeedleConfig read_needle(TableReader table) {
   needle.young_modulus_Pa = table.number("young_modulus_Pa", Range::greater_than(0.0));
   needle.poisson_ratio = table.number("poisson_ratio", Range::left_closed(0.0, 0.5));
   needle.yield_stress_Pa = table.number("yield_stress_Pa", Range::greater_than(0.0));
-  needle.elements = table.integer("elements", Range::closed(1, 1000));
+  needle.elements = table.integer("elements", Range::closed(1, kMaxNeedleElements));
   table.finish();
   return needle;
 }

@@ -10,7 +10,8 @@ needlesteer_library(needlesteer_daemon_state
 needlesteer_library(needlesteer_daemon
   SOURCES session_exchange.cpp session_loader.cpp control_loop.cpp input_checks.cpp
           control_decide.cpp end_check.cpp measured_robot.cpp startup_gate.cpp status_encoding.cpp
-          dds_inputs.cpp dds_publisher.cpp ros2_topic_names.cpp ros2_outputs.cpp service_notify.cpp secure_participant.cpp daemon.cpp
+          dds_inputs.cpp dds_publisher.cpp ros2_topic_names.cpp ros2_outputs.cpp controller_view.cpp
+          service_notify.cpp secure_participant.cpp daemon.cpp
           needlesteerd_main.cpp
   PUBLIC needlesteer_daemon_state needlesteer_runtime needlesteer_ipc needlesteer_app
          spdlog::spdlog

@@ -1,6 +1,7 @@
 #include "daemon/control_loop.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ipc/stamp.hpp"
 
@@ -31,7 +32,12 @@ LoopSettings loop_settings(const config::Scenario& scenario) {
           .expect_robot_driver = scenario.daemon.expect_robot_driver,
           .discovery_wait_s = scenario.daemon.discovery_wait_s,
           .status_every_cycles = std::max(
-              1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz)))};
+              1, static_cast<int>(scenario.run.rate_Hz / (2.0 * scenario.daemon.status_rate_Hz))),
+          .view_every_cycles =
+              draws_view(scenario.ros2)
+                  ? std::max(1, static_cast<int>(
+                                    std::lround(scenario.run.rate_Hz / ControllerView::kRate_Hz)))
+                  : 0};
 }
 
 ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings,
@@ -45,7 +51,7 @@ ControlLoop::ControlLoop(InsertionSession& session, const LoopSettings& settings
       outputs_(outputs),
       clock_(monotonic_ns(), period_ns(settings.rate_Hz)),
       settings_(settings),
-      writer_(outputs, settings.status_every_cycles),
+      writer_(outputs, settings.status_every_cycles, settings.view_every_cycles),
       progress_(session.scenario().run),
       overruns_(settings.max_consecutive_overruns),
       end_(settings.done_tolerance_m, settings.rate_Hz),

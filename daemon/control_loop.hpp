@@ -51,10 +51,14 @@ struct LoopSettings {
   /// The status (its percentiles take 512 values each) is made every so many cycles, and at once
   /// when the state changes.
   int status_every_cycles = 1;
+  /// The controller's view (controller_view.hpp) is taken every so many cycles; 0: never (no
+  /// ROS 2 markers or path).
+  int view_every_cycles = 0;
 };
 
 /// needlesteerd's loop settings: run.rate_Hz and [daemon]'s; the status made at twice
-/// daemon.status_rate_Hz, so that the one published is at most half its period old.
+/// daemon.status_rate_Hz, so that the one published is at most half its period old; the view at
+/// ControllerView::kRate_Hz when [ros2] draws it.
 [[nodiscard]] LoopSettings loop_settings(const config::Scenario& scenario);
 
 class ControlLoop {

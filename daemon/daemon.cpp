@@ -63,7 +63,8 @@ Daemon::Daemon(const config::Scenario& scenario, ScenarioWithLayer scenario_with
       loader_(std::move(scenario_with), sessions_, scenario, seam),
       participant_(create_participant(scenario, dds_settings(scenario.daemon))),
       dds_inputs_(participant_, inputs_, loader_, scenario),
-      publisher_(participant_, outputs_, scenario, inputs_.publisher_thread_fault),
+      publisher_(participant_, outputs_, scenario, sessions_.first().mesh(),
+                 inputs_.publisher_thread_fault),
       loop_(sessions_.first(), loop_settings(scenario), inputs_, outputs_, &sessions_) {
   if (scenario.ros2.enabled) {
     const std::string& name_space = scenario.daemon.robot_namespace;

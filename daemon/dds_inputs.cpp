@@ -17,10 +17,10 @@ namespace {
 // A standard input's reader on the topic, or none when the topic is off ("").
 template <class Sample>
 void read_ros2(std::optional<ipc::Reader<Sample>>& reader, const ipc::Participant& participant,
-               const std::string& name, const config::Scenario& scenario) {
+               const std::string& name, const config::Scenario& scenario,
+               const ipc::TopicQos& qos = ipc::ros2::kSubscription) {
   if (!name.empty()) {
-    reader.emplace(participant, ipc::ros2::topic<Sample>(ros2_topic_name(name, scenario),
-                                                         ipc::ros2::kSubscription));
+    reader.emplace(participant, ipc::ros2::topic<Sample>(ros2_topic_name(name, scenario), qos));
   }
 }
 
@@ -31,6 +31,7 @@ Ros2Readers::Ros2Readers(const ipc::Participant& participant, const config::Scen
       frames{scenario.ros2.frames.world, scenario.ros2.frames.gel, scenario.gel.X_WG} {
   const config::Ros2Topics& topics = scenario.ros2.topics;
   read_ros2(joint_states, participant, topics.joint_states, scenario);
+  read_ros2(planned_path, participant, topics.planned_path, scenario, ipc::ros2::kPathSubscription);
   if (scenario.feedback.mode != config::FeedbackMode::none) {
     read_ros2(tip_pose, participant, topics.tip_pose, scenario);
   }
@@ -77,6 +78,7 @@ DdsInputs::DdsInputs(const ipc::Participant& participant, ControlInputs& inputs,
     attach(ros2_->joint_states);
     attach(ros2_->tip_pose);
     attach(ros2_->gel_markers);
+    attach(ros2_->planned_path);
   }
 }
 
@@ -101,6 +103,9 @@ void DdsInputs::take_samples() {
 void DdsInputs::take_inputs() {
   // A trajectory's checks are the loader's (its verdict goes to the status's trajectory_error).
   trajectory_.take_each([&](const ipc::Trajectory& trajectory) { loader_.submit(trajectory); });
+  if (ros2_ && ros2_->planned_path) {
+    take_ros2_path();
+  }
   take_joint_states();
   take_measurements();
   take_checked(setpoint_, ipc::accept_setpoint, [&](const ipc::Setpoint& setpoint) {
@@ -197,6 +202,20 @@ void DdsInputs::take_ros2_measurements() {
           inputs_.marker_measurement.publish(ipc::from_sample(converted_markers_));
         });
   }
+}
+
+// A path in the gel frame, as the native trajectory: its points checked here, the path the
+// loader's to judge.
+void DdsInputs::take_ros2_path() {
+  Ros2Readers& ros2 = *ros2_;
+  take_checked(
+      *ros2.planned_path,
+      [&](const ipc::ros2::Path& sample, fem::FaultText& reason) {
+        const std::uint32_t number = Ros2Readers::kFirstPathNumber + ros2.paths_taken++;
+        return ipc::ros2::trajectory_from(sample, ros2.frames, "planned_path", number,
+                                          converted_path_, reason);
+      },
+      [&](const ipc::ros2::Path&) { loader_.submit(converted_path_); });
 }
 
 void DdsInputs::refuse(const fem::FaultText& reason) {

@@ -33,8 +33,12 @@ struct Ros2Readers {
   std::optional<ipc::Reader<ipc::ros2::JointState>> joint_states;
   std::optional<ipc::Reader<ipc::ros2::PoseStamped>> tip_pose;
   std::optional<ipc::Reader<ipc::ros2::PoseArray>> gel_markers;
+  std::optional<ipc::Reader<ipc::ros2::Path>> planned_path;
   std::uint32_t tip_poses_taken = 0;  ///< a tracker's pose has no number: counted here
   std::uint32_t marker_poses_taken = 0;
+  /// A path has none either: numbered from kFirstPathNumber, apart from the native trajectories'.
+  std::uint32_t paths_taken = 0;
+  static constexpr std::uint32_t kFirstPathNumber = 0x80000000U;
 };
 
 class DdsInputs {
@@ -68,6 +72,7 @@ class DdsInputs {
   void take_joint_states();
   void take_measurements();
   void take_ros2_measurements();
+  void take_ros2_path();
   void deliver_joint_state(const ipc::JointState& joint_state, bool answers_on_path);
   void watch_other_controllers();
   void refuse(const fem::FaultText& reason);
@@ -97,6 +102,7 @@ class DdsInputs {
   ipc::JointState converted_joint_state_{};  ///< a ROS 2 sample as the native one
   ipc::TipMeasurement converted_tip_{};
   ipc::MarkerMeasurement converted_markers_{};
+  ipc::Trajectory converted_path_{};
   ipc::PublicationMonitor joint_command_writers_;
   /// Another writer of the ROS 2 controller's commands (a teleoperation node) is one too.
   std::optional<ipc::PublicationMonitor> ros2_command_writers_;

@@ -14,7 +14,7 @@
 namespace needlesteer::daemon {
 
 DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
-                           const config::Scenario& scenario,
+                           const config::Scenario& scenario, const fem::TetMesh& gel_mesh,
                            runtime::LatestValue<fem::FaultText>& faults)
     : outputs_(outputs),
       faults_(faults),
@@ -23,7 +23,7 @@ DdsPublisher::DdsPublisher(const ipc::Participant& participant, ControlOutputs& 
       tip_(participant),
       status_(participant) {
   if (scenario.ros2.enabled) {
-    ros2_.emplace(participant, scenario);
+    ros2_.emplace(participant, scenario, gel_mesh);
   }
 }
 
@@ -49,6 +49,9 @@ void DdsPublisher::run(const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_relaxed)) {
     guarded("DDS publisher", faults_, [&] {
       drain();
+      if (ros2_ && outputs_.view.take_new()) {
+        ros2_->view(outputs_.view.current());
+      }
       have_status = outputs_.status.read_new(status) || have_status;
       if (have_status) {
         publish_status(status);

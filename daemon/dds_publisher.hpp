@@ -17,8 +17,10 @@ class DdsPublisher {
  public:
   /// Faults it catches go to `faults` (the control loop's FAULT). The status at
   /// daemon.status_rate_Hz; the standard ROS 2 outputs too when ros2.enabled (Ros2Outputs).
+  /// gel_mesh: the gel at rest (the ROS 2 view draws its outline).
   DdsPublisher(const ipc::Participant& participant, ControlOutputs& outputs,
-               const config::Scenario& scenario, runtime::LatestValue<fem::FaultText>& faults);
+               const config::Scenario& scenario, const fem::TetMesh& gel_mesh,
+               runtime::LatestValue<fem::FaultText>& faults);
   /// Whether the per-cycle samples go out through shared memory (iceoryx).
   [[nodiscard]] bool shared_memory() const;
   /// The thread's body: until `stop`, then drains what is left. A fault boundary, as DdsInputs's.

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "daemon/controller_view.hpp"
 #include "daemon/daemon_state.hpp"
 #include "fem/inverse/registration.hpp"
 #include "fem/sim/fault_text.hpp"
@@ -73,6 +74,7 @@ struct CycleSamples {
 struct ControlOutputs {
   runtime::SpscQueue<CycleSamples, 64> cycles;
   runtime::LatestValue<ipc::Status> status;   ///< the newest status, published at its own rate
+  runtime::LatestValue<ControllerView> view;  ///< the newest view, drawn at its own rate
   std::atomic<std::int64_t> heartbeat_ns{0};  ///< end of the last cycle: the watchdog's evidence
   std::atomic<State> state{State::idle};      ///< after the last cycle
   /// The discovery wait is over: the operator's actions are taken (systemd's READY=1 waits for it).

@@ -1,11 +1,14 @@
 #include "daemon/ros2_outputs.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "config/robot_urdf.hpp"
 #include "daemon/ros2_topic_names.hpp"
+#include "fem/mesh/boundary.hpp"
+#include "fem/mesh/feature_edges.hpp"
 #include "ipc/stamp.hpp"
 
 namespace needlesteer::daemon {
@@ -29,6 +32,32 @@ void write_once(bool written, const char* what) {
   if (!written) {
     throw std::runtime_error(std::string("DDS: the ") + what + " could not be written");
   }
+}
+
+// The gel's outline at rest in G, as a line list: its surface's folds (a box's edges).
+std::vector<Eigen::Vector3d> gel_outline_G_m(const fem::TetMesh& mesh) {
+  constexpr double kMinFold_rad = 30.0 * std::numbers::pi / 180.0;
+  std::vector<Eigen::Vector3d> points;
+  for (const fem::Edge& edge :
+       fem::feature_edges(fem::extract_boundary(mesh), mesh.rest_positions_G_m, kMinFold_rad)) {
+    points.push_back(mesh.node(edge[0]));
+    points.push_back(mesh.node(edge[1]));
+  }
+  return points;
+}
+
+ipc::ros2::SceneParts scene_parts(const config::Scenario& scenario, const fem::TetMesh& mesh) {
+  ipc::ros2::SceneParts parts{.world_frame = scenario.ros2.frames.world,
+                              .gel_frame = scenario.ros2.frames.gel,
+                              .needle_diameter_m = 2.0 * scenario.needle.outer_radius_m,
+                              .obstacles = {},
+                              .gel_outline_G_m = gel_outline_G_m(mesh),
+                              .max_needle_nodes = ControllerView::kMaxNeedleNodes,
+                              .max_path_points = ControllerView::kMaxPathPoints};
+  for (const config::Obstacle& obstacle : scenario.obstacles) {
+    parts.obstacles.push_back({obstacle.center_G_m, obstacle.radius_m});
+  }
+  return parts;
 }
 
 }  // namespace
@@ -83,11 +112,49 @@ void Ros2Transforms::write(const CycleSamples& samples) {
   writer_.write(samples_.of(X_WC_, samples.command.stamp));
 }
 
-Ros2Outputs::Ros2Outputs(const ipc::Participant& participant, const config::Scenario& scenario)
-    : robot_description_(ros2_writer<ipc::ros2::String>(
-          participant, scenario.ros2.topics.robot_description, scenario, ipc::ros2::kLatched)),
+Ros2View::Ros2View(const ipc::Participant& participant, const config::Scenario& scenario,
+                   const fem::TetMesh& gel_mesh)
+    : scene_(scene_parts(scenario, gel_mesh)),
+      markers_(ros2_writer<ipc::ros2::MarkerArray>(participant, scenario.ros2.topics.markers,
+                                                   scenario, ipc::ros2::kStream)),
+      path_(ros2_writer<ipc::ros2::Path>(participant, scenario.ros2.topics.path, scenario,
+                                         ipc::ros2::kStream)),
       static_transforms_(ros2_writer<ipc::ros2::TFMessage>(
           participant, scenario.ros2.topics.tf_static, scenario, ipc::ros2::kLatched)),
+      gel_(scenario.ros2.frames.world, {scenario.ros2.frames.gel}),
+      X_WG_(scenario.gel.X_WG) {
+  if (static_transforms_) {
+    write_gel_pose(Eigen::Isometry3d::Identity(), ipc::wall_stamp());
+  }
+}
+
+void Ros2View::write_gel_pose(const Eigen::Isometry3d& X_WM, const ipc::Time& stamp) {
+  write_once(static_transforms_->write(gel_.of({X_WM * X_WG_}, stamp)), "gel's static transform");
+  X_WM_sent_ = X_WM;
+}
+
+void Ros2View::write(const ControllerView& view) {
+  const ipc::ros2::SceneNow now{
+      .stamp = view.stamp,
+      .p_WNeedle = {view.p_WNeedle.data(), static_cast<std::size_t>(view.needle_node_count)},
+      .p_WPath = {view.p_WPath.data(), static_cast<std::size_t>(view.path_point_count)},
+      .p_WTarget = view.p_WTarget};
+  if (markers_) {
+    markers_->write(scene_.markers(now));
+  }
+  if (path_) {
+    path_->write(scene_.path(now));
+  }
+  // The markers registered the gel elsewhere (InsertionData::X_MW): its frame moves with it.
+  if (static_transforms_ && !view.X_WM.isApprox(X_WM_sent_, 1e-12)) {
+    write_gel_pose(view.X_WM, view.stamp);
+  }
+}
+
+Ros2Outputs::Ros2Outputs(const ipc::Participant& participant, const config::Scenario& scenario,
+                         const fem::TetMesh& gel_mesh)
+    : robot_description_(ros2_writer<ipc::ros2::String>(
+          participant, scenario.ros2.topics.robot_description, scenario, ipc::ros2::kLatched)),
       diagnostics_(ros2_writer<ipc::ros2::DiagnosticArray>(
           participant, scenario.ros2.topics.diagnostics, scenario, ipc::ros2::kStream)),
       diagnostics_sample_(scenario.daemon.robot_namespace.empty()
@@ -104,11 +171,7 @@ Ros2Outputs::Ros2Outputs(const ipc::Participant& participant, const config::Scen
     std::string urdf = config::robot_urdf(scenario);
     write_once(robot_description_->write(ipc::ros2::String{urdf.data()}), "robot description");
   }
-  if (static_transforms_) {
-    ipc::ros2::TransformSamples gel(ros2.frames.world, {ros2.frames.gel});
-    write_once(static_transforms_->write(gel.of({scenario.gel.X_WG}, ipc::wall_stamp())),
-               "gel's static transform");
-  }
+  view_.emplace(participant, scenario, gel_mesh);
 }
 
 void Ros2Outputs::cycle(const CycleSamples& samples) {
@@ -119,6 +182,8 @@ void Ros2Outputs::cycle(const CycleSamples& samples) {
     transforms_->write(samples);
   }
 }
+
+void Ros2Outputs::view(const ControllerView& view) { view_->write(view); }
 
 void Ros2Outputs::status(const ipc::Status& status, std::chrono::steady_clock::time_point now) {
   if (!diagnostics_ || now < next_diagnostics_) {

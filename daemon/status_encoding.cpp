@@ -158,13 +158,20 @@ ipc::Status encode_status(const LoopFacts& facts, const LoopTiming& timing) {
   return status;
 }
 
-CycleWriter::CycleWriter(ControlOutputs& outputs, int status_every_cycles)
+CycleWriter::CycleWriter(ControlOutputs& outputs, int status_every_cycles, int view_every_cycles)
     : outputs_(outputs),
-      status_every_cycles_(static_cast<std::uint32_t>(std::max(1, status_every_cycles))) {}
+      status_every_cycles_(static_cast<std::uint32_t>(std::max(1, status_every_cycles))),
+      view_every_cycles_(static_cast<std::uint32_t>(std::max(0, view_every_cycles))) {}
 
 void CycleWriter::write(const LoopFacts& facts, bool stepping, double step_s) {
-  if (!outputs_.cycles.push(encode_cycle(facts, sequence_))) {
+  const CycleSamples samples = encode_cycle(facts, sequence_);
+  if (!outputs_.cycles.push(samples)) {
     outputs_.dropped.fetch_add(1, std::memory_order_relaxed);
+  }
+  if (view_every_cycles_ > 0 && sequence_ % view_every_cycles_ == 0) {
+    take_view(facts.session, facts.result.p_WTarget, samples.tip.stamp, sequence_,
+              outputs_.view.write_slot());
+    outputs_.view.publish_written();
   }
   commands_.record(sequence_, facts.result.q_rad);
   ++sequence_;

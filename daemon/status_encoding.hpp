@@ -70,8 +70,8 @@ struct LoopTiming {
 class CycleWriter {
  public:
   /// status_every_cycles: the status (its percentiles sort 512 values each) is made every so
-  /// many cycles.
-  CycleWriter(ControlOutputs& outputs, int status_every_cycles);
+  /// many cycles; the controller's view every view_every_cycles (0: never).
+  CycleWriter(ControlOutputs& outputs, int status_every_cycles, int view_every_cycles = 0);
 
   /// How late the thread woke after the cycle's deadline (s).
   void add_wake_latency(double late_s) { wake_latencies_.add(late_s); }
@@ -87,6 +87,7 @@ class CycleWriter {
   RecentTimes<512> wake_latencies_;  ///< how late the thread woke after each deadline
   std::uint32_t sequence_ = 1;       ///< 0 is "not known" in JointState_
   std::uint32_t status_every_cycles_;
+  std::uint32_t view_every_cycles_;
   State status_state_ = State::idle;  ///< the state of the last status made
 };
 

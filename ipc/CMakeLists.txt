@@ -10,7 +10,7 @@ needlesteer_library(needlesteer_ipc
   SOURCES dds_error.cpp dds_security.cpp participant.cpp topics.cpp state.cpp sample_checks.cpp
           stamp.cpp measurement_samples.cpp dds_settings.cpp publication_monitor.cpp
           interface_filter.cpp ros2_topics.cpp ros2_samples.cpp ros2_diagnostics.cpp ros2_node_info.cpp
-          ros2_transforms.cpp
+          ros2_transforms.cpp ros2_view.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp ${PROJECT_BINARY_DIR}/idl/needlesteer_msgs.c
           ${NEEDLESTEER_ROS2_TYPE_SOURCES}
   PUBLIC CycloneDDS::ddsc needlesteer_robot needlesteer_sim needlesteer_inverse needlesteer_config

@@ -151,6 +151,33 @@ bool marker_measurement_from(const PoseArray& sample, const Frames& frames, cons
   return true;
 }
 
+bool trajectory_from(const Path& sample, const Frames& frames, const char* topic,
+                     std::uint32_t sequence_number, ipc::Trajectory& out, fem::FaultText& reason) {
+  const Eigen::Isometry3d* X_WF =
+      begin_measurement(sample.header_, frames, topic, sequence_number, out, reason);
+  if (X_WF == nullptr) {
+    return false;
+  }
+  const std::uint32_t count = sample.poses_._length;
+  if (count < 2 || count > static_cast<std::uint32_t>(kMaxTrajectoryPoints)) {
+    reason.format("%s %u refused: %u poses, allowed 2 to %d", topic, sequence_number, count,
+                  kMaxTrajectoryPoints);
+    return false;
+  }
+  const Eigen::Isometry3d X_GF = frames.X_WG.inverse() * *X_WF;
+  out.point_count = count;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d p_F = point_of(sample.poses_._buffer[i].pose_.position_);
+    if (!p_F.allFinite()) {
+      reason.format("%s %u refused: pose %u's position = [%g, %g, %g], allowed finite numbers",
+                    topic, sequence_number, i + 1, p_F.x(), p_F.y(), p_F.z());
+      return false;
+    }
+    Eigen::Map<Eigen::Vector3d>(&out.points_g_m[3 * i]) = X_GF * p_F;
+  }
+  return true;
+}
+
 namespace {
 
 template <class Sequence, class Element>

@@ -45,6 +45,13 @@ bool marker_measurement_from(const PoseArray& sample, const Frames& frames, cons
                              std::uint32_t sequence_number, ipc::MarkerMeasurement& out,
                              fem::FaultText& reason);
 
+/// A path's positions as a new trajectory's waypoints in the gel frame G at rest (a nav_msgs/Path
+/// on needlesteer/planned_path; the orientations are not used). Refused for a frame id that is
+/// neither of `frames`, fewer than 2 or more than kMaxTrajectoryPoints poses, or a position that
+/// is not finite; the loader then judges the path as it does the native trajectory's.
+bool trajectory_from(const Path& sample, const Frames& frames, const char* topic,
+                     std::uint32_t sequence_number, ipc::Trajectory& out, fem::FaultText& reason);
+
 /// The joint command as a ros2_controllers controller takes it. The samples point into this
 /// object's own storage: made once, filled each cycle without allocating, valid until the next
 /// fill.

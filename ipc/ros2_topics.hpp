@@ -6,11 +6,13 @@
 #include <diagnostic_msgs/msg/DiagnosticArray_.h>
 #include <geometry_msgs/msg/PoseArray_.h>
 #include <geometry_msgs/msg/PoseStamped_.h>
+#include <nav_msgs/msg/Path_.h>
 #include <sensor_msgs/msg/JointState_.h>
 #include <std_msgs/msg/Float64MultiArray_.h>
 #include <std_msgs/msg/String_.h>
 #include <tf2_msgs/msg/TFMessage_.h>
 #include <trajectory_msgs/msg/JointTrajectory_.h>
+#include <visualization_msgs/msg/MarkerArray_.h>
 
 #include <string>
 
@@ -27,12 +29,19 @@ using PoseArray = geometry_msgs_msg_dds__PoseArray_;
 using String = std_msgs_msg_dds__String_;
 using DiagnosticArray = diagnostic_msgs_msg_dds__DiagnosticArray_;
 using TFMessage = tf2_msgs_msg_dds__TFMessage_;
+using Path = nav_msgs_msg_dds__Path_;
+using MarkerArray = visualization_msgs_msg_dds__MarkerArray_;
+using Marker = visualization_msgs_msg_dds__Marker_;
 
 /// What needlesteerd subscribes to: best effort, which matches a reliable writer as well as a
 /// sensor-data one (rclcpp's SensorDataQoS, a joint_state_broadcaster's reliable default); a
 /// deeper reader history, as the native inputs', so that every sample between two takes is judged.
 inline constexpr TopicQos kSubscription{
     .reliable = false, .transient_local = false, .depth = 1, .reader_depth = kInputReaderDepth};
+/// A path it is sent (a command, not a stream): reliable, so that it is not lost; volatile, which
+/// a volatile writer (rclcpp's default) matches as well as a transient-local one.
+inline constexpr TopicQos kPathSubscription{
+    .reliable = true, .transient_local = false, .depth = 1, .reader_depth = kInputReaderDepth};
 /// What it publishes every cycle: reliable and volatile, which every reader QoS matches (a
 /// ros2_controllers' command subscription is rclcpp's SystemDefaultsQoS).
 inline constexpr TopicQos kStream{.reliable = true, .transient_local = false, .depth = 8};
@@ -88,6 +97,15 @@ struct Type<DiagnosticArray> {
 template <>
 struct Type<TFMessage> {
   static constexpr const dds_topic_descriptor_t* descriptor = &tf2_msgs_msg_dds__TFMessage__desc;
+};
+template <>
+struct Type<Path> {
+  static constexpr const dds_topic_descriptor_t* descriptor = &nav_msgs_msg_dds__Path__desc;
+};
+template <>
+struct Type<MarkerArray> {
+  static constexpr const dds_topic_descriptor_t* descriptor =
+      &visualization_msgs_msg_dds__MarkerArray__desc;
 };
 template <>
 struct Type<String> {

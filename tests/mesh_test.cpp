@@ -1,13 +1,16 @@
 // Mesh: generator node counts, quality checks, boundary, point location and closest triangle
 // against brute force, and the Gmsh reader on a mesh made by the real gmsh program.
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 
 #include <catch2/catch.hpp>
 
 #include "fem/mesh/box_mesh.hpp"
+#include "fem/mesh/feature_edges.hpp"
 #include "fem/mesh/gmsh_reader.hpp"
 #include "fem/mesh/mesh_quality.hpp"
 #include "fem/mesh/spatial_queries.hpp"
@@ -87,6 +90,29 @@ TEST_CASE("Box mesh is conforming, positively oriented and fills the box", "[mes
     enclosed += mesh.node(t[0]).dot(mesh.node(t[1]).cross(mesh.node(t[2]))) / 6.0;
   }
   CHECK(enclosed == Approx(kGelSize.prod()).epsilon(1e-12));
+}
+
+TEST_CASE("A box mesh's feature edges are the box's twelve edges, each cell's edge once",
+          "[mesh]") {
+  const GridResolution grid = choose_box_resolution(kGelSize, 1500);
+  const TetMesh mesh = make_box_mesh(kGelSize, grid);
+  const std::vector<Edge> edges =
+      feature_edges(extract_boundary(mesh), mesh.rest_positions_G_m, std::numbers::pi / 6.0);
+  const auto& n = grid.nodes_per_axis;
+  CHECK(edges.size() == static_cast<std::size_t>(4 * (n[0] - 1 + n[1] - 1 + n[2] - 1)));
+  double length_m = 0.0;
+  for (const Edge& edge : edges) {
+    length_m += (mesh.node(edge[1]) - mesh.node(edge[0])).norm();
+    for (const NodeIndex node : edge) {  // on two of the box's faces at least
+      const Eigen::Vector3d p = mesh.node(node);
+      int faces = 0;
+      for (int axis = 0; axis < 3; ++axis) {
+        faces += (std::abs(p[axis]) < 1e-12 || std::abs(p[axis] - kGelSize[axis]) < 1e-12) ? 1 : 0;
+      }
+      CHECK(faces >= 2);
+    }
+  }
+  CHECK(length_m == Approx(4.0 * kGelSize.sum()).epsilon(1e-12));
 }
 
 TEST_CASE("Mesh checks reject inverted and degenerate tetrahedra by id", "[mesh]") {

@@ -392,3 +392,130 @@ TEST_CASE(
   CHECK(compared >= 5);
   CHECK(daemon.process.terminate() == 0);
 }
+
+namespace {
+
+Eigen::Vector3d vector_of(const geometry_msgs_msg_dds__Point_& p) { return {p.x_, p.y_, p.z_}; }
+
+// A nav_msgs/Path whose poses point into the object.
+struct StandardPath {
+  std::string frame;
+  std::vector<geometry_msgs_msg_dds__PoseStamped_> poses;
+  ipc::ros2::Path sample{};
+
+  StandardPath(std::string frame_id, const std::vector<Eigen::Vector3d>& points)
+      : frame(std::move(frame_id)), poses(points.size()) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      poses[i].header_.frame_id_ = frame.data();
+      poses[i].pose_.position_ = {points[i].x(), points[i].y(), points[i].z()};
+      poses[i].pose_.orientation_.w_ = 1.0;
+    }
+    const auto count = static_cast<std::uint32_t>(poses.size());
+    sample.header_.frame_id_ = frame.data();
+    sample.poses_ = {count, count, poses.data(), false};
+  }
+  StandardPath(const StandardPath&) = delete;
+  StandardPath& operator=(const StandardPath&) = delete;
+};
+
+}  // namespace
+
+TEST_CASE(
+    "needlesteerd's live view: the MarkerArray's needle ends at the tip error's tip, the path "
+    "taken from a nav_msgs/Path in the gel frame and drawn, a path in an unknown frame refused",
+    "[daemon][dds][ros2]") {
+  const TemporaryFolder folder;
+  RunningDaemon daemon(folder, {});
+  REQUIRE(daemon.wait_for("READY=1", 60s));
+  const ipc::Participant peer(client_settings(daemon.domain));
+  ipc::Reader<ipc::ros2::MarkerArray> markers(
+      peer, ipc::ros2::topic<ipc::ros2::MarkerArray>("rt/needlesteer/markers", ipc::ros2::kStream));
+  ipc::Reader<ipc::ros2::Path> paths(
+      peer, ipc::ros2::topic<ipc::ros2::Path>("rt/needlesteer/path", ipc::ros2::kStream));
+  ipc::Reader<ipc::TipError> tips(peer);
+  std::map<double, Eigen::Vector3d> needle_tips;  // by stamp
+  std::map<double, Eigen::Vector3d> tip_errors;
+  std::map<std::string, int> namespaces;  // of the last array: how many markers
+  std::size_t outline_points = 0;
+  const auto take_markers = [&](const ipc::ros2::MarkerArray& array) {
+    namespaces.clear();
+    for (std::uint32_t k = 0; k < array.markers_._length; ++k) {
+      const ipc::ros2::Marker& marker = array.markers_._buffer[k];
+      ++namespaces[marker.ns_];
+      if (std::string(marker.ns_) == "needle" && marker.points_._length > 0) {
+        needle_tips[stamp_s(marker.header_.stamp_)] =
+            vector_of(marker.points_._buffer[marker.points_._length - 1]);
+      }
+      if (std::string(marker.ns_) == "gel") {
+        outline_points = marker.points_._length;
+      }
+    }
+  };
+  // Every tip error (40 Hz) and every view (10 Hz) for two seconds.
+  for (int k = 0; k < 400; ++k) {
+    std::this_thread::sleep_for(5ms);
+    tips.take_each([&](const ipc::TipError& tip) {
+      tip_errors[stamp_s(tip.stamp)] = Eigen::Map<const Eigen::Vector3d>(tip.tip_w_m);
+    });
+    markers.take_each(take_markers);
+  }
+  CHECK(namespaces == std::map<std::string, int>{
+                          {"needle", 1}, {"path", 1}, {"target", 1}, {"obstacles", 1}, {"gel", 1}});
+  CHECK(outline_points > 24);  // the box's twelve edges, each a few cells long, two points a cell
+  int compared = 0;
+  for (const auto& [stamp, p] : needle_tips) {
+    if (const auto tip = tip_errors.find(stamp); tip != tip_errors.end()) {
+      CHECK((tip->second - p).norm() == 0.0);
+      ++compared;
+    }
+  }
+  CHECK(needle_tips.size() >= 10);
+  CHECK(compared >= 10);
+
+  // A path in the gel frame: 50 mm straight down, 12 mm beside the default's obstacle.
+  ipc::Writer<ipc::ros2::Path> planned(
+      peer, ipc::ros2::topic<ipc::ros2::Path>("rt/needlesteer/planned_path", ipc::ros2::kStream));
+  ipc::Reader<ipc::Status> statuses(peer);
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (planned.matched_readers() == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const std::vector<Eigen::Vector3d> points_G{
+      {0.048, 0.030, 0.100}, {0.048, 0.030, 0.075}, {0.048, 0.030, 0.050}};
+  const StandardPath path("gel", points_G);
+  planned.write(path.sample);
+  const ipc::Status loaded = wait_status(
+      statuses, [](const ipc::Status& s) { return s.trajectory_sequence_number == 0x80000000U; },
+      30s);
+  INFO("trajectory_error: " << loaded.trajectory_error
+                            << "; refused: " << loaded.rejected_sample_reason);
+  REQUIRE(loaded.trajectory_sequence_number == 0x80000000U);
+  CHECK(loaded.path_length_m == Approx(0.05).margin(1e-9));
+  // Drawn in the world (the default gel stands at [0.26, -0.03, 0]), from its entry to its end.
+  const Eigen::Vector3d p_WG(0.26, -0.03, 0.0);
+  std::vector<Eigen::Vector3d> drawn;
+  take_until(
+      paths,
+      [&](const ipc::ros2::Path& sample) {
+        drawn.clear();
+        for (std::uint32_t k = 0; k < sample.poses_._length; ++k) {
+          drawn.push_back(vector_of(sample.poses_._buffer[k].pose_.position_));
+        }
+      },
+      [&] { return !drawn.empty() && (drawn.back() - (p_WG + points_G.back())).norm() < 1e-9; },
+      3s);
+  REQUIRE(drawn.size() >= 2);
+  CHECK((drawn.front() - (p_WG + points_G.front())).norm() < 1e-9);
+  CHECK((drawn.back() - (p_WG + points_G.back())).norm() < 1e-9);
+
+  // A path in a frame the daemon does not know: refused with the reason, the path in use kept.
+  const StandardPath elsewhere("map", points_G);
+  planned.write(elsewhere.sample);
+  const ipc::Status refused = wait_status(
+      statuses, [](const ipc::Status& s) { return s.rejected_sample_count > 0; }, 5s);
+  CHECK_THAT(std::string(refused.rejected_sample_reason),
+             Catch::Matchers::Equals("planned_path 2147483649 refused: frame_id 'map', allowed "
+                                     "'world' (the world) or 'gel' (the gel)"));
+  CHECK(refused.trajectory_sequence_number == 0x80000000U);
+  CHECK(daemon.process.terminate() == 0);
+}

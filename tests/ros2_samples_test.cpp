@@ -15,6 +15,7 @@
 #include "ipc/endpoint.hpp"
 #include "ipc/ros2_diagnostics.hpp"
 #include "ipc/ros2_samples.hpp"
+#include "ipc/ros2_view.hpp"
 #include "ipc/sample_checks.hpp"
 #include "robot/serial_chain.hpp"
 
@@ -222,6 +223,159 @@ TEST_CASE("marker_measurement_from: the poses' positions in the world, at most k
   CHECK_FALSE(ros2::marker_measurement_from(markers, gel_frames(), "gel_markers", 2, out, reason));
   CHECK_THAT(std::string(reason.c_str()),
              Equals("gel_markers 2 refused: 9 poses, allowed at most 8 markers"));
+}
+
+namespace {
+
+// A nav_msgs/Path in `frame` through `points`, its poses in `poses`.
+ros2::Path path_in(char* frame, const std::vector<Eigen::Vector3d>& points,
+                   std::vector<geometry_msgs_msg_dds__PoseStamped_>& poses) {
+  poses.assign(points.size(), {});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    poses[i].pose_.position_ = {points[i].x(), points[i].y(), points[i].z()};
+  }
+  ros2::Path path{};
+  path.header_.frame_id_ = frame;
+  const auto count = static_cast<std::uint32_t>(poses.size());
+  path.poses_ = {count, count, poses.data(), false};
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("trajectory_from: a path's positions in the gel frame, from G or W, 2 to 64 of them",
+          "[ipc][ros2]") {
+  std::string gel = "gel";
+  std::string world = "world";
+  std::vector<geometry_msgs_msg_dds__PoseStamped_> poses;
+  ipc::Trajectory out{};
+  needlesteer::fem::FaultText reason;
+  REQUIRE(ros2::trajectory_from(path_in(gel.data(), {{0.04, 0.03, 0.1}, {0.04, 0.03, 0.05}}, poses),
+                                gel_frames(), "planned_path", 9, out, reason));
+  CHECK(out.sequence_number == 9);
+  REQUIRE(out.point_count == 2);
+  CHECK(std::vector<double>(out.points_g_m, out.points_g_m + 6) ==
+        std::vector<double>{0.04, 0.03, 0.1, 0.04, 0.03, 0.05});
+  // In the world: through X_WG's inverse (G's point [0.04, 0.03, 0.1] is W's [0.23, 0.01, 0.1]).
+  REQUIRE(ros2::trajectory_from(path_in(world.data(), {{0.23, 0.01, 0.1}, {0.26, -0.03, 0}}, poses),
+                                gel_frames(), "planned_path", 10, out, reason));
+  CHECK((Eigen::Map<const Eigen::Vector3d>(out.points_g_m) - Eigen::Vector3d(0.04, 0.03, 0.1))
+            .norm() < 1e-15);
+  CHECK(Eigen::Map<const Eigen::Vector3d>(out.points_g_m + 3).norm() < 1e-15);
+
+  CHECK_FALSE(ros2::trajectory_from(path_in(gel.data(), {{0.04, 0.03, 0.1}}, poses), gel_frames(),
+                                    "planned_path", 11, out, reason));
+  CHECK_THAT(std::string(reason.c_str()),
+             Equals("planned_path 11 refused: 1 poses, allowed 2 to 64"));
+  CHECK_FALSE(ros2::trajectory_from(
+      path_in(gel.data(), std::vector<Eigen::Vector3d>(65, Eigen::Vector3d(0.04, 0.03, 0.1)),
+              poses),
+      gel_frames(), "planned_path", 12, out, reason));
+  CHECK_THAT(std::string(reason.c_str()),
+             Equals("planned_path 12 refused: 65 poses, allowed 2 to 64"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(
+      ros2::trajectory_from(path_in(gel.data(), {{0.04, 0.03, 0.1}, {0.04, nan, 0.05}}, poses),
+                            gel_frames(), "planned_path", 13, out, reason));
+  CHECK_THAT(std::string(reason.c_str()),
+             Equals("planned_path 13 refused: pose 2's position = [0.04, nan, 0.05], allowed "
+                    "finite numbers"));
+  std::string map = "map";
+  CHECK_FALSE(ros2::trajectory_from(path_in(map.data(), {{0, 0, 0}, {0, 0, 1}}, poses),
+                                    gel_frames(), "planned_path", 14, out, reason));
+  CHECK_THAT(std::string(reason.c_str()), StartsWith("planned_path 14 refused: frame_id 'map'"));
+}
+
+namespace {
+
+Eigen::Vector3d vector_of(const geometry_msgs_msg_dds__Point_& p) { return {p.x_, p.y_, p.z_}; }
+
+ros2::SceneParts scene_parts() {
+  return {.world_frame = "world",
+          .gel_frame = "gel",
+          .needle_diameter_m = 0.001,
+          .obstacles = {{{0.01, 0.02, 0.03}, 0.004}, {{0.05, 0.02, 0.03}, 0.002}},
+          .gel_outline_G_m = {{0, 0, 0}, {0.08, 0, 0}},
+          .max_needle_nodes = 3,
+          .max_path_points = 4};
+}
+
+}  // namespace
+
+TEST_CASE(
+    "SceneMarkers: the needle, the path, the target, the obstacles and the gel's outline "
+    "through Cyclone, and the path as nav_msgs/Path",
+    "[ipc][ros2][dds]") {
+  ros2::SceneMarkers scene(scene_parts());
+  const std::vector<Eigen::Vector3d> needle{{0, 0, 0.2}, {0, 0, 0.15}, {0.001, 0, 0.1}};
+  const std::vector<Eigen::Vector3d> path{{0, 0, 0.1}, {0, 0, 0.05}, {0.01, 0, 0.04}};
+  const ros2::SceneNow now{.stamp = {1'700'000'000, 7},
+                           .p_WNeedle = needle,
+                           .p_WPath = path,
+                           .p_WTarget = {0.0, 0.0, 0.09}};
+  // Through Cyclone: every string and sequence of every marker is one it can write.
+  const ipc::Participant participant(needlesteer::testing::test_dds_settings());
+  const ipc::TopicSpec topic =
+      ros2::topic<ros2::MarkerArray>("rt/test_markers", {.reliable = true, .depth = 4});
+  ipc::Writer<ros2::MarkerArray> writer(participant, topic);
+  ipc::Reader<ros2::MarkerArray> reader(participant, topic);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < until) {
+  }
+  REQUIRE(writer.write(scene.markers(now)));
+  std::map<std::string, std::vector<std::vector<Eigen::Vector3d>>> points;  // ns: each marker's
+  std::map<std::string, std::string> frames;
+  std::vector<double> obstacle_diameters;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (points.empty() && std::chrono::steady_clock::now() < deadline) {
+    reader.take_each([&](const ros2::MarkerArray& array) {
+      for (std::uint32_t k = 0; k < array.markers_._length; ++k) {
+        const ros2::Marker& m = array.markers_._buffer[k];
+        CHECK(m.header_.stamp_.nanosec_ == 7);
+        CHECK(m.action_ == 0);  // ADD, until replaced
+        frames[m.ns_] = m.header_.frame_id_;
+        auto& each = points[m.ns_].emplace_back();
+        for (std::uint32_t i = 0; i < m.points_._length; ++i) {
+          each.push_back(vector_of(m.points_._buffer[i]));
+        }
+        if (std::string(m.ns_) == "target" || std::string(m.ns_) == "obstacles") {
+          each.push_back(vector_of(m.pose_.position_));
+        }
+        if (std::string(m.ns_) == "obstacles") {
+          obstacle_diameters.push_back(m.scale_.x_);
+          CHECK(m.id_ == static_cast<std::int32_t>(obstacle_diameters.size() - 1));
+        }
+      }
+    });
+  }
+  CHECK(points["needle"] == std::vector<std::vector<Eigen::Vector3d>>{needle});
+  CHECK(points["path"] == std::vector<std::vector<Eigen::Vector3d>>{path});
+  CHECK(points["target"] == std::vector<std::vector<Eigen::Vector3d>>{{{0.0, 0.0, 0.09}}});
+  CHECK(points["gel"] == std::vector<std::vector<Eigen::Vector3d>>{{{0, 0, 0}, {0.08, 0, 0}}});
+  CHECK(points["obstacles"].size() == 2);
+  CHECK(obstacle_diameters == std::vector<double>{0.008, 0.004});
+  CHECK(frames == std::map<std::string, std::string>{{"needle", "world"},
+                                                     {"path", "world"},
+                                                     {"target", "world"},
+                                                     {"obstacles", "gel"},
+                                                     {"gel", "gel"}});
+  // More needle nodes than the capacity: the first ones.
+  const std::vector<Eigen::Vector3d> long_needle(5, Eigen::Vector3d::Zero());
+  const ros2::SceneNow longer{
+      .stamp = {}, .p_WNeedle = long_needle, .p_WPath = path, .p_WTarget = {}};
+  CHECK(scene.markers(longer).markers_._buffer[0].points_._length == 3);
+
+  // The path: the points, each pose's x axis along the path (the last along its last segment).
+  const ros2::Path& sample = scene.path(now);
+  REQUIRE(sample.poses_._length == 3);
+  CHECK(std::string(sample.header_.frame_id_) == "world");
+  const auto x_axis = [&](std::uint32_t i) {
+    const auto& q = sample.poses_._buffer[i].pose_.orientation_;
+    return Eigen::Quaterniond(q.w_, q.x_, q.y_, q.z_) * Eigen::Vector3d::UnitX();
+  };
+  CHECK((x_axis(0) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-12);
+  CHECK((x_axis(2) - Eigen::Vector3d(1, 0, -1).normalized()).norm() < 1e-12);
+  CHECK(vector_of(sample.poses_._buffer[2].pose_.position_) == path[2]);
 }
 
 TEST_CASE(

@@ -61,8 +61,8 @@ double EmbeddedPath::max_rest_curvature_per_m(double c0, double c1) const {
 std::vector<Eigen::Vector3d> EmbeddedPath::vertices(const Eigen::Matrix3Xd& x_gel) const {
   std::vector<Eigen::Vector3d> v;
   v.reserve(points_.size());
-  for (const MaterialPoint& point : points_) {
-    v.push_back(anchor_position(*mesh_, x_gel, point));
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    v.push_back(vertex(i, x_gel));
   }
   return v;
 }

@@ -59,6 +59,11 @@ class EmbeddedPath {
   [[nodiscard]] double max_rest_curvature_per_m(double c0, double c1) const;
   /// The path's vertices at the gel's positions.
   [[nodiscard]] std::vector<Eigen::Vector3d> vertices(const Eigen::Matrix3Xd& x_gel) const;
+  /// Vertex i at the gel's positions (real-time safe, unlike vertices()).
+  [[nodiscard]] Eigen::Vector3d vertex(std::size_t i, const Eigen::Matrix3Xd& x_gel) const {
+    return anchor_position(*mesh_, x_gel, points_[i]);
+  }
+  [[nodiscard]] std::size_t vertex_count() const { return points_.size(); }
   /// Distance from p to the deformed polyline.
   [[nodiscard]] double distance(const Eigen::Vector3d& p, const Eigen::Matrix3Xd& x_gel) const;
   /// Rest arc length (m).
