@@ -21,6 +21,8 @@ install(FILES ${PROJECT_BINARY_DIR}/needlesteerConfig.cmake
 install(DIRECTORY config/scenarios/ DESTINATION ${NEEDLESTEER_DATA_DIR}/scenarios
         COMPONENT Runtime FILES_MATCHING PATTERN "*.toml")
 install(FILES idl/needlesteer_msgs.idl DESTINATION ${NEEDLESTEER_DATA_DIR}/idl COMPONENT Runtime)
+# RViz 2's view of the daemon on its defaults (docs/DAEMON.md "From ROS 2").
+install(FILES rviz/needlesteer.rviz DESTINATION ${NEEDLESTEER_DATA_DIR}/rviz COMPONENT Runtime)
 # The ROS 2 package as the build wrote it from the IDL (idl/CMakeLists.txt).
 install(FILES ros2/needlesteer_msgs/package.xml ros2/needlesteer_msgs/CMakeLists.txt
         DESTINATION ${NEEDLESTEER_DATA_DIR}/ros2/needlesteer_msgs COMPONENT Runtime)

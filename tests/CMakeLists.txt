@@ -236,6 +236,11 @@ add_test(NAME "urdf: check_urdf parses the robot's URDF, whose forward kinematic
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/urdf_test.py
                  --needlesteer $<TARGET_FILE:needlesteer>)
 
+# RViz's configuration names the daemon's default topics, frames and marker namespaces.
+add_test(NAME "rviz: needlesteer.rviz shows the default topics, frames and every marker namespace"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rviz_config_test.py
+                 ${PROJECT_SOURCE_DIR})
+
 # The layering (ARCHITECTURE.md section 6): the repository's includes climb no layer, and the
 # checker refuses a tree with deliberate violations (scripts/check_layers.py).
 add_test(NAME "layers: no include climbs a layer; deliberate violations are refused"

@@ -19,11 +19,12 @@ inline config::Scenario small_scenario(std::vector<std::string> overrides = {}) 
   return config::load_scenario(std::nullopt, overrides);
 }
 
-/// The scenario's loop settings (daemon::loop_settings) with a status every cycle, so that a test
-/// sees each cycle's and every cycle runs the status's encoding.
+/// The scenario's loop settings (daemon::loop_settings) with a status and a view every cycle, so
+/// that a test sees each cycle's and every cycle runs the status's encoding and the view's taking.
 inline daemon::LoopSettings every_cycle_status(const config::Scenario& scenario) {
   daemon::LoopSettings settings = daemon::loop_settings(scenario);
   settings.status_every_cycles = 1;
+  settings.view_every_cycles = 1;
   return settings;
 }
 

@@ -66,6 +66,7 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
   const std::size_t all_pool_entries_before = testing::thread_pool_entries();
   std::uint32_t most_rows = 0;
   ipc::Status status{};
+  daemon::CycleSamples last;
   WorkerCatchUp catch_up;
   for (std::uint32_t k = 1; catch_up.more(k, loop, status); ++k) {
     // The tip enters the gel, then an anchor every 10 mm.
@@ -75,8 +76,7 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
     loop.cycle(daemon::monotonic_ns());
     after_first += k > 1 ? scope.allocations() : 0;
     pool_entries += testing::thread_pool_entries_of_this_thread() - pool_before;
-    daemon::CycleSamples samples;
-    while (outputs.cycles.pop(samples)) {
+    while (outputs.cycles.pop(last)) {
     }
     if (outputs.status.read_new(status)) {
       most_rows = std::max(most_rows, status.constraint_count);
@@ -84,6 +84,18 @@ TEST_CASE("A control cycle allocates nothing after the first, through puncture a
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker's time
   }
   CAPTURE(catch_up.held_cycles());
+  // The last cycle's view (taken every cycle here): the model's needle, ending at that cycle's
+  // tip error's tip to the bit, and the whole path.
+  REQUIRE(outputs.view.take_new());
+  const daemon::ControllerView& view = outputs.view.current();
+  CHECK(view.sequence_number == last.command.sequence_number);
+  CHECK(view.stamp.nanosec_ == last.tip.stamp.nanosec_);
+  REQUIRE(view.needle_node_count == scenario.needle.elements + 1);
+  const auto tip_index = static_cast<std::size_t>(view.needle_node_count - 1);
+  CHECK((view.p_WNeedle[tip_index] - Eigen::Map<const Eigen::Vector3d>(last.tip.tip_w_m)).norm() ==
+        0.0);
+  CHECK((view.p_WTarget - Eigen::Map<const Eigen::Vector3d>(last.tip.target_w_m)).norm() == 0.0);
+  CHECK(static_cast<std::size_t>(view.path_point_count) == session.path().vertex_count());
   CHECK(loop.machine().state() == daemon::State::inserting);
   CHECK(most_rows >= 6 + 3 * 4);  // chi and at least 4 anchors: new constraints were made
   CHECK(after_first == 0);
