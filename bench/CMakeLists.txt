@@ -16,3 +16,6 @@ add_dependencies(soak_bench needlesteerd needlectl)
 
 # The worker's refresh: refactorising against the conjugate gradient on an older factor.
 needlesteer_program(refresh_bench SOURCES refresh_bench.cpp LIBS needlesteer_sim needlesteer_config needlesteer_runtime needlesteer_app)
+
+# The live view's cost on the control thread against the cycle's.
+needlesteer_program(view_bench SOURCES view_bench.cpp LIBS needlesteer_daemon needlesteer_app)
