@@ -19,9 +19,9 @@ namespace {
 using namespace needlesteer;
 
 void row(int target_nodes) {
-  const config::Scenario scenario =
-      config::load_scenario(std::nullopt, {"gel.target_nodes=" + std::to_string(target_nodes),
-                                           "compliance.mode=async", "compliance.refresh_every_steps=8"});
+  const config::Scenario scenario = config::load_scenario(
+      std::nullopt, {"gel.target_nodes=" + std::to_string(target_nodes), "compliance.mode=async",
+                     "compliance.refresh_every_steps=8"});
   runtime::InsertionSession session(scenario);
   // Into the gel: 40 % of the path, at the default scenario's pace (0.25 % a cycle).
   runtime::CycleResult result;

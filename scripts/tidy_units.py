@@ -1,17 +1,20 @@
 #!/usr/bin/env python3
 """clang-tidy over the translation units of a build's compile database (part of scripts/lint).
 
-In a unity build (make's default, CMAKE_UNITY_BUILD) the units are CMake's batches of up to 8
-sources: the Eigen, Catch2 and spdlog headers that dominate clang-tidy's time are then parsed and
-matched once per batch rather than once per file. Each batch is linted as a copy named
-UnifiedSource-*.cxx (in BUILD_DIR/lint, with its own compile database): the static analyzer
+In a unity build (make's default, CMAKE_UNITY_BUILD) the units are a target's unity batches (CMake's
+batches of up to 8 sources) together, one unit a target: the Eigen, Catch2 and spdlog headers that
+dominate clang-tidy's time (its matchers run over their declarations too) are then parsed and
+matched once per target rather than once per file or batch (the daemon library's three batches:
+76 s together, 120 s one by one). Each target's unit is linted as a copy named
+UnifiedSource-<target>.cxx (in BUILD_DIR/lint, with its own compile database): the static analyzer
 (clang-analyzer-*) looks at the functions of the main file only, except in the .cpp files that a
 file of that name includes (clang's support for unified sources). A batch lives in the build tree,
 where clang-tidy would not find the project's configuration, so each unit gets the project's
 .clang-tidy with the checks that apply to its first source (tests/.clang-tidy for the tests), and
 its sources' diagnostics are shown through the header filter (HeaderFilterRegex covers .cpp).
 tests/install_consumer/ is built against the installed package, by tests/install_test.sh, not here.
-What a batch loses: misc-unused-using-decls and misc-unused-alias-decls look at the main file only. Every tracked .cpp must be in a unit.
+What a unit loses: misc-unused-using-decls and misc-unused-alias-decls look at the main file only
+(they are off). Every tracked .cpp must be in a unit.
 
 Usage: tidy_units.py BUILD_DIR; exits 1 when clang-tidy reports anything or a source is in no unit.
 """
@@ -41,12 +44,19 @@ def tracked_sources(root):
     return {os.path.join(root, name) for name in listing if not name.startswith(OTHER_BUILDS)}
 
 
-def unified_copy(batch_path, text, lint_dir):
-    """The batch's copy named for clang's unified-source support: .../CMakeFiles/T.dir/Unity/
-    unity_N_cxx.cxx becomes LINT_DIR/UnifiedSource-T-N.cxx."""
-    target = os.path.basename(os.path.dirname(os.path.dirname(batch_path)))[:-len(".dir")]
-    number = re.search(r"unity_(\d+)_cxx", batch_path).group(1)
-    copy = os.path.join(lint_dir, f"UnifiedSource-{target}-{number}.cxx")
+def target_of(batch_path):
+    """The target of a batch: .../CMakeFiles/T.dir/Unity/unity_N_cxx.cxx is T's."""
+    return os.path.basename(os.path.dirname(os.path.dirname(batch_path)))[:-len(".dir")]
+
+
+def batch_number(batch_path):
+    return int(re.search(r"unity_(\d+)_cxx", batch_path).group(1))
+
+
+def unified_copy(target, text, lint_dir):
+    """The target's batches as one file named for clang's unified-source support:
+    LINT_DIR/UnifiedSource-T.cxx."""
+    copy = os.path.join(lint_dir, f"UnifiedSource-{target}.cxx")
     with open(copy, "w", encoding="utf-8") as stream:
         stream.write(text)
     return copy
@@ -54,28 +64,36 @@ def unified_copy(batch_path, text, lint_dir):
 
 def units_of(database, tracked, lint_dir):
     """(unit, its first source of ours) for each unit, and the tracked sources in no unit; writes
-    the units' compile database (and the batches' copies) to lint_dir."""
+    the units' compile database (and the targets' copies) to lint_dir. A target's batches share
+    its compile command: the unit takes the first batch's."""
     units, covered, lint_entries = {}, set(), []
+    batches = {}  # target: [(batch number, its text, its sources, its database entry)]
     with open(database, encoding="utf-8") as stream:
         entries = json.load(stream)
     os.makedirs(lint_dir, exist_ok=True)
     for entry in entries:
         path = os.path.normpath(os.path.join(entry["directory"], entry["file"]))
         if path in tracked:
-            sources, unit = [path], path
+            units[path] = path
+            covered.add(path)
+            lint_entries.append(entry)
         elif UNITY_BATCH.search(path):
             with open(path, encoding="utf-8") as batch:
                 text = batch.read()
             included = re.findall(r'^#include "([^"]+)"', text, re.MULTILINE)
             sources = [os.path.normpath(f) for f in included if os.path.normpath(f) in tracked]
-            unit = unified_copy(path, text, lint_dir) if sources else None
-        else:
-            continue
-        if sources:
-            units[unit] = sources[0]
-            covered.update(sources)
-            lint_entries.append({"directory": entry["directory"], "file": unit,
-                                 "command": entry["command"].replace(entry["file"], unit)})
+            if sources:
+                batches.setdefault(target_of(path), []).append(
+                    (batch_number(path), text, sources, entry))
+    for target, parts in batches.items():
+        parts.sort(key=lambda part: part[0])
+        unit = unified_copy(target, "".join(part[1] for part in parts), lint_dir)
+        first = parts[0][3]
+        units[unit] = parts[0][2][0]
+        for part in parts:
+            covered.update(part[2])
+        lint_entries.append({"directory": first["directory"], "file": unit,
+                             "command": first["command"].replace(first["file"], unit)})
     with open(os.path.join(lint_dir, "compile_commands.json"), "w", encoding="utf-8") as stream:
         json.dump(lint_entries, stream, indent=1)
     return sorted(units.items()), sorted(tracked - covered)
@@ -115,7 +133,9 @@ def main():
         sys.exit("lint: in no translation unit of " + build_dir + "/compile_commands.json "
                  "(not built by any target?): " + " ".join(os.path.relpath(m) for m in missing))
     cache = {}
-    jobs = [(unit, checks_for(source, cache)) for unit, source in units]
+    # The largest units first, so that none is left to run alone at the end.
+    jobs = sorted(((unit, checks_for(source, cache)) for unit, source in units),
+                  key=lambda job: -os.path.getsize(job[0]))
     failed = 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count()) as pool:
         for (unit, _), (status, report) in zip(jobs, pool.map(lambda job: tidy(lint_dir, *job),

@@ -45,7 +45,9 @@ shown=$("$stage/consumer/consumer")
 [[ $shown == "gel nodes 600, 6 waypoints; topic needlesteer/status of type needlesteer_msgs::msg::dds_::Status_" ]] \
   || fail "the consumer printed: $shown"
 
-domain=$((150 + $$ % 40))
+# Domains 40 to 79: apart from the C++ tests' (100 to 199, tests/dds_test_domain.hpp) and the Fast
+# DDS ones' (200 to 231), which ctest runs beside this one.
+domain=$((40 + $$ % 40))
 cd /
 start_daemon "$stage/usr/bin/needlesteerd" "$stage/daemon.log" --set gel.target_nodes=300 \
   --set daemon.dds_domain=$domain

@@ -66,7 +66,9 @@ def run(command, **kwargs):
 
 
 def drive(a):
-    domain = str(200 + os.getpid() % 32)
+    # Domains 200 to 215 (the C++ tests' are 100 to 199, the ROS 2 cell's 216 to 231): ctest
+    # runs these side by side, and two daemons on one domain are two controllers.
+    domain = str(200 + os.getpid() % 16)
     ctl = [a.ctl, "--domain", domain]
     with tempfile.TemporaryDirectory() as folder, \
             Daemon(a.daemon, folder, [f"daemon.dds_domain={domain}"]):

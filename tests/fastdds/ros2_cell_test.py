@@ -120,7 +120,7 @@ def main():
     for option in ("--daemon", "--ctl", "--cell", "--needlesteer"):
         parser.add_argument(option, required=True)
     a = parser.parse_args()
-    domain = str(200 + os.getpid() % 32)
+    domain = str(216 + os.getpid() % 16)  # apart from fastdds_test.py's 200 to 215
     q = start_pose(a.needlesteer)
     with tempfile.TemporaryDirectory() as folder:
         native, _ = insert(a, domain, folder, "native", q)
