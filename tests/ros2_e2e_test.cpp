@@ -338,6 +338,27 @@ namespace {
 
 double stamp_s(const ipc::Time& stamp) { return stamp.sec_ + 1e-9 * stamp.nanosec_; }
 
+using PointsByStamp = std::map<double, Eigen::Vector3d>;
+
+// The tip errors' tips the reader has, by their stamps.
+void take_tips(ipc::Reader<ipc::TipError>& tips, PointsByStamp& by_stamp) {
+  tips.take_each([&](const ipc::TipError& tip) {
+    by_stamp[stamp_s(tip.stamp)] = Eigen::Map<const Eigen::Vector3d>(tip.tip_w_m);
+  });
+}
+
+// Each point drawn at a tip error's stamp is that tip error's tip, to the bit: how many were.
+int same_as_tips(const PointsByStamp& drawn, const PointsByStamp& tips) {
+  int compared = 0;
+  for (const auto& [stamp, p] : drawn) {
+    if (const auto tip = tips.find(stamp); tip != tips.end()) {
+      CHECK((tip->second - p).norm() == 0.0);
+      ++compared;
+    }
+  }
+  return compared;
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -354,8 +375,8 @@ TEST_CASE(
       peer, ipc::ros2::topic<ipc::ros2::TFMessage>("rt/tf", ipc::ros2::kTf));
   ipc::Reader<ipc::TipError> tips(peer);
   std::map<std::string, std::pair<std::string, Eigen::Vector3d>> frames;  // child: parent, p
-  std::map<double, Eigen::Vector3d> tf_tips;                              // by stamp
-  std::map<double, Eigen::Vector3d> tip_errors;
+  PointsByStamp tf_tips;
+  PointsByStamp tip_errors;
   const auto take = [&](const ipc::ros2::TFMessage& message) {
     for (std::uint32_t k = 0; k < message.transforms_._length; ++k) {
       const auto& t = message.transforms_._buffer[k];
@@ -371,9 +392,7 @@ TEST_CASE(
     std::this_thread::sleep_for(20ms);
     statics.take_each(take);
     transforms.take_each(take);
-    tips.take_each([&](const ipc::TipError& tip) {
-      tip_errors[stamp_s(tip.stamp)] = Eigen::Map<const Eigen::Vector3d>(tip.tip_w_m);
-    });
+    take_tips(tips, tip_errors);
   }
   for (const char* child : {"gel", "needle_base", "needle_tip", "target"}) {
     INFO(child);
@@ -382,14 +401,7 @@ TEST_CASE(
   }
   // The default gel's pose (gel.position_m).
   CHECK((frames["gel"].second - Eigen::Vector3d(0.26, -0.03, 0.0)).norm() < 1e-12);
-  int compared = 0;
-  for (const auto& [stamp, p] : tf_tips) {
-    if (const auto tip = tip_errors.find(stamp); tip != tip_errors.end()) {
-      CHECK((tip->second - p).norm() == 0.0);
-      ++compared;
-    }
-  }
-  CHECK(compared >= 5);
+  CHECK(same_as_tips(tf_tips, tip_errors) >= 5);
   CHECK(daemon.process.terminate() == 0);
 }
 
@@ -433,8 +445,8 @@ TEST_CASE(
   ipc::Reader<ipc::ros2::Path> paths(
       peer, ipc::ros2::topic<ipc::ros2::Path>("rt/needlesteer/path", ipc::ros2::kStream));
   ipc::Reader<ipc::TipError> tips(peer);
-  std::map<double, Eigen::Vector3d> needle_tips;  // by stamp
-  std::map<double, Eigen::Vector3d> tip_errors;
+  PointsByStamp needle_tips;
+  PointsByStamp tip_errors;
   std::map<std::string, int> namespaces;  // of the last array: how many markers
   std::size_t outline_points = 0;
   const auto take_markers = [&](const ipc::ros2::MarkerArray& array) {
@@ -454,23 +466,15 @@ TEST_CASE(
   // Every tip error (40 Hz) and every view (10 Hz) for two seconds.
   for (int k = 0; k < 400; ++k) {
     std::this_thread::sleep_for(5ms);
-    tips.take_each([&](const ipc::TipError& tip) {
-      tip_errors[stamp_s(tip.stamp)] = Eigen::Map<const Eigen::Vector3d>(tip.tip_w_m);
-    });
+    take_tips(tips, tip_errors);
     markers.take_each(take_markers);
   }
   CHECK(namespaces == std::map<std::string, int>{
                           {"needle", 1}, {"path", 1}, {"target", 1}, {"obstacles", 1}, {"gel", 1}});
   CHECK(outline_points > 24);  // the box's twelve edges, each a few cells long, two points a cell
-  int compared = 0;
-  for (const auto& [stamp, p] : needle_tips) {
-    if (const auto tip = tip_errors.find(stamp); tip != tip_errors.end()) {
-      CHECK((tip->second - p).norm() == 0.0);
-      ++compared;
-    }
-  }
+
   CHECK(needle_tips.size() >= 10);
-  CHECK(compared >= 10);
+  CHECK(same_as_tips(needle_tips, tip_errors) >= 10);
 
   // A path in the gel frame: 50 mm straight down, 12 mm beside the default's obstacle.
   ipc::Writer<ipc::ros2::Path> planned(
