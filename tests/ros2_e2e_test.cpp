@@ -348,10 +348,10 @@ void take_tips(ipc::Reader<ipc::TipError>& tips, PointsByStamp& by_stamp) {
 }
 
 // Each point drawn at a tip error's stamp is that tip error's tip, to the bit: how many were.
-int same_as_tips(const PointsByStamp& drawn, const PointsByStamp& tips) {
+int same_as_tips(const PointsByStamp& points, const PointsByStamp& tip_errors) {
   int compared = 0;
-  for (const auto& [stamp, p] : drawn) {
-    if (const auto tip = tips.find(stamp); tip != tips.end()) {
+  for (const auto& [stamp, p] : points) {
+    if (const auto tip = tip_errors.find(stamp); tip != tip_errors.end()) {
       CHECK((tip->second - p).norm() == 0.0);
       ++compared;
     }
