@@ -52,7 +52,7 @@ struct LoopSettings {
   /// when the state changes.
   int status_every_cycles = 1;
   /// The controller's view (controller_view.hpp) is taken every so many cycles; 0: never (no
-  /// ROS 2 markers or path).
+  /// ROS 2 markers, path or /tf_static).
   int view_every_cycles = 0;
 };
 

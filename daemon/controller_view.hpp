@@ -32,9 +32,12 @@ struct ControllerView {
   Eigen::Vector3d p_WTarget = Eigen::Vector3d::Zero();
 };
 
-/// Whether the scenario's [ros2] draws the view (its markers or its path topic is on).
+/// Whether the scenario's [ros2] uses the view: its markers or its path topic is on, or
+/// /tf_static, whose gel moves where the view's registration (X_WM) puts it.
 [[nodiscard]] inline bool draws_view(const config::Ros2Config& ros2) {
-  return ros2.enabled && (!ros2.topics.markers.empty() || !ros2.topics.path.empty());
+  const config::Ros2Topics& topics = ros2.topics;
+  return ros2.enabled &&
+         (!topics.markers.empty() || !topics.path.empty() || !topics.tf_static.empty());
 }
 
 /// The session's needle and path now, for the cycle numbered `sequence_number` stamped `stamp`
